@@ -1,0 +1,65 @@
+"""Env throughput against raw mujoco.batch stepping of the same compiled model.
+
+    .venv/bin/python benchmarks/bench_env_throughput.py [--num-envs 256 1024 4096] [--threads 2]
+
+Same N, decimation and threads, side by side in one run; repeats alternate env/raw
+and the median is reported. The env step includes actions, physics, state, commands,
+terminations, rewards, resets and observations. Not a test: timings go in docs/benchmarks.md.
+"""
+import argparse
+import statistics
+import time
+
+import torch
+
+from locomotion.env import LocomotionEnv
+from locomotion.envcfg import make_env_cfg
+
+
+def time_env(env, steps, actions):
+    t = time.perf_counter()
+    for i in range(steps):
+        env.step(actions[i % len(actions)])
+    return time.perf_counter() - t
+
+
+def time_raw(env, steps, actions):
+    """The same actuator targets written to ctrl, then the same Batch.step call; nothing else."""
+    b, dec, ctrl = env.sim.batch, env.decimation, env.sim.batch.bind("ctrl")
+    term = env.action_term
+    targets = [(term.default + term.scale * a).double().numpy() for a in actions]
+    ids = term.actuator_ids.numpy()
+    t = time.perf_counter()
+    for i in range(steps):
+        ctrl[:, ids] = targets[i % len(targets)]
+        b.step(nstep=dec)
+    return time.perf_counter() - t
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("--num-envs", type=int, nargs="+", default=[256, 1024, 4096])
+    p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--steps", type=int, default=100)
+    p.add_argument("--repeats", type=int, default=5)
+    p.add_argument("--terrain", default=None)
+    a = p.parse_args()
+    torch.set_num_threads(1)
+    print(f"| N | env steps/s | raw mujoco.batch steps/s | env / raw |  (threads={a.threads}, decimation 4, terrain={a.terrain or 'plane'})")
+    print("|---|---|---|---|")
+    for n in a.num_envs:
+        cfg = make_env_cfg(terrain=a.terrain, num_envs=n, **{"sim.num_threads": a.threads})
+        env = LocomotionEnv(cfg)
+        g = torch.Generator().manual_seed(0)
+        actions = [0.3 * torch.randn(n, env.num_actions, generator=g) for _ in range(8)]
+        time_env(env, 10, actions)
+        e, r = [], []
+        for _ in range(a.repeats):
+            e.append(n * a.steps / time_env(env, a.steps, actions))
+            r.append(n * a.steps / time_raw(env, a.steps, actions))
+        me, mr = statistics.median(e), statistics.median(r)
+        print(f"| {n} | {me:,.0f} | {mr:,.0f} | {me / mr:.2f} |", flush=True)
+
+
+if __name__ == "__main__":
+    main()

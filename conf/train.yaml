@@ -1,0 +1,28 @@
+# The default training: Go1 on flat ground tracking joystick commands, rsl-rl PPO.
+#   train                                  # this
+#   train robot=go1 task=velocity_seed000  # another task preset
+#   train num_envs=512 algo.ppo.learning_rate=3e-4 seed=1
+defaults:
+  - train_schema
+  - robot: go1
+  - task: velocity
+  - terrain: flat
+  - algo: ppo
+  - _self_
+
+num_envs: 1024
+seed: 0
+max_iterations: 200
+save_interval: 50
+torch_threads: 2
+sim:
+  num_threads: 0
+
+hydra:
+  run:
+    dir: outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}_${task.name}_${robot.name}
+  sweep:
+    dir: multirun/${now:%Y-%m-%d}/${now:%H-%M-%S}
+    subdir: ${hydra.job.num}
+  job:
+    chdir: false

@@ -1,0 +1,1 @@
+"""Hydra entry points: train, evaluate, smoke (console scripts in pyproject.toml)."""

@@ -1,0 +1,74 @@
+"""Shared CLI plumbing: compose and validate before any simulation, one-line errors, exit code 2."""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Callable
+
+import hydra
+from hydra.core.config_store import ConfigStore
+from omegaconf import DictConfig, OmegaConf
+
+from locomotion.config import ConfigError, TrainCfg
+
+CONF_DIR = str(Path(__file__).resolve().parents[2] / "conf")
+USAGE_EXIT = 2
+
+cs = ConfigStore.instance()
+cs.store(name="train_schema", node=TrainCfg)
+
+
+def one_line(exc: BaseException) -> str:
+    """Hydra/OmegaConf messages span lines (message, full_key, object_type); keep what names the key."""
+    msgs = []
+    e = exc
+    while e is not None:
+        for line in str(e).splitlines():
+            line = line.strip()
+            if line and not line.startswith("object_type") and line not in msgs:
+                msgs.append(line)
+        e = e.__cause__ or e.__context__
+    return "; ".join(msgs) or type(exc).__name__
+
+
+def fail(message: str) -> None:
+    print(f"error: {message}", file=sys.stderr, flush=True)
+    sys.exit(USAGE_EXIT)
+
+
+def precheck(config_name: str, argv: list[str], validate: Callable) -> None:
+    """Compose the config the way Hydra will and validate it; exits 2 with one line on the first bad key."""
+    from hydra import compose, initialize_config_dir
+    from hydra.errors import HydraException
+    from omegaconf.errors import OmegaConfBaseException
+
+    overrides = [a for a in argv if not a.startswith(("hydra.", "hydra/", "+hydra", "-"))]
+    try:
+        with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3", job_name=config_name):
+            cfg = compose(config_name=config_name, overrides=overrides)
+        validate(cfg)
+    except ConfigError as e:
+        fail(str(e))
+    except (HydraException, OmegaConfBaseException, ValueError, TypeError) as e:
+        fail(one_line(e))
+
+
+def run(config_name: str, task: Callable[[DictConfig], None], validate: Callable) -> None:
+    argv = sys.argv[1:]
+    multirun = any(a in ("-m", "--multirun") for a in argv)
+    info = any(a in ("--help", "-h", "--hydra-help", "--info", "--cfg", "-c") or a.startswith("--cfg") for a in argv)
+    if not multirun and not info:
+        precheck(config_name, argv, validate)
+
+    def checked(cfg: DictConfig) -> None:
+        try:
+            validate(cfg)  # multirun jobs are checked here, each before its own simulation
+        except ConfigError as e:
+            fail(str(e))
+        task(cfg)
+
+    hydra.main(config_path=CONF_DIR, config_name=config_name, version_base="1.3")(checked)()
+
+
+def to_container(cfg) -> dict:
+    return OmegaConf.to_container(cfg, resolve=True)

@@ -1,0 +1,63 @@
+"""`train`: PPO on the batched env. The run dir (Hydra's) holds config.yaml, TensorBoard logs,
+metrics.csv, checkpoints model_<it>.pt every save_interval iterations, and exported/ policies.
+
+    train                                   # Go1, flat ground, joystick velocity commands
+    train resume=outputs/<run>/model_99.pt  # continue a (killed) run: iteration, optimizer, normalizer, RNG
+"""
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import torch
+from hydra.core.hydra_config import HydraConfig
+from omegaconf import OmegaConf
+
+from locomotion.apps._cli import run, to_container
+from locomotion.config import validate_train
+
+
+def make_env(cfg):
+    from locomotion.env import LocomotionEnv
+    return LocomotionEnv(cfg, device=cfg.device)
+
+
+def train(cfg) -> Path:
+    t_start = time.time()
+    torch.manual_seed(cfg.seed)
+    torch.set_num_threads(int(cfg.torch_threads))
+    try:
+        run_dir = Path(HydraConfig.get().runtime.output_dir)
+    except ValueError:  # called outside Hydra (tests)
+        run_dir = Path(cfg.get("run_dir", "outputs/run"))
+    run_dir.mkdir(parents=True, exist_ok=True)
+    OmegaConf.save(cfg, run_dir / "config.yaml", resolve=True)
+
+    from locomotion.learn.runner import Runner, rsl_rl_cfg
+    env = make_env(cfg)
+    runner = Runner(env, rsl_rl_cfg(cfg), log_dir=str(run_dir), resolved_cfg=to_container(cfg), device=cfg.device)
+    if cfg.resume:
+        runner.load(cfg.resume)
+        print(f"resumed from {cfg.resume} at iteration {runner.current_learning_iteration}", flush=True)
+    startup = time.time() - t_start
+    print(f"run dir {run_dir} | {env.num_envs} envs x {cfg.algo.num_steps_per_env} steps | "
+          f"{cfg.max_iterations} iterations | start-up {startup:.1f} s", flush=True)
+    t_learn = time.time()
+    runner.learn_until(int(cfg.max_iterations))
+    wall = time.time() - t_learn
+    print(f"training wall time {wall:.1f} s (start-up {startup:.1f} s excluded)", flush=True)
+    if cfg.export:
+        from locomotion.learn.export import export_policy
+        obs_dim = env.get_observations()["policy"].shape[-1]
+        paths = export_policy(runner.alg.get_policy(), obs_dim, run_dir / "exported")
+        print(f"exported {paths['torchscript']} and {paths['onnx']}", flush=True)
+    (run_dir / "timing.txt").write_text(f"startup_s {startup:.2f}\ntrain_wall_s {wall:.2f}\n")
+    return run_dir
+
+
+def main():
+    run("train", train, validate_train)
+
+
+if __name__ == "__main__":
+    main()

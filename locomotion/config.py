@@ -1,0 +1,309 @@
+"""Structured-config schemas: every key a YAML file or a CLI override may set.
+
+Hydra merges conf/*.yaml into these dataclasses, so an unknown key or a wrong type
+fails at composition. `validate()` adds the checks a type cannot express (ranges,
+counts, term names) and raises ConfigError naming the key, before anything is built.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any, Dict, List, Optional
+
+from omegaconf import MISSING
+
+
+class ConfigError(ValueError):
+    """A bad configuration value; str() is one line naming the key."""
+
+    def __init__(self, key: str, message: str):
+        self.key = key
+        super().__init__(f"{key}: {message}")
+
+
+# --------------------------------------------------------------------------- robot
+
+
+@dataclass
+class RobotCfg:
+    name: str = MISSING
+    mjcf: str = MISSING  # path, relative to the robots/ package unless absolute
+    base_body: str = MISSING
+    foot_bodies: List[str] = MISSING  # leg order; the number of legs is len(foot_bodies)
+    thigh_bodies: List[str] = field(default_factory=list)
+    calf_bodies: List[str] = field(default_factory=list)
+    joint_names: List[str] = MISSING  # action and observation order
+    default_joint_pos: Dict[str, float] = MISSING  # joint-name regex -> rad ("homing" pose)
+    kp: Dict[str, float] = MISSING  # joint-name regex -> N m / rad
+    kd: Dict[str, float] = MISSING  # joint-name regex -> N m s / rad
+    action_scale: float = 0.25
+    nominal_base_height_m: float = MISSING
+    init_base_height_m: float = MISSING
+    termination_contact_bodies: List[str] = field(default_factory=list)
+    penalized_contact_bodies: List[str] = field(default_factory=list)
+    foot_radius_m: float = 0.02
+
+
+# --------------------------------------------------------------------------- task
+
+
+@dataclass
+class CommandCfg:
+    lin_vel_x: List[float] = field(default_factory=lambda: [-1.0, 1.0])  # m/s, base frame
+    lin_vel_y: List[float] = field(default_factory=lambda: [-1.0, 1.0])  # m/s
+    ang_vel_z: List[float] = field(default_factory=lambda: [-1.0, 1.0])  # rad/s
+    heading: List[float] = field(default_factory=lambda: [-math.pi, math.pi])  # rad
+    heading_command: bool = True  # yaw rate from a heading error instead of sampled directly
+    heading_stiffness: float = 0.5
+    resampling_time_s: float = 10.0
+    standing_fraction: float = 0.02  # envs commanded to stand still
+    small_command_threshold: float = 0.2  # |v_xy| below this is set to zero (m/s)
+    base_height: Optional[List[float]] = None  # z_ref range (m), seed 000; None: no height command
+
+
+@dataclass
+class ActionCfg:
+    kind: str = "joint_position"
+    scale: Optional[float] = None  # None: the robot's action_scale
+    clip: float = 100.0
+
+
+@dataclass
+class ObsTermCfg:
+    func: str = ""  # empty: the term's name
+    scale: float = 1.0
+    noise: float = 0.0  # uniform noise amplitude, in the term's unit, applied before scaling
+    clip: Optional[float] = None
+    params: Dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass
+class ObsGroupCfg:
+    enable_noise: bool = True
+    terms: Dict[str, ObsTermCfg] = field(default_factory=dict)
+
+
+@dataclass
+class RewardTermCfg:
+    func: str = ""  # empty: the term's name
+    weight: float = 0.0
+    params: Dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass
+class TerminationTermCfg:
+    func: str = ""  # empty: the term's name
+    time_out: bool = False  # a time-out: PPO bootstraps instead of treating it as terminal
+    params: Dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass
+class ResetCfg:
+    joint_pos_noise_rad: List[float] = field(default_factory=lambda: [-0.1, 0.1])  # added to the homing pose
+    joint_vel_noise_rad_s: List[float] = field(default_factory=lambda: [-0.5, 0.5])
+    base_lin_vel_noise_m_s: List[float] = field(default_factory=lambda: [-0.5, 0.5])
+    base_ang_vel_noise_rad_s: List[float] = field(default_factory=lambda: [-0.5, 0.5])
+    yaw_rad: List[float] = field(default_factory=lambda: [-math.pi, math.pi])
+    spawn_spacing_m: float = 2.0  # on a plane, envs are laid out on a grid of this pitch
+
+
+@dataclass
+class TaskCfg:
+    name: str = "velocity"
+    episode_length_s: float = 20.0
+    commands: CommandCfg = field(default_factory=CommandCfg)
+    actions: ActionCfg = field(default_factory=ActionCfg)
+    observations: Dict[str, ObsGroupCfg] = field(default_factory=dict)
+    rewards: Dict[str, RewardTermCfg] = field(default_factory=dict)
+    terminations: Dict[str, TerminationTermCfg] = field(default_factory=dict)
+    reset: ResetCfg = field(default_factory=ResetCfg)
+    clip_reward_at_zero: bool = False  # seed 004 / legged_gym's only_positive_rewards
+    max_joint_vel_rad_s: float = 100.0  # faster than this is a simulation fault, not motion
+
+
+# --------------------------------------------------------------------------- sim, terrain
+
+
+@dataclass
+class SimCfg:
+    timestep_s: float = 0.005  # physics at 200 Hz
+    decimation: int = 4  # policy at 50 Hz
+    num_threads: int = 0  # 0: all cores
+    solver_iterations: int = 10
+    ls_iterations: int = 20
+
+
+@dataclass
+class TerrainSchemaCfg:
+    """Mirrors terrains.config.TerrainConfig field for field (see its docstring), so Hydra type-checks it."""
+
+    kind: str = "plane"
+    num_rows: int = 10
+    num_cols: int = 20
+    tile_size_m: float = 8.0
+    border_m: float = 4.0
+    horizontal_scale_m: float = 0.1
+    box_resolution_m: float = 0.05
+    spawn_patch_m: float = 1.0
+    proportions: Dict[str, float] = field(default_factory=lambda: {"flat": 1.0})
+    params: Dict[str, Dict[str, Any]] = field(default_factory=dict)
+    seed: int = 0
+    curriculum: bool = True
+    difficulty_range: List[float] = field(default_factory=lambda: [0.0, 1.0])
+    hfield_base_m: float = 1.0
+    max_memory_gb: float = 2.0
+
+
+@dataclass
+class EnvCfg:
+    num_envs: int = 1024
+    robot: RobotCfg = field(default_factory=RobotCfg)
+    task: TaskCfg = field(default_factory=TaskCfg)
+    terrain: TerrainSchemaCfg = field(default_factory=TerrainSchemaCfg)
+    sim: SimCfg = field(default_factory=SimCfg)
+    seed: int = 0
+
+
+# --------------------------------------------------------------------------- validation
+
+
+def _check_range(key: str, value, lo_bound: float = -math.inf, hi_bound: float = math.inf):
+    if value is None:
+        return
+    if len(value) != 2:
+        raise ConfigError(key, f"expected [min, max], got {list(value)}")
+    lo, hi = float(value[0]), float(value[1])
+    if not (math.isfinite(lo) and math.isfinite(hi)):
+        raise ConfigError(key, f"bounds must be finite, got [{lo}, {hi}]")
+    if lo > hi:
+        raise ConfigError(key, f"min {lo} > max {hi}")
+    if lo < lo_bound or hi > hi_bound:
+        raise ConfigError(key, f"[{lo}, {hi}] outside the allowed [{lo_bound}, {hi_bound}]")
+
+
+def _check_positive(key: str, value, allow_zero: bool = False):
+    if value is None or (value < 0 if allow_zero else value <= 0):
+        raise ConfigError(key, f"must be {'>= 0' if allow_zero else '> 0'}, got {value}")
+
+
+def _check_names(key: str, names, known):
+    for name, term in names.items():
+        func = term.func or name
+        if func not in known:
+            raise ConfigError(f"{key}.{name}", f"unknown term {func!r}; known: {', '.join(sorted(known))}")
+
+
+def validate_env(cfg) -> None:
+    """Checks a (composed) EnvCfg-shaped config; raises ConfigError on the first bad key."""
+    from locomotion.terms import observations, rewards, terminations, actions
+
+    _check_positive("num_envs", cfg.num_envs)
+    s = cfg.sim
+    _check_positive("sim.timestep_s", s.timestep_s)
+    _check_positive("sim.decimation", s.decimation)
+    _check_positive("sim.num_threads", s.num_threads, allow_zero=True)
+    _check_positive("sim.solver_iterations", s.solver_iterations)
+    _check_positive("sim.ls_iterations", s.ls_iterations)
+    t = cfg.task
+    _check_positive("task.episode_length_s", t.episode_length_s)
+    c = t.commands
+    for k in ("lin_vel_x", "lin_vel_y", "ang_vel_z"):
+        _check_range(f"task.commands.{k}", c[k])
+    _check_range("task.commands.heading", c.heading, -math.pi - 1e-6, math.pi + 1e-6)
+    _check_range("task.commands.base_height", c.base_height, 0.0)
+    _check_positive("task.commands.resampling_time_s", c.resampling_time_s)
+    if not 0.0 <= c.standing_fraction <= 1.0:
+        raise ConfigError("task.commands.standing_fraction", f"must be in [0, 1], got {c.standing_fraction}")
+    r = t.reset
+    for k in ("joint_pos_noise_rad", "joint_vel_noise_rad_s", "base_lin_vel_noise_m_s",
+              "base_ang_vel_noise_rad_s", "yaw_rad"):
+        _check_range(f"task.reset.{k}", r[k])
+    _check_positive("task.reset.spawn_spacing_m", r.spawn_spacing_m)
+    if t.actions.kind not in actions.ACTIONS:
+        raise ConfigError("task.actions.kind", f"unknown action {t.actions.kind!r}; known: {', '.join(actions.ACTIONS)}")
+    _check_positive("task.actions.clip", t.actions.clip)
+    if "policy" not in t.observations:
+        raise ConfigError("task.observations", "needs a 'policy' group")
+    for group, g in t.observations.items():
+        if not g.terms:
+            raise ConfigError(f"task.observations.{group}.terms", "is empty")
+        _check_names(f"task.observations.{group}.terms", g.terms, observations.TERMS)
+        for name, term in g.terms.items():
+            _check_positive(f"task.observations.{group}.terms.{name}.noise", term.noise, allow_zero=True)
+    _check_names("task.rewards", t.rewards, rewards.TERMS)
+    for name, term in t.rewards.items():
+        if not math.isfinite(term.weight):
+            raise ConfigError(f"task.rewards.{name}.weight", f"must be finite, got {term.weight}")
+    _check_names("task.terminations", t.terminations, terminations.TERMS)
+    rb = cfg.robot
+    _check_positive("robot.action_scale", rb.action_scale)
+    _check_positive("robot.nominal_base_height_m", rb.nominal_base_height_m)
+    if len(rb.foot_bodies) == 0:
+        raise ConfigError("robot.foot_bodies", "needs at least one foot")
+    for k in ("kp", "kd"):
+        for pat, v in rb[k].items():
+            _check_positive(f"robot.{k}.{pat}", v, allow_zero=(k == "kd"))
+    if cfg.terrain.kind not in ("plane", "grid"):
+        raise ConfigError("terrain.kind", f"unknown kind {cfg.terrain.kind!r}; known: plane, grid")
+
+
+# --------------------------------------------------------------------------- learning
+
+
+@dataclass
+class AlgoCfg:
+    """rsl-rl PPO settings (conf/algo/ppo.yaml). Keys under `ppo` go to rsl_rl.algorithms.PPO verbatim."""
+
+    name: str = "ppo"
+    num_steps_per_env: int = 24
+    actor_hidden_dims: List[int] = field(default_factory=lambda: [256, 128, 64])
+    critic_hidden_dims: List[int] = field(default_factory=lambda: [256, 128, 64])
+    activation: str = "elu"
+    obs_normalization: bool = True
+    init_noise_std: float = 1.0
+    ppo: Dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass
+class TrainCfg(EnvCfg):
+    algo: AlgoCfg = field(default_factory=AlgoCfg)
+    max_iterations: int = 200
+    save_interval: int = 50  # checkpoint every K iterations (and at the end)
+    resume: Optional[str] = None  # checkpoint to continue from (iteration, optimizer, normalizer, RNG)
+    torch_threads: int = 2
+    device: str = "cpu"
+    run_name: str = ""
+    export: bool = True  # TorchScript + ONNX of the final policy into <run>/exported
+    evaluate_at_end: bool = False
+
+
+_PPO_KEYS = {"num_learning_epochs", "num_mini_batches", "clip_param", "gamma", "lam", "value_loss_coef",
+             "entropy_coef", "learning_rate", "max_grad_norm", "optimizer", "use_clipped_value_loss", "schedule",
+             "desired_kl", "normalize_advantage_per_mini_batch", "use_mixed_precision"}
+
+
+def validate_train(cfg) -> None:
+    validate_env(cfg)
+    a = cfg.algo
+    _check_positive("algo.num_steps_per_env", a.num_steps_per_env)
+    _check_positive("algo.init_noise_std", a.init_noise_std)
+    for k in ("actor_hidden_dims", "critic_hidden_dims"):
+        if not a[k] or any(int(h) <= 0 for h in a[k]):
+            raise ConfigError(f"algo.{k}", f"must be a non-empty list of positive sizes, got {list(a[k])}")
+    for k in a.ppo:
+        if k not in _PPO_KEYS:
+            raise ConfigError(f"algo.ppo.{k}", f"unknown PPO setting; known: {', '.join(sorted(_PPO_KEYS))}")
+    for k in ("num_learning_epochs", "num_mini_batches", "learning_rate"):
+        if k in a.ppo:
+            _check_positive(f"algo.ppo.{k}", a.ppo[k])
+    if "num_mini_batches" in a.ppo and cfg.num_envs * a.num_steps_per_env < a.ppo["num_mini_batches"]:
+        raise ConfigError("algo.ppo.num_mini_batches", "more minibatches than samples per iteration")
+    _check_positive("max_iterations", cfg.max_iterations)
+    _check_positive("save_interval", cfg.save_interval)
+    _check_positive("torch_threads", cfg.torch_threads)
+    if cfg.device != "cpu" and not cfg.device.startswith("cuda"):
+        raise ConfigError("device", f"expected 'cpu' or 'cuda[:i]', got {cfg.device!r}")
+    if cfg.resume is not None:
+        from pathlib import Path
+        if not Path(cfg.resume).is_file():
+            raise ConfigError("resume", f"checkpoint not found: {cfg.resume}")

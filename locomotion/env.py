@@ -1,0 +1,181 @@
+"""The batched locomotion env: rsl-rl's VecEnv over mujoco.batch.
+
+One step, as data flows (legged_gym's loop):
+  actions -> action term -> ctrl -> Batch.step(decimation) -> state view
+  -> commands update -> terminations -> rewards -> resets -> observations
+Every term reads the same EnvState; nothing steps MuJoCo outside BatchSim.
+"""
+from __future__ import annotations
+
+from typing import Callable, Optional
+
+import mujoco
+import numpy as np
+import torch
+from rsl_rl.env import VecEnv
+from tensordict import TensorDict
+
+from locomotion import math as lm
+from locomotion.config import validate_env
+from locomotion.robot import build_scene
+from locomotion.sensors.contact import FootAirTime
+from locomotion.sim import BatchSim
+from locomotion.state import EnvState
+from locomotion.terms import actions, events, terminations
+from locomotion.terms.commands import VelocityCommand
+from locomotion.terms.observations import ObservationManager
+from locomotion.terms.rewards import RewardManager
+
+
+class LocomotionEnv(VecEnv):
+    def __init__(self, cfg, device: str = "cpu", ground: Optional[Callable] = None, terrain=None):
+        """cfg: an EnvCfg-shaped config (OmegaConf or dataclass). Validated before anything is built."""
+        validate_env(cfg)
+        self.cfg = cfg
+        self.device = torch.device(device)
+        self.num_envs = int(cfg.num_envs)
+        self.gen = torch.Generator().manual_seed(int(cfg.seed))
+        self.terrain = terrain  # None: a plane at z = 0
+
+        self.model, self.info = build_scene(cfg.robot, cfg.sim, add_ground=ground)
+        self.sim = BatchSim(self.model, self.num_envs, int(cfg.sim.num_threads))
+        self.decimation = int(cfg.sim.decimation)
+        self.step_dt = self.decimation * float(cfg.sim.timestep_s)  # policy period (s)
+        self.max_episode_length = int(np.ceil(cfg.task.episode_length_s / self.step_dt))
+        self.episode_length_buf = torch.zeros(self.num_envs, dtype=torch.long)
+        self.joint_limits = torch.as_tensor(self.info.joint_limits, dtype=torch.float32)
+
+        t = cfg.task
+        self.action_term = actions.ACTIONS[t.actions.kind](t.actions, self.info, self.num_envs, cfg.robot.action_scale)
+        self.num_actions = self.action_term.dim
+        self.command = VelocityCommand(t.commands, self.num_envs, self.gen)
+        self.air_time = FootAirTime(self.num_envs, self.info.num_legs)
+        self.obs_manager = ObservationManager(t.observations, self.gen)
+        self.reward_manager = RewardManager(t.rewards, self.num_envs, self.step_dt, t.clip_reward_at_zero)
+        self.termination_terms = [(name, terminations.TERMS[c.func or name], bool(c.time_out), dict(c.params))
+                                  for name, c in t.terminations.items()]
+        self.spawn_origins_w = events.spawn_grid(self.num_envs, float(t.reset.spawn_spacing_m))
+        self.terminated = torch.zeros(self.num_envs, dtype=torch.bool)
+        self.fault_counts = {}  # cause -> total count since start
+        self.return_final_obs = False
+
+        self._prev_joint_vel = None
+        self._reset_envs(torch.arange(self.num_envs))
+        self.state = EnvState.read(self.sim, self.info, None, self.step_dt)
+        self._obs = self.obs_manager.compute(self)
+
+    # ------------------------------------------------------------------ helpers for terms
+    def base_height_m(self) -> torch.Tensor:
+        """Base height above the ground directly under it (m)."""
+        z = self.state.base_pos_w[:, 2]
+        if self.terrain is None:
+            return z
+        xy = self.state.base_pos_w[:, :2].numpy()
+        return z - torch.from_numpy(self.terrain.height_at(xy[:, 0], xy[:, 1])).float()
+
+    # ------------------------------------------------------------------ VecEnv
+    def get_observations(self) -> TensorDict:
+        return TensorDict(self._obs, batch_size=[self.num_envs], device=self.device)
+
+    def step(self, action: torch.Tensor):
+        self.action_term.process(action.to("cpu"))
+        self.action_term.apply(self.sim.ctrl)
+        faults = self.sim.step(self.decimation)
+
+        self.episode_length_buf += 1
+        self._prev_joint_vel = self.state.joint_vel
+        self.state = EnvState.read(self.sim, self.info, self._prev_joint_vel, self.step_dt)
+        fault = self._detect_faults(faults)
+        self.air_time.update(self.state.foot_contact, self.step_dt)
+        self.command.update(self.step_dt, self.state.base_quat_w)
+
+        terminated = torch.zeros(self.num_envs, dtype=torch.bool)
+        time_outs = torch.zeros(self.num_envs, dtype=torch.bool)
+        hits = []
+        for name, func, is_time_out, params in self.termination_terms:
+            hit = func(self, **params)
+            hits.append(hit)
+            if is_time_out:
+                time_outs |= hit
+            else:
+                terminated |= hit
+        # a faulted env is restarted as a truncation: nothing the policy did, nothing to learn from
+        terminated &= ~fault
+        time_outs |= fault
+        self.terminated = terminated
+        reward = self.reward_manager.compute(self)
+        reward[fault] = 0.0
+
+        dones = terminated | time_outs
+        ids = torch.nonzero(dones).flatten()
+        final_obs = None
+        if self.return_final_obs and len(ids):  # the gymnasium face reports the last obs of ended episodes
+            final_obs = self.obs_manager.compute(self)
+        log = self._reset_envs(ids)
+        if len(ids):  # fraction of the ending episodes that each term ended
+            ended = torch.stack(hits)[:, ids].float().mean(1).tolist()
+            for (name, *_), frac in zip(self.termination_terms, ended):
+                log[f"Episode_Termination/{name}"] = frac
+        err = self.command.vel - torch.cat([self.state.base_lin_vel_b[:, :2], self.state.base_ang_vel_b[:, 2:]], 1)
+        log["Metrics/lin_vel_error_m_s"] = torch.linalg.norm(err[:, :2], dim=1).mean().item()
+        log["Metrics/ang_vel_error_rad_s"] = err[:, 2].abs().mean().item()
+        for cause, n in self.fault_counts.items():
+            log[f"Faults/{cause}"] = float(n)
+        if len(ids):
+            self.state = EnvState.read(self.sim, self.info, None, self.step_dt)
+            self.state.joint_acc[:] = 0.0
+        self._obs = self.obs_manager.compute(self)
+        extras = {"time_outs": time_outs.to(self.device), "log": log, "terminated": terminated}
+        if final_obs is not None:
+            extras["final_obs"] = final_obs
+        return self.get_observations(), reward.to(self.device), dones.to(self.device), extras
+
+    # ------------------------------------------------------------------ internals
+    def _detect_faults(self, faults: dict) -> torch.Tensor:
+        qpos, qvel = self.sim.qpos, self.sim.qvel
+        speed = qvel.abs().amax(1)  # NaN propagates through amax
+        faults["non_finite"] = ~(torch.isfinite(qpos.sum(1)) & torch.isfinite(speed))
+        faults["runaway_velocity"] = speed > float(self.cfg.task.max_joint_vel_rad_s)
+        masks = torch.stack(list(faults.values()))
+        any_fault = masks.any(0)
+        if any_fault.any():
+            for cause, n in zip(faults, masks.sum(1).tolist()):
+                if n:
+                    self.fault_counts[cause] = self.fault_counts.get(cause, 0) + n
+            # sanitize what terms will read this step; the env is reset right after
+            for name in ("base_pos_w", "base_quat_w", "base_lin_vel_w", "base_lin_vel_b", "base_ang_vel_b",
+                         "projected_gravity_b", "joint_pos", "joint_vel", "joint_acc", "joint_torque",
+                         "foot_pos_w", "foot_force_w"):
+                t = getattr(self.state, name)
+                t[any_fault] = 0.0
+            self.state.base_quat_w[any_fault, 0] = 1.0
+        return any_fault
+
+    def _reset_envs(self, ids: torch.Tensor) -> dict:
+        log = {}
+        if len(ids) == 0:
+            return log
+        log.update(self.reward_manager.reset(ids, float(self.cfg.task.episode_length_s)))
+        qpos, qvel = events.reset_robot(self, ids)
+        self.sim.reset(ids.numpy(), qpos, qvel)
+        self.sim.ctrl[ids] = 0.0
+        self.sim.ctrl[ids[:, None], torch.as_tensor(self.info.actuator_ids)] = torch.as_tensor(
+            self.info.default_joint_pos).to(self.sim.ctrl.dtype)
+        self.action_term.reset(ids)
+        self.air_time.reset(ids)
+        self.command.resample(ids)
+        self.episode_length_buf[ids] = 0
+        return log
+
+    def state_dict(self) -> dict:
+        """What a checkpoint must carry to resume this env's schedule (curricula join here)."""
+        return {"episode_length_buf": self.episode_length_buf.clone()}
+
+    def load_state_dict(self, state: dict) -> None:
+        self.episode_length_buf[:] = state["episode_length_buf"]
+
+    def set_observation_noise(self, enabled: bool) -> None:
+        self.obs_manager.noise_enabled = enabled
+
+    def close(self) -> None:
+        pass

@@ -1,0 +1,165 @@
+"""rsl-rl's OnPolicyRunner with what long CPU runs need: atomic checkpoints that carry RNG
+state and the resolved config, exact resume, one progress line per iteration, and a
+metrics.csv beside the TensorBoard logs."""
+from __future__ import annotations
+
+import contextlib
+import csv
+import io
+import os
+import random
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+from rsl_rl.runners import OnPolicyRunner
+
+
+def rsl_rl_cfg(cfg) -> dict:
+    """The plain dict rsl-rl wants, from our TrainCfg."""
+    a = cfg.algo
+    model = lambda dims: {"class_name": "MLPModel", "hidden_dims": list(dims), "activation": a.activation,
+                          "obs_normalization": bool(a.obs_normalization)}
+    actor = model(a.actor_hidden_dims)
+    actor["distribution_cfg"] = {"class_name": "GaussianDistribution", "init_std": float(a.init_noise_std),
+                                 "std_type": "scalar"}
+    return {
+        "num_steps_per_env": int(a.num_steps_per_env),
+        "save_interval": int(cfg.save_interval),
+        "obs_groups": {"actor": ["policy"], "critic": ["critic"]},
+        "algorithm": {"class_name": "PPO", **dict(a.ppo)},
+        "actor": actor,
+        "critic": model(a.critic_hidden_dims),
+        "run_name": cfg.run_name,
+        "check_for_nan": True,
+    }
+
+
+def atomic_torch_save(obj, path: str | Path) -> None:
+    """Write to a temporary file in the same directory, fsync, then rename over the target."""
+    path = Path(path)
+    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
+    with open(tmp, "wb") as f:
+        torch.save(obj, f)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+def rng_state(env) -> dict:
+    return {"torch": torch.get_rng_state(), "numpy": np.random.get_state(), "python": random.getstate(),
+            "env": env.gen.get_state()}
+
+
+def set_rng_state(env, s: dict) -> None:
+    torch.set_rng_state(s["torch"])
+    np.random.set_state(s["numpy"])
+    random.setstate(s["python"])
+    env.gen.set_state(s["env"])
+
+
+class Runner(OnPolicyRunner):
+    def __init__(self, env, train_cfg: dict, log_dir: str | None, resolved_cfg: dict | None = None,
+                 device: str = "cpu", quiet_build: bool = True):
+        out = io.StringIO()
+        with contextlib.redirect_stdout(out) if quiet_build else contextlib.nullcontext():
+            super().__init__(env, train_cfg, log_dir=log_dir, device=device)
+        self.resolved_cfg = resolved_cfg
+        self.total_iterations = None
+        self._t0 = None
+        self._rows = []
+        self._rsl_log = self.logger.log
+        self.logger.log = self._log  # our one-line progress; rsl-rl still writes TensorBoard
+        init_writer = self.logger.init_logging_writer
+
+        def quiet_init():
+            with contextlib.redirect_stdout(io.StringIO()):
+                init_writer()
+        self.logger.init_logging_writer = quiet_init
+
+    # ------------------------------------------------------------------ logging
+    def _log(self, **kw):
+        extras = self._mean_extras()
+        with contextlib.redirect_stdout(io.StringIO()):
+            self._rsl_log(**kw)
+        lg = self.logger
+        it, total = kw["it"], self.total_iterations or kw["total_it"]
+        now = time.time()
+        if self._t0 is None:
+            self._t0 = now - (kw["collect_time"] + kw["learn_time"])
+            self._it0 = kw["start_it"]
+        elapsed = now - self._t0
+        done = it - self._it0 + 1
+        eta = elapsed / done * (total - 1 - it)
+        steps = self.cfg["num_steps_per_env"] * self.env.num_envs
+        fps = steps / (kw["collect_time"] + kw["learn_time"])
+        ret = float(np.mean(lg.rewbuffer)) if len(lg.rewbuffer) else float("nan")
+        eplen = float(np.mean(lg.lenbuffer)) if len(lg.lenbuffer) else float("nan")
+        terms = {k.split("/", 1)[1]: v for k, v in extras.items() if k.startswith("Episode_Reward/")}
+        top = sorted(terms.items(), key=lambda kv: -abs(kv[1]))[:3]
+        top_s = " ".join(f"{k} {v:+.3f}" for k, v in top)
+        err = extras.get("Metrics/lin_vel_error_m_s", float("nan"))
+        print(f"it {it + 1}/{total} | ETA {int(eta // 60)}:{int(eta % 60):02d} | {fps:,.0f} steps/s | "
+              f"return {ret:.2f} | ep len {eplen:.0f} | lin err {err:.3f} m/s | {top_s}", flush=True)
+        row = {"iteration": it + 1, "wall_time_s": round(elapsed, 2), "env_steps": (it + 1) * steps,
+               "steps_per_s": round(fps, 1), "mean_return": ret, "mean_episode_length": eplen,
+               "collect_time_s": kw["collect_time"], "learn_time_s": kw["learn_time"],
+               **{k: float(v) for k, v in kw["loss_dict"].items()}, **extras}
+        self._write_row(row)
+
+    def _mean_extras(self) -> dict:
+        acc = {}
+        for ep in self.logger.ep_extras:
+            for k, v in ep.items():
+                acc.setdefault(k, []).append(float(v))
+        return {k: float(np.mean(v)) for k, v in acc.items()}
+
+    def _write_row(self, row: dict) -> None:
+        if self.logger.log_dir is None:
+            return
+        path = Path(self.logger.log_dir) / "metrics.csv"
+        self._rows.append(row)
+        keys = list(dict.fromkeys(k for r in self._rows for k in r))
+        new = not path.exists()
+        if not new:
+            with open(path) as f:
+                header = f.readline().strip().split(",")
+            if header != keys:  # a new column appeared: rewrite the whole file
+                existing = list(csv.DictReader(open(path)))
+                keys = list(dict.fromkeys(header + keys))
+                with open(path, "w", newline="") as f:
+                    w = csv.DictWriter(f, keys)
+                    w.writeheader()
+                    w.writerows(existing)
+        with open(path, "a", newline="") as f:
+            w = csv.DictWriter(f, keys, extrasaction="ignore")
+            if new:
+                w.writeheader()
+            w.writerow(row)
+
+    # ------------------------------------------------------------------ checkpoints
+    def save(self, path: str, infos: dict | None = None) -> None:
+        saved = self.alg.save()
+        saved["iter"] = self.current_learning_iteration
+        saved["infos"] = {**(infos or {}), "rng": rng_state(self.env), "config": self.resolved_cfg,
+                          "env_state": self.env.state_dict() if hasattr(self.env, "state_dict") else None}
+        atomic_torch_save(saved, path)
+
+    def load(self, path: str, load_cfg: dict | None = None, strict: bool = True, map_location=None) -> dict:
+        """Load a checkpoint; the next learn() continues with the iteration after the saved one."""
+        infos = super().load(path, load_cfg=load_cfg, strict=strict, map_location=map_location) or {}
+        if load_cfg is None or load_cfg.get("iteration", False):
+            self.current_learning_iteration += 1
+        if infos.get("rng") is not None:
+            set_rng_state(self.env, infos["rng"])
+        if infos.get("env_state") is not None and hasattr(self.env, "load_state_dict"):
+            self.env.load_state_dict(infos["env_state"])
+        return infos
+
+    def learn_until(self, total_iterations: int) -> None:
+        """Run until total_iterations are done (counting those a resumed checkpoint already did)."""
+        self.total_iterations = total_iterations
+        remaining = total_iterations - self.current_learning_iteration
+        if remaining > 0:
+            self.learn(remaining, init_at_random_ep_len=self.current_learning_iteration == 0)

@@ -1,0 +1,39 @@
+"""Batched rotation helpers. Quaternions are MuJoCo order (w, x, y, z)."""
+import torch
+
+
+def quat_rotate_inverse(q_wxyz: torch.Tensor, v: torch.Tensor) -> torch.Tensor:
+    """Rotate world-frame vectors v (N, 3) into the frame of q (N, 4): R(q)^T v."""
+    w, xyz = q_wxyz[:, :1], q_wxyz[:, 1:]
+    t = 2.0 * torch.linalg.cross(xyz, v, dim=-1)
+    return v - w * t + torch.linalg.cross(xyz, t, dim=-1)
+
+
+def quat_rotate(q_wxyz: torch.Tensor, v: torch.Tensor) -> torch.Tensor:
+    """Rotate frame-of-q vectors v (N, 3) into the world: R(q) v."""
+    w, xyz = q_wxyz[:, :1], q_wxyz[:, 1:]
+    t = 2.0 * torch.linalg.cross(xyz, v, dim=-1)
+    return v + w * t + torch.linalg.cross(xyz, t, dim=-1)
+
+
+def yaw_from_quat(q_wxyz: torch.Tensor) -> torch.Tensor:
+    w, x, y, z = q_wxyz.unbind(-1)
+    return torch.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+
+
+def roll_pitch_from_quat(q_wxyz: torch.Tensor) -> torch.Tensor:
+    """(N, 2) roll and pitch (rad), ZYX Euler convention."""
+    w, x, y, z = q_wxyz.unbind(-1)
+    roll = torch.atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y))
+    pitch = torch.asin(torch.clamp(2.0 * (w * y - z * x), -1.0, 1.0))
+    return torch.stack([roll, pitch], dim=-1)
+
+
+def quat_from_yaw(yaw: torch.Tensor) -> torch.Tensor:
+    half = 0.5 * yaw
+    zeros = torch.zeros_like(yaw)
+    return torch.stack([torch.cos(half), zeros, zeros, torch.sin(half)], dim=-1)
+
+
+def wrap_to_pi(angle: torch.Tensor) -> torch.Tensor:
+    return torch.remainder(angle + torch.pi, 2 * torch.pi) - torch.pi

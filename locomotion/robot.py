@@ -1,0 +1,196 @@
+"""Robot metadata resolved against its MJCF, and the scene the env simulates.
+
+`build_scene` loads the robot's MJCF into an MjSpec, adds the ground, the
+simulation options, the contact sensors the terms read, and the PD gains from
+the robot config, then compiles once. `RobotInfo` holds the resolved indices
+(qpos/qvel addresses, actuators, bodies) every term uses.
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable, Dict, List, Optional, Sequence
+
+import mujoco
+import numpy as np
+
+from locomotion.config import ConfigError
+
+ROBOTS_DIR = Path(__file__).resolve().parent.parent / "robots"
+
+
+def resolve_mjcf(path: str) -> Path:
+    p = Path(path)
+    if not p.is_absolute():
+        p = ROBOTS_DIR / p
+    if not p.exists():
+        raise ConfigError("robot.mjcf", f"file not found: {p}")
+    return p
+
+
+def _names(spec_list) -> List[str]:
+    return [x.name for x in spec_list if x.name]
+
+
+def _require(key: str, wanted: Sequence[str], have: Sequence[str], what: str):
+    missing = [n for n in wanted if n not in have]
+    if missing:
+        raise ConfigError(key, f"no {what} named {', '.join(missing)} in the model; it has: {', '.join(have)}")
+
+
+def match_joint_values(key: str, patterns: Dict[str, float], joint_names: Sequence[str]) -> np.ndarray:
+    """Per-joint values from {regex: value}; the first pattern that fully matches a joint wins."""
+    out = np.full(len(joint_names), np.nan)
+    for i, j in enumerate(joint_names):
+        for pat, v in patterns.items():
+            if re.fullmatch(pat, j):
+                out[i] = float(v)
+                break
+    unmatched = [j for j, v in zip(joint_names, out) if np.isnan(v)]
+    if unmatched:
+        raise ConfigError(key, f"no pattern matches joint(s) {', '.join(unmatched)}; patterns: {list(patterns)}")
+    return out
+
+
+@dataclass
+class RobotInfo:
+    """Indices into the compiled model, in the robot config's joint and leg order."""
+
+    joint_names: List[str]
+    qpos_adr: np.ndarray  # (J,) into qpos
+    qvel_adr: np.ndarray  # (J,) into qvel
+    actuator_ids: np.ndarray  # (J,) actuator driving joint j
+    default_joint_pos: np.ndarray  # (J,) rad
+    joint_limits: np.ndarray  # (J, 2) rad
+    effort_limits: np.ndarray  # (J,) N m
+    kp: np.ndarray
+    kd: np.ndarray
+    base_body_id: int
+    base_qpos_adr: int  # free joint: pos (3) + quat wxyz (4)
+    base_qvel_adr: int  # free joint: lin vel world (3) + ang vel body (3)
+    foot_body_ids: np.ndarray  # (L,)
+    foot_sensor_adr: np.ndarray  # (L,) sensordata address of [found, fx, fy, fz]
+    termination_sensor_adr: np.ndarray  # (K,) sensordata address of [found]
+    penalized_sensor_adr: np.ndarray  # (P,)
+    total_mass_kg: float
+    nominal_base_height_m: float
+    init_base_height_m: float
+
+    @property
+    def num_legs(self) -> int:
+        return len(self.foot_body_ids)
+
+    @property
+    def num_joints(self) -> int:
+        return len(self.joint_names)
+
+
+def _add_contact_sensor(spec: mujoco.MjSpec, name: str, body: str, force: bool) -> None:
+    s = spec.add_sensor()
+    s.name = name
+    s.type = mujoco.mjtSensor.mjSENS_CONTACT
+    s.objtype = mujoco.mjtObj.mjOBJ_BODY
+    s.objname = body
+    # intprm = [data bits (1 found, 2 force), reduce (3 netforce), num]
+    s.intprm = np.array([3 if force else 1, 3, 1], dtype=np.int32)
+
+
+def build_scene(robot_cfg, sim_cfg, add_ground: Optional[Callable[[mujoco.MjSpec], None]] = None):
+    """Compile robot + ground; returns (model, RobotInfo). Raises ConfigError on bad names."""
+    path = resolve_mjcf(robot_cfg.mjcf)
+    try:
+        spec = mujoco.MjSpec.from_file(str(path))
+    except Exception as e:  # MuJoCo's parser message is one line plus context
+        raise ConfigError("robot.mjcf", f"{path}: {str(e).splitlines()[0]}") from None
+
+    bodies = _names(spec.bodies)
+    joints = [j.name for j in spec.joints if j.name and j.type != mujoco.mjtJoint.mjJNT_FREE]
+    _require("robot.base_body", [robot_cfg.base_body], bodies, "body")
+    _require("robot.foot_bodies", list(robot_cfg.foot_bodies), bodies, "body")
+    _require("robot.thigh_bodies", list(robot_cfg.thigh_bodies), bodies, "body")
+    _require("robot.calf_bodies", list(robot_cfg.calf_bodies), bodies, "body")
+    _require("robot.termination_contact_bodies", list(robot_cfg.termination_contact_bodies), bodies, "body")
+    _require("robot.penalized_contact_bodies", list(robot_cfg.penalized_contact_bodies), bodies, "body")
+    _require("robot.joint_names", list(robot_cfg.joint_names), joints, "joint")
+
+    opt = spec.option
+    opt.timestep = sim_cfg.timestep_s
+    opt.iterations = sim_cfg.solver_iterations
+    opt.ls_iterations = sim_cfg.ls_iterations
+    opt.cone = mujoco.mjtCone.mjCONE_PYRAMIDAL  # elliptic cones cost 6-10x on heightfields
+    # the robot's geoms have conaffinity 0; the ground must accept them
+    if add_ground is None:
+        g = spec.worldbody.add_geom()
+        g.name = "ground"
+        g.type = mujoco.mjtGeom.mjGEOM_PLANE
+        g.size = [0, 0, 0.05]
+        g.contype, g.conaffinity = 1, 1
+        g.friction = [1.0, 0.005, 0.0001]
+    else:
+        add_ground(spec)
+
+    for b in robot_cfg.foot_bodies:
+        _add_contact_sensor(spec, f"contact_{b}", b, force=True)
+    for b in robot_cfg.termination_contact_bodies:
+        _add_contact_sensor(spec, f"term_{b}", b, force=False)
+    for b in robot_cfg.penalized_contact_bodies:
+        _add_contact_sensor(spec, f"pen_{b}", b, force=False)
+
+    jn = list(robot_cfg.joint_names)
+    kp = match_joint_values("robot.kp", robot_cfg.kp, jn)
+    kd = match_joint_values("robot.kd", robot_cfg.kd, jn)
+    default_q = match_joint_values("robot.default_joint_pos", robot_cfg.default_joint_pos, jn)
+    actuated = {a.target: a for a in spec.actuators}
+    missing = [j for j in jn if j not in actuated]
+    if missing:
+        raise ConfigError("robot.joint_names", f"joint(s) {', '.join(missing)} have no actuator in {path.name}")
+    for j, p, d in zip(jn, kp, kd):
+        a = actuated[j]  # a position actuator: force = kp (ctrl - q) - kd qdot
+        a.gainprm[0] = p
+        a.biasprm[:3] = [0.0, -p, -d]
+
+    model = spec.compile()
+
+    def jid(n):
+        return mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, n)
+
+    def bid(n):
+        return mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, n)
+
+    def sadr(n):
+        return model.sensor_adr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, n)]
+
+    jids = np.array([jid(n) for n in jn])
+    act_of_joint = {model.actuator_trnid[a, 0]: a for a in range(model.nu)}
+    base = bid(robot_cfg.base_body)
+    if model.body_jntnum[base] < 1 or model.jnt_type[model.body_jntadr[base]] != mujoco.mjtJoint.mjJNT_FREE:
+        raise ConfigError("robot.base_body", f"{robot_cfg.base_body!r} has no free joint")
+    free = model.body_jntadr[base]
+    limits = model.jnt_range[jids].copy()
+    limited = model.jnt_limited[jids].astype(bool)
+    limits[~limited] = [-np.inf, np.inf]
+    effort = np.abs(model.actuator_forcerange[[act_of_joint[j] for j in jids], 1])
+    effort[effort == 0] = np.inf
+    info = RobotInfo(
+        joint_names=jn,
+        qpos_adr=model.jnt_qposadr[jids].copy(),
+        qvel_adr=model.jnt_dofadr[jids].copy(),
+        actuator_ids=np.array([act_of_joint[j] for j in jids]),
+        default_joint_pos=default_q,
+        joint_limits=limits,
+        effort_limits=effort,
+        kp=kp,
+        kd=kd,
+        base_body_id=base,
+        base_qpos_adr=int(model.jnt_qposadr[free]),
+        base_qvel_adr=int(model.jnt_dofadr[free]),
+        foot_body_ids=np.array([bid(b) for b in robot_cfg.foot_bodies]),
+        foot_sensor_adr=np.array([sadr(f"contact_{b}") for b in robot_cfg.foot_bodies]),
+        termination_sensor_adr=np.array([sadr(f"term_{b}") for b in robot_cfg.termination_contact_bodies], dtype=int),
+        penalized_sensor_adr=np.array([sadr(f"pen_{b}") for b in robot_cfg.penalized_contact_bodies], dtype=int),
+        total_mass_kg=float(model.body_subtreemass[base]),
+        nominal_base_height_m=float(robot_cfg.nominal_base_height_m),
+        init_base_height_m=float(robot_cfg.init_base_height_m),
+    )
+    return model, info

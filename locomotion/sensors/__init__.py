@@ -1,0 +1,1 @@
+"""Sensors: contact/air-time bookkeeping (height scanners arrive with the terrain)."""

@@ -1,0 +1,88 @@
+"""The one place MuJoCo is stepped: a thin wrapper over mujoco.batch.Batch.
+
+N simulations of one compiled model on a C thread pool (GIL released). State
+arrays (qpos, qvel, ctrl) are live float64 views, shared with torch without
+copying; outputs (sensordata, xpos, actuator_force) are refreshed after each call.
+"""
+from __future__ import annotations
+
+import warnings
+from typing import Dict, Optional
+
+import mujoco
+import mujoco.batch
+import numpy as np
+import torch
+
+_WARNINGS = {
+    "bad_qacc": mujoco.mjtWarning.mjWARN_BADQACC,
+    "bad_qpos": mujoco.mjtWarning.mjWARN_BADQPOS,
+    "bad_qvel": mujoco.mjtWarning.mjWARN_BADQVEL,
+    "bad_ctrl": mujoco.mjtWarning.mjWARN_BADCTRL,
+}
+
+
+def _as_tensor(a: np.ndarray) -> torch.Tensor:
+    with warnings.catch_warnings():  # outputs are read-only numpy views; we never write them
+        warnings.simplefilter("ignore", UserWarning)
+        return torch.from_numpy(a)
+
+
+class BatchSim:
+    def __init__(self, model: mujoco.MjModel, num_envs: int, num_threads: int = 0):
+        self.model = model
+        self.num_envs = num_envs
+        self.batch = mujoco.batch.Batch(model, num_envs, num_threads)
+        b = self.batch
+        self.qpos = torch.from_numpy(b.bind("qpos"))  # (N, nq) live
+        self.qvel = torch.from_numpy(b.bind("qvel"))  # (N, nv) live
+        self.ctrl = torch.from_numpy(b.bind("ctrl"))  # (N, nu) live
+        self.xfrc_applied = torch.from_numpy(b.bind("xfrc_applied"))  # (N, nbody, 6) live
+        self.sensordata = _as_tensor(b.bind("sensordata"))  # (N, nsensordata)
+        self.xpos = _as_tensor(b.bind("xpos"))  # (N, nbody, 3)
+        self.actuator_force = _as_tensor(b.bind("actuator_force"))  # (N, nu)
+        self._warn_ids = np.array([int(w) for w in _WARNINGS.values()])
+        self._warn_seen = np.zeros((num_envs, len(_WARNINGS)), dtype=np.int64)
+        self.dt = float(model.opt.timestep)
+
+    @property
+    def nthread(self) -> int:
+        return self.batch.nthread
+
+    def step(self, nstep: int) -> Dict[str, torch.Tensor]:
+        """Advance every env by nstep physics substeps; return per-cause fault masks (N,) bool.
+
+        An env whose MuJoCo call raised keeps its pre-step state; MuJoCo's own
+        warnings (bad qacc: it resets that data itself) are reported, not raised.
+        """
+        faults = {}
+        raised = np.zeros(self.num_envs, dtype=bool)
+        try:
+            self.batch.step(nstep=nstep)
+        except mujoco.batch.SimulationError as e:
+            raised[e.ids] = True
+        faults["mujoco_error"] = torch.from_numpy(raised)
+        counts = self.batch.warning[:, self._warn_ids, 0]
+        rose = counts > self._warn_seen
+        self._warn_seen = counts.astype(np.int64)
+        rose_t = torch.from_numpy(rose)
+        for i, name in enumerate(_WARNINGS):
+            faults[name] = rose_t[:, i]
+        return faults
+
+    def reset(self, ids: np.ndarray, qpos: torch.Tensor, qvel: torch.Tensor) -> None:
+        """Reset envs ids to the model defaults, then write their qpos/qvel and run forward."""
+        if len(ids) == 0:
+            return
+        self.batch.reset(ids, stage=mujoco.mjtStage.mjSTAGE_NONE)
+        self.qpos[ids] = qpos.to(self.qpos.dtype)
+        self.qvel[ids] = qvel.to(self.qvel.dtype)
+        self.batch.forward(ids)
+        self._warn_seen[ids] = self.batch.warning[ids][:, self._warn_ids, 0]
+
+    def expand(self, name: str) -> np.ndarray:
+        """Per-env values of a model field (for domain randomization)."""
+        return self.batch.expand(name)
+
+    def get_data(self, env: int, data: Optional[mujoco.MjData] = None) -> mujoco.MjData:
+        return self.batch.get_data(env, data)

@@ -1,0 +1,62 @@
+"""Velocity commands (vx, vy in the base frame, yaw rate) and an optional base-height reference."""
+from __future__ import annotations
+
+import torch
+
+from locomotion import math as lm
+
+
+def _uniform(lo_hi, n: int, gen: torch.Generator) -> torch.Tensor:
+    lo, hi = float(lo_hi[0]), float(lo_hi[1])
+    return lo + (hi - lo) * torch.rand(n, generator=gen)
+
+
+class VelocityCommand:
+    """Resampled every resampling_time_s; in heading mode the yaw rate steers to a sampled heading."""
+
+    def __init__(self, cfg, num_envs: int, gen: torch.Generator):
+        self.cfg = cfg
+        self.gen = gen
+        self.vel = torch.zeros(num_envs, 3)  # vx, vy (m/s, base frame), yaw rate (rad/s)
+        self.heading_rad = torch.zeros(num_envs)
+        self.standing = torch.zeros(num_envs, dtype=torch.bool)
+        self.base_height_m = torch.zeros(num_envs)  # z_ref, used when cfg.base_height is set
+        self.time_left_s = torch.zeros(num_envs)
+
+    @property
+    def has_base_height(self) -> bool:
+        return self.cfg.base_height is not None
+
+    def resample(self, ids: torch.Tensor) -> None:
+        n, c, g = len(ids), self.cfg, self.gen
+        if n == 0:
+            return
+        self.vel[ids, 0] = _uniform(c.lin_vel_x, n, g)
+        self.vel[ids, 1] = _uniform(c.lin_vel_y, n, g)
+        self.vel[ids, 2] = _uniform(c.ang_vel_z, n, g)
+        self.heading_rad[ids] = _uniform(c.heading, n, g)
+        small = torch.linalg.norm(self.vel[ids, :2], dim=1) < c.small_command_threshold
+        self.vel[ids[small], :2] = 0.0
+        self.standing[ids] = torch.rand(n, generator=g) < c.standing_fraction
+        self.vel[ids[self.standing[ids]]] = 0.0
+        if self.has_base_height:
+            self.base_height_m[ids] = _uniform(c.base_height, n, g)
+        self.time_left_s[ids] = c.resampling_time_s
+
+    def update(self, dt: float, base_quat_w: torch.Tensor) -> None:
+        """Count down, resample expired envs, and turn heading errors into yaw-rate commands."""
+        self.time_left_s -= dt
+        self.resample(torch.nonzero(self.time_left_s <= 0).flatten())
+        if self.cfg.heading_command:
+            err = lm.wrap_to_pi(self.heading_rad - lm.yaw_from_quat(base_quat_w))
+            lo, hi = self.cfg.ang_vel_z
+            yaw_rate = torch.clamp(self.cfg.heading_stiffness * err, float(lo), float(hi))
+            self.vel[:, 2] = torch.where(self.standing, torch.zeros_like(yaw_rate), yaw_rate)
+
+    def set(self, vel: torch.Tensor, base_height_m: torch.Tensor | None = None) -> None:
+        """Fix the command (evaluation): disables resampling and heading steering until reset."""
+        self.vel[:] = vel
+        if base_height_m is not None:
+            self.base_height_m[:] = base_height_m
+        self.time_left_s[:] = float("inf")
+        self.standing[:] = torch.linalg.norm(vel, dim=-1) == 0

@@ -1,0 +1,147 @@
+"""Reward terms: func(env, **params) -> (N,). The env sums weight * term * dt.
+
+legged_gym's velocity set first, then seed 000's set. Penalties are written as
+positive quantities; their weights in conf/task/*.yaml are negative.
+"""
+from __future__ import annotations
+
+import torch
+
+from locomotion import math as lm
+
+
+# --- tracking ---------------------------------------------------------------------------
+def tracking_lin_vel(env, sigma: float = 0.25) -> torch.Tensor:
+    """exp(-|v_xy,cmd - v_xy|^2 / sigma), base frame; 1 at zero error."""
+    err = torch.sum((env.command.vel[:, :2] - env.state.base_lin_vel_b[:, :2]) ** 2, dim=1)
+    return torch.exp(-err / sigma)
+
+
+def tracking_ang_vel(env, sigma: float = 0.25) -> torch.Tensor:
+    """exp(-(w_z,cmd - w_z)^2 / sigma); 1 at zero error."""
+    err = (env.command.vel[:, 2] - env.state.base_ang_vel_b[:, 2]) ** 2
+    return torch.exp(-err / sigma)
+
+
+# --- base motion ------------------------------------------------------------------------
+def lin_vel_z(env) -> torch.Tensor:
+    """v_z^2 of the base (base frame), the vertical-velocity penalty of legged_gym and seed 000."""
+    return env.state.base_lin_vel_b[:, 2] ** 2
+
+
+def ang_vel_xy(env) -> torch.Tensor:
+    return torch.sum(env.state.base_ang_vel_b[:, :2] ** 2, dim=1)
+
+
+def orientation(env) -> torch.Tensor:
+    """|g_xy|^2 of the projected gravity: zero when the base is level."""
+    return torch.sum(env.state.projected_gravity_b[:, :2] ** 2, dim=1)
+
+
+def roll_pitch(env) -> torch.Tensor:
+    """roll^2 + pitch^2 (seed 000 section 3.3.7)."""
+    return torch.sum(lm.roll_pitch_from_quat(env.state.base_quat_w) ** 2, dim=1)
+
+
+def base_height(env, target_m: float | None = None) -> torch.Tensor:
+    """(z - target)^2; target defaults to the robot's nominal height."""
+    target = env.info.nominal_base_height_m if target_m is None else target_m
+    return (env.base_height_m() - target) ** 2
+
+
+def base_height_to_ref(env) -> torch.Tensor:
+    """(z - z_ref)^2 to the commanded base height (seed 000 section 3.3.3)."""
+    return (env.base_height_m() - env.command.base_height_m) ** 2
+
+
+# --- joints and actuators ---------------------------------------------------------------
+def torques(env) -> torch.Tensor:
+    return torch.sum(env.state.joint_torque ** 2, dim=1)
+
+
+def dof_acc(env) -> torch.Tensor:
+    return torch.sum(env.state.joint_acc ** 2, dim=1)
+
+
+def dof_vel(env) -> torch.Tensor:
+    return torch.sum(env.state.joint_vel ** 2, dim=1)
+
+
+def action_rate(env) -> torch.Tensor:
+    """|a_t - a_{t-1}|^2."""
+    a = env.action_term
+    return torch.sum((a.action - a.last_action) ** 2, dim=1)
+
+
+def pose_similarity(env) -> torch.Tensor:
+    """|q - q_default|^2 (seed 000 section 3.3.4)."""
+    return torch.sum((env.state.joint_pos - env.action_term.default) ** 2, dim=1)
+
+
+def dof_pos_limits(env, soft_ratio: float = 0.9) -> torch.Tensor:
+    """How far joints go past a soft limit (soft_ratio of the range, about its middle), rad."""
+    lo, hi = env.joint_limits[:, 0], env.joint_limits[:, 1]
+    mid, half = (lo + hi) / 2, (hi - lo) / 2 * soft_ratio
+    q = env.state.joint_pos
+    return torch.sum((mid - half - q).clamp(min=0) + (q - mid - half).clamp(min=0), dim=1)
+
+
+def stand_still(env, command_threshold: float = 0.1) -> torch.Tensor:
+    """|q - q_default|_1 while the command is (near) zero."""
+    still = torch.linalg.norm(env.command.vel, dim=1) < command_threshold
+    return torch.sum(torch.abs(env.state.joint_pos - env.action_term.default), dim=1) * still
+
+
+# --- feet and contacts ------------------------------------------------------------------
+def feet_air_time(env, target_s: float = 0.5, command_threshold: float = 0.1) -> torch.Tensor:
+    """sum over feet touching down this step of (swing time - target_s); only while commanded to move."""
+    at = env.air_time
+    r = torch.sum((at.last_air_time_s - target_s) * at.first_contact, dim=1)
+    return r * (torch.linalg.norm(env.command.vel[:, :2], dim=1) > command_threshold)
+
+
+def collision(env) -> torch.Tensor:
+    """Number of penalized bodies (thighs) touching anything."""
+    return torch.sum(env.state.penalized_contact.float(), dim=1)
+
+
+def termination(env) -> torch.Tensor:
+    """1 for envs that terminated (not timed out) this step."""
+    return env.terminated.float()
+
+
+TERMS = {f.__name__: f for f in (
+    tracking_lin_vel, tracking_ang_vel, lin_vel_z, ang_vel_xy, orientation, roll_pitch, base_height,
+    base_height_to_ref, torques, dof_acc, dof_vel, action_rate, pose_similarity, dof_pos_limits,
+    stand_still, feet_air_time, collision, termination)}
+
+
+class RewardManager:
+    def __init__(self, rewards_cfg, num_envs: int, dt: float, clip_at_zero: bool):
+        self.dt = dt
+        self.clip_at_zero = clip_at_zero
+        self.terms = [(name, TERMS[t.func or name], float(t.weight), dict(t.params))
+                      for name, t in rewards_cfg.items() if t.weight != 0.0]
+        self.episode_sums = {name: torch.zeros(num_envs) for name, *_ in self.terms}
+        self.last_step = {}  # name -> (N,) weighted contribution this step (for logging/replay)
+
+    def compute(self, env) -> torch.Tensor:
+        total = torch.zeros(env.num_envs)
+        for name, func, weight, params in self.terms:
+            r = torch.nan_to_num(func(env, **params).float()) * weight * self.dt
+            self.last_step[name] = r
+            total += r
+        if self.clip_at_zero:
+            total = total.clamp(min=0.0)
+        for name in self.episode_sums:
+            self.episode_sums[name] += self.last_step[name]
+        return total
+
+    def reset(self, ids: torch.Tensor, episode_length_s: float) -> dict:
+        """Mean episode sum per second of each term over the envs being reset, then zero them."""
+        log = {}
+        for name, s in self.episode_sums.items():
+            if len(ids):
+                log[f"Episode_Reward/{name}"] = (s[ids].mean() / episode_length_s).item()
+            s[ids] = 0.0
+        return log

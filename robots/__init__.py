@@ -1,0 +1,1 @@
+"""Robot descriptions (MJCF) written for this project; their metadata lives in conf/robot/."""

@@ -1,0 +1,57 @@
+#!/usr/bin/env python3
+"""Set up the project's virtual environment and run its two jobs.
+
+    python3 tasks.py train [hydra overrides...]   # the default training (Go1, flat ground, PPO)
+    python3 tasks.py test  [pytest args...]       # the test suite (what CI runs)
+
+Needs only Python >= 3.10. The first call creates .venv/ and installs the pinned
+dependencies (torch==2.13.0 first, so pip takes the CPU build); later calls
+reuse it unless pyproject.toml changed.
+"""
+import hashlib
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent
+VENV = ROOT / ".venv"
+BIN = VENV / ("Scripts" if os.name == "nt" else "bin")
+PY = BIN / "python"
+STAMP = VENV / ".installed"
+TORCH = "torch==2.13.0"
+
+
+def _run(cmd, **kw):
+    print("+", " ".join(str(c) for c in cmd), flush=True)
+    subprocess.run([str(c) for c in cmd], check=True, **kw)
+
+
+def ensure_venv():
+    want = hashlib.sha256((ROOT / "pyproject.toml").read_bytes() + TORCH.encode()).hexdigest()
+    if STAMP.exists() and STAMP.read_text() == want and PY.exists():
+        return
+    if not PY.exists():
+        _run([sys.executable, "-m", "venv", VENV])
+    pip = [PY, "-m", "pip", "install", "-q", "--disable-pip-version-check"]
+    _run(pip + [TORCH])
+    _run(pip + ["-e", f"{ROOT}[dev]"])
+    STAMP.write_text(want)
+
+
+def main(argv):
+    if not argv or argv[0] not in ("train", "test"):
+        print("usage: python3 tasks.py {train|test} [args...]", file=sys.stderr)
+        return 2
+    ensure_venv()
+    job, rest = argv[0], argv[1:]
+    env = dict(os.environ, MUJOCO_GL=os.environ.get("MUJOCO_GL", "egl"))
+    if job == "train":
+        cmd = [BIN / "train", *rest]
+    else:
+        cmd = [PY, "-m", "pytest", *(rest or ["tests"])]
+    return subprocess.run([str(c) for c in cmd], cwd=ROOT, env=env).returncode
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
