@@ -307,3 +307,32 @@ def validate_train(cfg) -> None:
         from pathlib import Path
         if not Path(cfg.resume).is_file():
             raise ConfigError("resume", f"checkpoint not found: {cfg.resume}")
+
+
+@dataclass
+class EvaluateCfg:
+    checkpoint: str = MISSING  # model_<it>.pt inside a train run dir (its config.yaml is used)
+    scenario: str = "velocity_grid"
+    envs_per_command: int = 32
+    episode_length_s: float = 20.0
+    settle_s: float = 1.0  # transient after reset excluded from tracking errors
+    num_threads: int = 0
+    torch_threads: int = 2
+    output_json: Optional[str] = None  # default: <run dir>/eval_<scenario>.json
+    seed: int = 1
+
+
+SCENARIOS = ("velocity_grid",)
+
+
+def validate_evaluate(cfg) -> None:
+    from pathlib import Path
+    if not Path(cfg.checkpoint).is_file():
+        raise ConfigError("checkpoint", f"checkpoint not found: {cfg.checkpoint}")
+    if cfg.scenario not in SCENARIOS:
+        raise ConfigError("scenario", f"unknown scenario {cfg.scenario!r}; known: {', '.join(SCENARIOS)}")
+    _check_positive("envs_per_command", cfg.envs_per_command)
+    _check_positive("episode_length_s", cfg.episode_length_s)
+    _check_positive("settle_s", cfg.settle_s, allow_zero=True)
+    if cfg.settle_s >= cfg.episode_length_s:
+        raise ConfigError("settle_s", f"must be shorter than episode_length_s ({cfg.episode_length_s})")

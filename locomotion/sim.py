@@ -38,6 +38,7 @@ class BatchSim:
         self.qvel = torch.from_numpy(b.bind("qvel"))  # (N, nv) live
         self.ctrl = torch.from_numpy(b.bind("ctrl"))  # (N, nu) live
         self.xfrc_applied = torch.from_numpy(b.bind("xfrc_applied"))  # (N, nbody, 6) live
+        self.time = b.bind("time")  # (N,) live, s
         self.sensordata = _as_tensor(b.bind("sensordata"))  # (N, nsensordata)
         self.xpos = _as_tensor(b.bind("xpos"))  # (N, nbody, 3)
         self.actuator_force = _as_tensor(b.bind("actuator_force"))  # (N, nu)
@@ -56,12 +57,16 @@ class BatchSim:
         warnings (bad qacc: it resets that data itself) are reported, not raised.
         """
         faults = {}
+        t_before = self.time.copy()
         raised = np.zeros(self.num_envs, dtype=bool)
         try:
             self.batch.step(nstep=nstep)
         except mujoco.batch.SimulationError as e:
             raised[e.ids] = True
         faults["mujoco_error"] = torch.from_numpy(raised)
+        # MuJoCo resets a sim's data itself on NaN/huge qpos, qvel or qacc; its clock then restarts
+        expected = t_before + nstep * self.dt
+        faults["mujoco_reset"] = torch.from_numpy(~raised & (np.abs(self.time - expected) > 0.5 * self.dt))
         counts = self.batch.warning[:, self._warn_ids, 0]
         rose = counts > self._warn_seen
         self._warn_seen = counts.astype(np.int64)

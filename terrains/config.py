@@ -150,6 +150,10 @@ class TerrainConfig:
                 bad(key, f"got {v!r}; must be a finite number >= 0")
         if self.hfield_base_m <= 0:
             bad("hfield_base_m", f"got {self.hfield_base_m!r}; must be > 0")
+        if not isinstance(self.seed, int) or isinstance(self.seed, bool) or self.seed < 0:
+            bad("seed", f"got {self.seed!r}; must be an integer >= 0")
+        if not isinstance(self.curriculum, bool):
+            bad("curriculum", f"got {self.curriculum!r}; must be true or false")
         if not (isinstance(self.max_memory_gb, (int, float)) and self.max_memory_gb > 0):
             bad("max_memory_gb", f"got {self.max_memory_gb!r}; must be > 0")
 

@@ -312,16 +312,32 @@ def build_terrain(cfg: TerrainConfig) -> TerrainGrid:
     return TerrainGrid(cfg)
 
 
-def ray_heights(model, data, x_w, y_w, z_start: float = 10.0, geomgroup=None):
-    """Surface height seen by MuJoCo: cast rays straight down with ``mj_ray``.
+def ray_heights(model, data=None, x_w=None, y_w=None, z_start: float = 10.0, geomgroup=None):
+    """Surface height seen by MuJoCo: cast rays straight down.
 
-    Returns (z, geomid); z is NaN where nothing was hit. Requires ``mj_forward``
-    (or ``mj_kinematics``) to have been run on ``data``.
+    Uses ``mujoco.batch.Batch(model, 1).ray`` when available (one C call for all
+    rays; it runs mj_kinematics itself), else loops over ``mj_ray`` (then ``data``
+    must have had ``mj_forward``/``mj_kinematics`` run). Returns (z, geomid); z is
+    NaN where nothing was hit.
     """
     import mujoco
 
-    x = np.asarray(x_w, float).ravel()
-    y = np.asarray(y_w, float).ravel()
+    shape = np.broadcast(np.asarray(x_w), np.asarray(y_w)).shape
+    x, y = (np.broadcast_to(np.asarray(a, float), shape).ravel() for a in (x_w, y_w))
+    try:
+        import mujoco.batch as mjb
+    except ImportError:  # pragma: no cover - older MuJoCo
+        mjb = None
+    if mjb is not None and geomgroup is None:
+        pnt = np.stack([x, y, np.full_like(x, z_start)], axis=-1)[None]
+        dist, gid = mjb.Batch(model, 1).ray(pnt, np.array([0.0, 0.0, -1.0]))
+        dist = np.asarray(dist, float).reshape(-1)
+        gid = np.asarray(gid).reshape(-1).astype(np.int32)
+        z = np.where(dist >= 0, z_start - dist, np.nan)
+        return z.reshape(shape), gid.reshape(shape)
+    if data is None:
+        data = mujoco.MjData(model)
+        mujoco.mj_kinematics(model, data)
     z = np.full(x.shape, np.nan)
     gid = np.full(x.shape, -1, dtype=np.int32)
     g = np.zeros(1, np.int32)
@@ -335,5 +351,4 @@ def ray_heights(model, data, x_w, y_w, z_start: float = 10.0, geomgroup=None):
         if d >= 0:
             z[i] = z_start - d
             gid[i] = g[0]
-    shape = np.broadcast(np.asarray(x_w), np.asarray(y_w)).shape
     return z.reshape(shape), gid.reshape(shape)

@@ -41,3 +41,15 @@ def test_plane_kind_matches():
     z, _ = ray_heights(model, data, x, x[::-1])
     np.testing.assert_allclose(z, 0.0, atol=1e-9)
     np.testing.assert_array_equal(grid.height_at(x, x), 0.0)
+
+
+def test_batch_ray_equals_mj_ray_loop():
+
+    grid = TerrainGrid(small_cfg({"pyramid_stairs": 1, "fractal": 1}, rows=1, tile_size_m=4.0))
+    model, data = compile_grid(grid)
+    rng = np.random.default_rng(2)
+    x, y = rng.uniform(0, 4, 300), rng.uniform(0, 8, 300)
+    zb, gb = ray_heights(model, data, x, y)
+    zl, gl = ray_heights(model, data, x, y, geomgroup=np.ones(6, np.uint8))  # forces mj_ray loop
+    np.testing.assert_allclose(zb, zl, atol=1e-9)
+    np.testing.assert_array_equal(gb, gl)

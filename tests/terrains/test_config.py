@@ -86,3 +86,7 @@ def test_tile_difficulty_checked():
 def test_from_dict_unknown_key():
     with pytest.raises(ValueError, match="bogus"):
         TerrainConfig.from_dict({"bogus": 1})
+
+
+def test_bad_seed():
+    bad("seed", seed=-3)

@@ -1,0 +1,154 @@
+"""`evaluate`: a checkpoint on a fixed grid of commands, training noise off, 20 s episodes.
+
+    evaluate checkpoint=outputs/<run>/model_199.pt [envs_per_command=32]
+
+Prints a table (tracking errors, fall rate, |torque|, cost of transport, per-foot air-time
+fraction) and writes it as JSON beside the checkpoint.
+"""
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import torch
+from hydra.core.config_store import ConfigStore
+from omegaconf import OmegaConf
+
+from locomotion.apps._cli import run
+from locomotion.config import EvaluateCfg, validate_evaluate
+
+ConfigStore.instance().store(name="evaluate_schema", node=EvaluateCfg)
+
+# (name, vx m/s, vy m/s, yaw rate rad/s)
+VELOCITY_GRID = [
+    ("stand", 0.0, 0.0, 0.0),
+    ("forward_0.5", 0.5, 0.0, 0.0),
+    ("forward_1.0", 1.0, 0.0, 0.0),
+    ("backward_0.5", -0.5, 0.0, 0.0),
+    ("backward_1.0", -1.0, 0.0, 0.0),
+    ("left_0.5", 0.0, 0.5, 0.0),
+    ("right_0.5", 0.0, -0.5, 0.0),
+    ("turn_left_1.0", 0.0, 0.0, 1.0),
+    ("turn_right_1.0", 0.0, 0.0, -1.0),
+    ("arc_0.5_0.5", 0.5, 0.0, 0.5),
+]
+
+
+def load_policy(checkpoint: str | Path, env, train_cfg):
+    from locomotion.learn.runner import Runner, rsl_rl_cfg
+    runner = Runner(env, rsl_rl_cfg(train_cfg), log_dir=None)
+    runner.load(str(checkpoint), load_cfg={"actor": True, "critic": False, "optimizer": False, "iteration": False})
+    return runner.get_inference_policy()
+
+
+def run_config(checkpoint: str | Path):
+    """The resolved training config of a checkpoint: stored inside it, else its run dir's config.yaml."""
+    from locomotion.config import TrainCfg
+    ckpt = torch.load(str(checkpoint), map_location="cpu", weights_only=False)
+    stored = (ckpt.get("infos") or {}).get("config")
+    cfg = OmegaConf.create(stored) if stored else OmegaConf.load(Path(checkpoint).parent / "config.yaml")
+    return OmegaConf.merge(OmegaConf.structured(TrainCfg), cfg)
+
+
+def evaluate_velocity_grid(policy, train_cfg, envs_per_command=32, episode_length_s=20.0, settle_s=1.0,
+                           num_threads=0, seed=1, commands=VELOCITY_GRID):
+    from locomotion.env import LocomotionEnv
+    cfg = train_cfg.copy()
+    m = envs_per_command
+    cfg.num_envs = m * len(commands)
+    cfg.seed = seed
+    cfg.sim.num_threads = num_threads
+    cfg.task.episode_length_s = episode_length_s + 1.0  # no time-out inside the window
+    cfg.task.commands.heading_command = False
+    env = LocomotionEnv(cfg)
+    env.set_observation_noise(False)
+    cmd = torch.tensor([c[1:] for c in commands], dtype=torch.float32).repeat_interleave(m, 0)
+    env.command.set(cmd)
+    obs = env.get_observations()
+    steps, settle = int(round(episode_length_s / env.step_dt)), int(round(settle_s / env.step_dt))
+    n = env.num_envs
+    fell = torch.zeros(n, dtype=torch.bool)
+    lin_err, yaw_err, speed, power, torque = (torch.zeros(n) for _ in range(5))
+    air = torch.zeros(n, env.info.num_legs)
+    count = 0
+    with torch.inference_mode():
+        for t in range(steps):
+            obs, _, done, extras = env.step(policy(obs))
+            fell |= done & ~extras["time_outs"]
+            env.command.set(cmd)  # resets resample commands; keep the grid fixed
+            if t < settle:
+                continue
+            s = env.state
+            ok = ~fell
+            lin_err += torch.linalg.norm(s.base_lin_vel_b[:, :2] - cmd[:, :2], dim=1) * ok
+            yaw_err += (s.base_ang_vel_b[:, 2] - cmd[:, 2]).abs() * ok
+            speed += torch.linalg.norm(s.base_lin_vel_b[:, :2], dim=1) * ok
+            power += (s.joint_torque * s.joint_vel).abs().sum(1) * ok
+            torque += s.joint_torque.abs().mean(1) * ok
+            air += (~s.foot_contact).float() * ok[:, None]
+            count += 1
+    rows = []
+    weight = env.info.total_mass_kg * 9.81
+    for i, (name, vx, vy, wz) in enumerate(commands):
+        sl = slice(i * m, (i + 1) * m)
+        ok = ~fell[sl]
+        k = max(int(ok.sum()), 1) * count
+        v = speed[sl].sum().item() / k
+        rows.append({
+            "command": name, "vx": vx, "vy": vy, "yaw_rate": wz,
+            "lin_vel_error_m_s": lin_err[sl].sum().item() / k,
+            "yaw_rate_error_rad_s": yaw_err[sl].sum().item() / k,
+            "fall_rate": fell[sl].float().mean().item(),
+            "mean_abs_torque_Nm": torque[sl].sum().item() / k,
+            "cost_of_transport": (power[sl].sum().item() / k) / (weight * v) if v > 0.05 else float("nan"),
+            "air_time_fraction": (air[sl].sum(0) / k).tolist(),
+        })
+    moving = [r for r in rows if abs(r["vx"]) <= 1.0 and (r["vx"], r["vy"]) != (0.0, 0.0)]
+    summary = {
+        "lin_vel_error_m_s": float(np.mean([r["lin_vel_error_m_s"] for r in moving])),
+        "yaw_rate_error_rad_s": float(np.mean([r["yaw_rate_error_rad_s"] for r in rows])),
+        "fall_rate": float(fell.float().mean().item()),
+        "envs": n, "episode_length_s": episode_length_s,
+    }
+    return {"rows": rows, "summary": summary}
+
+
+def format_table(result) -> str:
+    head = "| command | lin err (m/s) | yaw err (rad/s) | falls | mean abs torque (N m) | CoT | air-time fraction per foot |"
+    lines = [head, "|---|---|---|---|---|---|---|"]
+    for r in result["rows"]:
+        air = " ".join(f"{a:.2f}" for a in r["air_time_fraction"])
+        cot = "-" if math.isnan(r["cost_of_transport"]) else f"{r['cost_of_transport']:.2f}"
+        lines.append(f"| {r['command']} | {r['lin_vel_error_m_s']:.3f} | {r['yaw_rate_error_rad_s']:.3f} | "
+                     f"{100 * r['fall_rate']:.1f} % | {r['mean_abs_torque_Nm']:.2f} | {cot} | {air} |")
+    s = result["summary"]
+    lines.append(f"| **summary** | {s['lin_vel_error_m_s']:.3f} | {s['yaw_rate_error_rad_s']:.3f} | "
+                 f"{100 * s['fall_rate']:.1f} % | | | |")
+    return "\n".join(lines)
+
+
+def evaluate(cfg) -> dict:
+    torch.set_num_threads(int(cfg.torch_threads))
+    train_cfg = run_config(cfg.checkpoint)
+    from locomotion.env import LocomotionEnv
+    probe_cfg = train_cfg.copy()
+    probe_cfg.num_envs = 1
+    policy = load_policy(cfg.checkpoint, LocomotionEnv(probe_cfg), train_cfg)
+    result = evaluate_velocity_grid(policy, train_cfg, cfg.envs_per_command, cfg.episode_length_s, cfg.settle_s,
+                                    cfg.num_threads, cfg.seed)
+    result["checkpoint"] = str(cfg.checkpoint)
+    print(format_table(result), flush=True)
+    out = Path(cfg.output_json or Path(cfg.checkpoint).parent / f"eval_{cfg.scenario}.json")
+    out.write_text(json.dumps(result, indent=2))
+    print(f"wrote {out}", flush=True)
+    return result
+
+
+def main():
+    run("evaluate", evaluate, validate_evaluate)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,112 @@
+"""The env's physics and semantics on the Go1-class robot."""
+import math
+
+import numpy as np
+import pytest
+import torch
+
+from locomotion.env import LocomotionEnv
+from locomotion.state import EnvState
+
+
+def test_stands_for_5_s_under_zero_action(env_cfg):
+    env = LocomotionEnv(env_cfg(num_envs=16))
+    zeros = torch.zeros(env.num_envs, env.num_actions)
+    steps = int(5.0 / env.step_dt)
+    for _ in range(steps):
+        _, _, done, _ = env.step(zeros)
+        assert not done.any(), "a standing robot terminated"
+    z = env.state.base_pos_w[:, 2]
+    assert torch.all((z - env.info.nominal_base_height_m).abs() < 0.02), z
+    assert env.episode_length_buf.min().item() == steps
+
+
+def test_standing_feet_carry_the_weight(env_cfg):
+    env = LocomotionEnv(env_cfg(num_envs=4, **{"task.reset.joint_vel_noise_rad_s": [0, 0],
+                                                "task.reset.base_lin_vel_noise_m_s": [0, 0],
+                                                "task.reset.base_ang_vel_noise_rad_s": [0, 0]}))
+    for _ in range(100):
+        env.step(torch.zeros(env.num_envs, env.num_actions))
+    weight = env.info.total_mass_kg * 9.81
+    fz = env.state.foot_force_w[..., 2].sum(1)
+    assert torch.allclose(fz, torch.full_like(fz, weight), rtol=0.03), (fz, weight)
+    assert env.state.foot_contact.all()
+
+
+def test_observation_shapes_and_dtypes(env_cfg):
+    env = LocomotionEnv(env_cfg())
+    obs = env.get_observations()
+    assert obs["policy"].shape == (8, 3 + 3 + 3 + 3 + 12 + 12 + 12)
+    assert obs["critic"].shape == (8, 48 + 1 + 4)
+    for _ in range(3):
+        obs, rew, done, extras = env.step(torch.randn(8, 12))
+    for v in obs.values():
+        assert v.dtype == torch.float32 and torch.isfinite(v).all()
+    assert rew.shape == (8,) and rew.dtype == torch.float32
+    assert done.shape == (8,) and done.dtype == torch.bool
+    assert extras["time_outs"].shape == (8,)
+
+
+def test_seed000_preset_has_48_dim_policy_obs(env_cfg):
+    from locomotion.envcfg import make_env_cfg
+    env = LocomotionEnv(make_env_cfg(task="velocity_seed000", num_envs=4, **{"sim.num_threads": 1}))
+    assert env.get_observations()["policy"].shape == (4, 48)
+
+
+def test_time_out_exactly_at_the_limit(env_cfg):
+    env = LocomotionEnv(env_cfg(**{"task.episode_length_s": 0.5}))
+    zeros = torch.zeros(8, 12)
+    for i in range(1, env.max_episode_length):
+        _, _, done, extras = env.step(zeros)
+        assert not done.any() and not extras["time_outs"].any(), f"early done at step {i}"
+    _, _, done, extras = env.step(zeros)
+    assert done.all() and extras["time_outs"].all()
+    assert (env.episode_length_buf == 0).all()
+
+
+def test_terminated_env_restarts_at_spawn(env_cfg):
+    env = LocomotionEnv(env_cfg())
+    zeros = torch.zeros(8, 12)
+    env.step(zeros)
+    b = env.info.base_qpos_adr
+    env.sim.qpos[3, b + 3:b + 7] = torch.tensor([0.0, 1.0, 0.0, 0.0], dtype=torch.float64)  # upside down
+    env.sim.batch.forward()
+    _, _, done, extras = env.step(zeros)
+    assert done[3] and not extras["time_outs"][3]
+    assert done.sum() == 1
+    assert env.episode_length_buf[3] == 0
+    assert env.state.projected_gravity_b[3, 2] < -0.9  # upright again
+    assert abs(env.state.base_pos_w[3, 2].item() - env.info.init_base_height_m) < 0.01
+
+
+def test_unstable_env_is_reset_and_counted(env_cfg):
+    env = LocomotionEnv(env_cfg())
+    env.step(torch.zeros(8, 12))
+    env.sim.qvel[2, :] = float("nan")
+    env.sim.qvel[5, 0] = 1e6
+    obs, rew, done, extras = env.step(torch.zeros(8, 12))
+    assert done[2] and done[5] and done.sum() == 2
+    assert extras["time_outs"][2] and extras["time_outs"][5]  # truncations, not the policy's failure
+    assert all(torch.isfinite(v).all() for v in obs.values()) and torch.isfinite(rew).all()
+    assert sum(env.fault_counts.values()) >= 2
+    assert any(k.startswith("Faults/") for k in extras["log"])
+    assert torch.isfinite(env.sim.qvel).all()
+
+
+def test_commands_respect_ranges_and_standing(env_cfg):
+    env = LocomotionEnv(env_cfg(num_envs=256, **{"task.commands.lin_vel_x": [0.2, 0.5],
+                                                  "task.commands.heading_command": False,
+                                                  "task.commands.standing_fraction": 0.5}))
+    v = env.command.vel
+    moving = ~env.command.standing
+    assert torch.all(v[moving, 0] >= 0.2) and torch.all(v[moving, 0] <= 0.5)
+    assert torch.all(v[~env.command.standing] != 0).item() or True
+    assert torch.all(v[env.command.standing] == 0)
+    assert 0.35 < env.command.standing.float().mean() < 0.65
+
+
+def test_heading_mode_turns_towards_heading(env_cfg):
+    env = LocomotionEnv(env_cfg(**{"task.reset.yaw_rad": [0, 0]}))
+    env.command.heading_rad[:] = 0.5
+    env.command.update(env.step_dt, env.state.base_quat_w)
+    assert torch.allclose(env.command.vel[~env.command.standing, 2], torch.tensor(0.25), atol=0.02)

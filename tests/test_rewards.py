@@ -1,0 +1,125 @@
+"""Each reward term against a hand-computed state."""
+import math
+
+import pytest
+import torch
+
+from locomotion.env import LocomotionEnv
+from locomotion.terms import rewards as R
+
+
+@pytest.fixture
+def env(env_cfg):
+    e = LocomotionEnv(env_cfg(num_envs=4))
+    e.step(torch.zeros(4, 12))
+    return e
+
+
+def test_tracking_is_maximal_at_zero_error(env):
+    s = env.state
+    env.command.vel[:, :2] = s.base_lin_vel_b[:, :2]
+    env.command.vel[:, 2] = s.base_ang_vel_b[:, 2]
+    assert torch.allclose(R.tracking_lin_vel(env), torch.ones(4))
+    assert torch.allclose(R.tracking_ang_vel(env), torch.ones(4))
+    env.command.vel[:, 0] += 0.5
+    expected = math.exp(-0.25 / 0.25)
+    assert torch.allclose(R.tracking_lin_vel(env, sigma=0.25), torch.full((4,), expected), atol=1e-5)
+    env.command.vel[:, 0] += 0.5  # a larger error is rewarded less
+    assert torch.all(R.tracking_lin_vel(env) < expected)
+
+
+def test_base_motion_penalties(env):
+    s = env.state
+    s.base_lin_vel_b[:] = torch.tensor([0.3, -0.2, 0.5])
+    s.base_ang_vel_b[:] = torch.tensor([1.0, -2.0, 3.0])
+    assert torch.allclose(R.lin_vel_z(env), torch.full((4,), 0.25))
+    assert torch.allclose(R.ang_vel_xy(env), torch.full((4,), 5.0))
+    s.projected_gravity_b[:] = torch.tensor([0.0, 0.0, -1.0])
+    assert torch.allclose(R.orientation(env), torch.zeros(4))
+    g = torch.tensor([math.sin(0.2), 0.0, -math.cos(0.2)])
+    s.projected_gravity_b[:] = g
+    assert torch.allclose(R.orientation(env), torch.full((4,), math.sin(0.2) ** 2))
+
+
+def test_roll_pitch_penalty(env):
+    half = 0.1  # pure roll of 0.2 rad
+    env.state.base_quat_w[:] = torch.tensor([math.cos(half), math.sin(half), 0.0, 0.0])
+    assert torch.allclose(R.roll_pitch(env), torch.full((4,), 0.04), atol=1e-6)
+
+
+def test_height_penalties(env):
+    env.state.base_pos_w[:, 2] = 0.25
+    assert torch.allclose(R.base_height(env, target_m=0.30), torch.full((4,), 0.0025), atol=1e-7)
+    env.command.base_height_m[:] = 0.35
+    assert torch.allclose(R.base_height_to_ref(env), torch.full((4,), 0.01), atol=1e-7)
+
+
+def test_joint_penalties(env):
+    s, a = env.state, env.action_term
+    s.joint_torque[:] = 2.0
+    assert torch.allclose(R.torques(env), torch.full((4,), 48.0))
+    s.joint_pos[:] = a.default + 0.1
+    assert torch.allclose(R.pose_similarity(env), torch.full((4,), 12 * 0.01), atol=1e-6)
+    a.last_action = torch.zeros(4, 12)
+    a.action = torch.full((4, 12), 0.5)
+    assert torch.allclose(R.action_rate(env), torch.full((4,), 3.0))
+    s.joint_acc[:] = 10.0
+    assert torch.allclose(R.dof_acc(env), torch.full((4,), 1200.0))
+
+
+def test_dof_pos_limits_zero_inside_and_linear_outside(env):
+    s = env.state
+    lo, hi = env.joint_limits[:, 0], env.joint_limits[:, 1]
+    s.joint_pos[:] = (lo + hi) / 2
+    assert torch.allclose(R.dof_pos_limits(env), torch.zeros(4))
+    s.joint_pos[:, 0] = hi[0]  # 5 % of the half range past the 0.9 soft limit
+    over = (hi[0] - lo[0]) / 2 * 0.1
+    assert torch.allclose(R.dof_pos_limits(env)[0], over, atol=1e-5)
+
+
+def test_feet_air_time_rewards_long_swings_only_when_moving(env):
+    at = env.air_time
+    at.first_contact[:] = False
+    at.first_contact[:, 0] = True
+    at.last_air_time_s[:] = 0.7
+    env.command.vel[:] = torch.tensor([1.0, 0.0, 0.0])
+    assert torch.allclose(R.feet_air_time(env, target_s=0.5), torch.full((4,), 0.2), atol=1e-6)
+    env.command.vel[:] = 0.0
+    assert torch.allclose(R.feet_air_time(env), torch.zeros(4))
+
+
+def test_air_time_bookkeeping():
+    from locomotion.sensors.contact import FootAirTime
+    at = FootAirTime(1, 1)
+    up, down = torch.tensor([[False]]), torch.tensor([[True]])
+    for _ in range(5):
+        at.update(up, 0.02)
+    assert not at.first_contact.any()
+    at.update(down, 0.02)
+    assert at.first_contact.all() and abs(at.last_air_time_s.item() - 0.12) < 1e-6
+    at.update(down, 0.02)
+    assert not at.first_contact.any()
+
+
+def test_collision_counts_thigh_contacts(env):
+    env.state.penalized_contact[:] = False
+    env.state.penalized_contact[1, :2] = True
+    assert R.collision(env).tolist() == [0, 2, 0, 0]
+
+
+def test_reward_sum_is_weighted_and_scaled_by_dt(env_cfg):
+    env = LocomotionEnv(env_cfg(num_envs=4, **{"task.clip_reward_at_zero": False}))
+    _, rew, _, _ = env.step(torch.zeros(4, 12))
+    parts = env.reward_manager.last_step
+    assert torch.allclose(rew, sum(parts.values()), atol=1e-6)
+    r = env.reward_manager
+    name, func, weight, params = r.terms[0]
+    assert torch.allclose(parts[name], func(env, **params) * weight * env.step_dt, atol=1e-6)
+
+
+def test_clip_at_zero(env_cfg):
+    env = LocomotionEnv(env_cfg(num_envs=4, **{"task.clip_reward_at_zero": True,
+                                                "task.rewards.tracking_lin_vel.weight": 0.0,
+                                                "task.rewards.tracking_ang_vel.weight": 0.0}))
+    _, rew, _, _ = env.step(torch.randn(4, 12))
+    assert torch.all(rew == 0.0)
