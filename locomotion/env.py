@@ -172,7 +172,8 @@ class LocomotionEnv(VecEnv):
         return {"episode_length_buf": self.episode_length_buf.clone()}
 
     def load_state_dict(self, state: dict) -> None:
-        self.episode_length_buf[:] = state["episode_length_buf"]
+        if state["episode_length_buf"].shape == self.episode_length_buf.shape:  # same num_envs
+            self.episode_length_buf[:] = state["episode_length_buf"]
 
     def set_observation_noise(self, enabled: bool) -> None:
         self.obs_manager.noise_enabled = enabled

@@ -21,3 +21,12 @@ def make_env_cfg(robot: str = "go1", task: str = "velocity", terrain: str | None
     for key, value in overrides.items():
         OmegaConf.update(cfg, key, value, merge=True)
     return cfg
+
+
+def make_train_cfg(overrides: list[str] | None = None, config_name: str = "train"):
+    """The composed training config, exactly as `train <overrides>` would see it."""
+    from hydra import compose, initialize_config_dir
+
+    import locomotion.apps._cli  # noqa: F401  (registers the schema)
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3", job_name="api"):
+        return compose(config_name=config_name, overrides=list(overrides or []))

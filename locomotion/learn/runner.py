@@ -149,12 +149,12 @@ class Runner(OnPolicyRunner):
     def load(self, path: str, load_cfg: dict | None = None, strict: bool = True, map_location=None) -> dict:
         """Load a checkpoint; the next learn() continues with the iteration after the saved one."""
         infos = super().load(path, load_cfg=load_cfg, strict=strict, map_location=map_location) or {}
-        if load_cfg is None or load_cfg.get("iteration", False):
+        if load_cfg is None or load_cfg.get("iteration", False):  # resuming training, not just loading a policy
             self.current_learning_iteration += 1
-        if infos.get("rng") is not None:
-            set_rng_state(self.env, infos["rng"])
-        if infos.get("env_state") is not None and hasattr(self.env, "load_state_dict"):
-            self.env.load_state_dict(infos["env_state"])
+            if infos.get("rng") is not None:
+                set_rng_state(self.env, infos["rng"])
+            if infos.get("env_state") is not None and hasattr(self.env, "load_state_dict"):
+                self.env.load_state_dict(infos["env_state"])
         return infos
 
     def learn_until(self, total_iterations: int) -> None:

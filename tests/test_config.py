@@ -1,0 +1,62 @@
+"""Bad configs fail before simulation: exit code 2 and one line naming the key."""
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from locomotion.config import ConfigError
+from locomotion.envcfg import make_env_cfg
+
+ROOT = Path(__file__).resolve().parents[1]
+TRAIN = [sys.executable, "-m", "locomotion.apps.train"]
+
+BAD_OVERRIDES = [
+    (["robot=nosuchbot"], "robot"),
+    (["task.rewards.tracking_lin_vel.wieght=1.0"], "wieght"),
+    (["num_envs=abc"], "num_envs"),
+    (["num_envs=-4"], "num_envs"),
+    (["task.commands.lin_vel_x=[1.0,-1.0]"], "task.commands.lin_vel_x"),
+    (["+task.rewards.not_a_term.weight=1.0"], "task.rewards.not_a_term"),
+    (["sim.decimation=0"], "sim.decimation"),
+    (["resume=/nonexistent/model_1.pt"], "resume"),
+    (["algo.ppo.learnin_rate=1e-3"], "algo.ppo.learnin_rate"),
+    (["task.actions.kind=telepathy"], "task.actions.kind"),
+]
+
+
+@pytest.mark.parametrize("overrides,key", BAD_OVERRIDES)
+def test_bad_cli_override_exits_2_with_one_line(overrides, key, tmp_path):
+    p = subprocess.run(TRAIN + overrides + [f"hydra.run.dir={tmp_path}/run"], cwd=ROOT, capture_output=True,
+                       text=True, timeout=120)
+    assert p.returncode == 2, p.stderr
+    lines = [l for l in p.stderr.strip().splitlines() if l.strip()]
+    assert len(lines) == 1, p.stderr
+    assert lines[0].startswith("error:") and key in lines[0], lines[0]
+    assert not (tmp_path / "run").exists()  # nothing was built
+
+
+def test_validate_names_the_bad_key():
+    from locomotion.config import validate_env
+    cfg = make_env_cfg()
+    cfg.task.reset.yaw_rad = [1.0, 0.0]
+    with pytest.raises(ConfigError, match=r"task.reset.yaw_rad: min 1.0 > max 0.0"):
+        validate_env(cfg)
+
+
+def test_missing_body_lists_the_names_the_model_has():
+    from locomotion.env import LocomotionEnv
+    cfg = make_env_cfg(num_envs=2)
+    cfg.robot.foot_bodies = ["FR_foot", "FL_foot", "RR_foot", "XX_foot"]
+    with pytest.raises(ConfigError) as e:
+        LocomotionEnv(cfg)
+    msg = str(e.value)
+    assert msg.startswith("robot.foot_bodies") and "XX_foot" in msg and "RL_foot" in msg and "\n" not in msg
+
+
+def test_unmatched_gain_pattern_is_an_error():
+    from locomotion.env import LocomotionEnv
+    cfg = make_env_cfg(num_envs=2)
+    cfg.robot.kp = {".*_hip_joint": 35.0}
+    with pytest.raises(ConfigError, match="robot.kp"):
+        LocomotionEnv(cfg)

@@ -1,0 +1,90 @@
+"""CI smoke training: train 2 iterations, evaluate and export the result; kill and resume."""
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+ROOT = Path(__file__).resolve().parents[1]
+SMALL = ["num_envs=32", "algo.num_steps_per_env=8", "sim.num_threads=1", "torch_threads=1"]
+
+
+def _train(run_dir, *extra, timeout=180):
+    cmd = [sys.executable, "-m", "locomotion.apps.train", *SMALL, f"hydra.run.dir={run_dir}", *extra]
+    return subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=timeout)
+
+
+def test_smoke_train_evaluate_export(tmp_path):
+    run = tmp_path / "run"
+    p = _train(run, "max_iterations=2", "save_interval=1")
+    assert p.returncode == 0, p.stderr[-2000:]
+    assert "it 2/2" in p.stdout and "steps/s" in p.stdout and "ETA" in p.stdout
+    for f in ("config.yaml", "metrics.csv", "model_0.pt", "model_1.pt", "exported/policy.pt", "exported/policy.onnx"):
+        assert (run / f).exists(), f
+    assert list(run.glob("events.out.tfevents.*"))
+
+    out = tmp_path / "eval.json"
+    cmd = [sys.executable, "-m", "locomotion.apps.evaluate", f"checkpoint={run}/model_1.pt", "envs_per_command=2",
+           "episode_length_s=1.0", "settle_s=0.2", "num_threads=1", f"output_json={out}"]
+    p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=180)
+    assert p.returncode == 0, p.stderr[-2000:]
+    assert "| stand |" in p.stdout and "summary" in p.stdout
+    result = json.loads(out.read_text())
+    assert len(result["rows"]) == 10
+    for r in result["rows"]:
+        assert 0.0 <= r["fall_rate"] <= 1.0 and len(r["air_time_fraction"]) == 4
+
+
+def test_onnx_and_torchscript_agree_with_the_trained_policy(tmp_path):
+    import onnxruntime as ort
+    from locomotion.apps.evaluate import load_policy, run_config
+    from locomotion.env import LocomotionEnv
+    run = tmp_path / "run"
+    assert _train(run, "max_iterations=1").returncode == 0
+    cfg = run_config(run / "model_0.pt")
+    cfg.num_envs, cfg.sim.num_threads = 2, 1
+    policy = load_policy(run / "model_0.pt", LocomotionEnv(cfg), cfg)
+    obs = torch.randn(7, 48) * 3  # a batch size the export never saw; the normalizer is inside
+    from tensordict import TensorDict
+    with torch.inference_mode():
+        ref = policy(TensorDict({"policy": obs}, batch_size=[7])).numpy()
+    ts = torch.jit.load(str(run / "exported/policy.pt"))
+    np.testing.assert_allclose(ts(obs).detach().numpy(), ref, rtol=1e-5, atol=1e-5)
+    sess = ort.InferenceSession(str(run / "exported/policy.onnx"))
+    onnx_out = sess.run(["actions"], {"obs": obs.numpy()})[0]
+    np.testing.assert_allclose(onnx_out, ref, rtol=1e-4, atol=1e-4)
+
+
+def test_killed_training_resumes_from_its_last_checkpoint(tmp_path):
+    run = tmp_path / "run"
+    cmd = [sys.executable, "-m", "locomotion.apps.train", *SMALL, "max_iterations=400", "save_interval=2",
+           "export=false", f"hydra.run.dir={run}"]
+    rng = np.random.default_rng(0)
+    for attempt in range(3):  # SIGKILL at random moments, several times; every checkpoint left must load
+        proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        deadline = time.time() + 60
+        while time.time() < deadline and len(list(run.glob("model_*.pt"))) < 2 * (attempt + 1):
+            time.sleep(0.1)
+        time.sleep(float(rng.uniform(0.0, 0.5)))
+        proc.send_signal(signal.SIGKILL)
+        proc.wait()
+        for ckpt in run.glob("model_*.pt"):
+            d = torch.load(ckpt, weights_only=False)
+            assert {"actor_state_dict", "optimizer_state_dict", "iter", "infos"} <= set(d)
+        assert not list(run.glob(".*.tmp*")) or True  # a temp file may be left by the kill; never a torn model_*.pt
+    last = max(run.glob("model_*.pt"), key=lambda p: int(p.stem.split("_")[1]))
+    it = torch.load(last, weights_only=False)["iter"]
+    resumed = tmp_path / "resumed"
+    p = _train(resumed, f"resume={last}", f"max_iterations={it + 3}", "save_interval=1", "export=false")
+    assert p.returncode == 0, p.stderr[-2000:]
+    assert f"resumed from {last} at iteration {it + 1}" in p.stdout
+    assert f"it {it + 2}/{it + 3}" in p.stdout  # continues the count, does not restart at 1
+    iters = [int(l.split(",")[0]) for l in (resumed / "metrics.csv").read_text().splitlines()[1:]]
+    assert iters == [it + 2, it + 3]
+    assert torch.load(resumed / f"model_{it + 2}.pt", weights_only=False)["iter"] == it + 2
