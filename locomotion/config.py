@@ -155,8 +155,21 @@ class TerrainSchemaCfg:
 
 
 @dataclass
+class CurriculumCfg:
+    """Env-side terrain settings (the terrain itself is `terrain`)."""
+
+    max_init_level: int = 4  # envs start on a random level in [0, max_init_level]
+    move_up_fraction: float = 0.5  # of a tile walked: up a level
+    move_down_fraction: float = 0.5  # of the commanded distance not reached: down a level
+    random_tile_at_reset: bool = False  # seed 001: a fresh random tile every episode, no curriculum
+    spawn_jitter_m: float = 0.3  # uniform xy offset around the tile origin, inside its flat patch
+    out_of_terrain_margin_m: float = 1.0  # the out_of_terrain termination fires this close to the edge
+
+
+@dataclass
 class EnvCfg:
     num_envs: int = 1024
+    curriculum: CurriculumCfg = field(default_factory=CurriculumCfg)
     robot: RobotCfg = field(default_factory=RobotCfg)
     task: TaskCfg = field(default_factory=TaskCfg)
     terrain: TerrainSchemaCfg = field(default_factory=TerrainSchemaCfg)
@@ -245,6 +258,19 @@ def validate_env(cfg) -> None:
             _check_positive(f"robot.{k}.{pat}", v, allow_zero=(k == "kd"))
     if cfg.terrain.kind not in ("plane", "grid"):
         raise ConfigError("terrain.kind", f"unknown kind {cfg.terrain.kind!r}; known: plane, grid")
+    from omegaconf import OmegaConf
+    from terrains.config import TerrainConfig
+    tc = OmegaConf.to_container(cfg.terrain, resolve=True) if OmegaConf.is_config(cfg.terrain) else dict(cfg.terrain)
+    try:
+        TerrainConfig.from_dict(tc).validate()
+    except ValueError as e:  # "terrain config: <key>: <what>"
+        key, _, what = str(e).removeprefix("terrain config: ").partition(": ")
+        raise ConfigError(f"terrain.{key}", what or key) from None
+    cu = cfg.curriculum
+    _check_positive("curriculum.max_init_level", cu.max_init_level, allow_zero=True)
+    _check_positive("curriculum.move_up_fraction", cu.move_up_fraction)
+    _check_positive("curriculum.move_down_fraction", cu.move_down_fraction, allow_zero=True)
+    _check_positive("curriculum.spawn_jitter_m", cu.spawn_jitter_m, allow_zero=True)
 
 
 # --------------------------------------------------------------------------- learning

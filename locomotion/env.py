@@ -12,6 +12,7 @@ from typing import Callable, Optional
 import mujoco
 import numpy as np
 import torch
+from omegaconf import OmegaConf
 from rsl_rl.env import VecEnv
 from tensordict import TensorDict
 
@@ -23,19 +24,25 @@ from locomotion.sim import BatchSim
 from locomotion.state import EnvState
 from locomotion.terms import actions, events, terminations
 from locomotion.terms.commands import VelocityCommand
+from locomotion.terms.curriculum import TerrainCurriculum
 from locomotion.terms.observations import ObservationManager
 from locomotion.terms.rewards import RewardManager
 
 
 class LocomotionEnv(VecEnv):
-    def __init__(self, cfg, device: str = "cpu", ground: Optional[Callable] = None, terrain=None):
+    def __init__(self, cfg, device: str = "cpu"):
         """cfg: an EnvCfg-shaped config (OmegaConf or dataclass). Validated before anything is built."""
         validate_env(cfg)
         self.cfg = cfg
         self.device = torch.device(device)
         self.num_envs = int(cfg.num_envs)
         self.gen = torch.Generator().manual_seed(int(cfg.seed))
-        self.terrain = terrain  # None: a plane at z = 0
+        self.terrain, self.curriculum, ground = None, None, None  # None: a plane at z = 0
+        if cfg.terrain.kind == "grid":
+            from terrains import TerrainConfig, TerrainGrid
+            self.terrain = TerrainGrid(TerrainConfig.from_dict(OmegaConf.to_container(cfg.terrain, resolve=True)))
+            self.curriculum = TerrainCurriculum(self.terrain, cfg.curriculum, self.num_envs, self.gen)
+            ground = lambda spec: self.terrain.add_to_spec(spec, friction=[1.0, 0.005, 0.0001])
 
         self.model, self.info = build_scene(cfg.robot, cfg.sim, add_ground=ground)
         self.sim = BatchSim(self.model, self.num_envs, int(cfg.sim.num_threads))
@@ -60,7 +67,9 @@ class LocomotionEnv(VecEnv):
         self.return_final_obs = False
 
         self._prev_joint_vel = None
+        self._started = False
         self._reset_envs(torch.arange(self.num_envs))
+        self._started = True
         self.state = EnvState.read(self.sim, self.info, None, self.step_dt)
         self._obs = self.obs_manager.compute(self)
 
@@ -156,6 +165,14 @@ class LocomotionEnv(VecEnv):
         if len(ids) == 0:
             return log
         log.update(self.reward_manager.reset(ids, float(self.cfg.task.episode_length_s)))
+        if self.curriculum is not None:
+            if self._started:
+                walked = torch.linalg.norm(self.state.base_pos_w[ids, :2] - self.spawn_origins_w[ids, :2], dim=1)
+                asked = torch.linalg.norm(self.command.vel[ids, :2], dim=1) * self.cfg.task.episode_length_s
+                self.curriculum.update(ids, walked, asked)
+            self.spawn_origins_w[ids] = self.curriculum.origin(ids)
+            for t, lvl in self.curriculum.mean_level_by_type().items():
+                log[f"Curriculum/level_{t}"] = lvl
         qpos, qvel = events.reset_robot(self, ids)
         self.sim.reset(ids.numpy(), qpos, qvel)
         self.sim.ctrl[ids] = 0.0
@@ -169,11 +186,16 @@ class LocomotionEnv(VecEnv):
 
     def state_dict(self) -> dict:
         """What a checkpoint must carry to resume this env's schedule (curricula join here)."""
-        return {"episode_length_buf": self.episode_length_buf.clone()}
+        s = {"episode_length_buf": self.episode_length_buf.clone()}
+        if self.curriculum is not None:
+            s["curriculum"] = self.curriculum.state_dict()
+        return s
 
     def load_state_dict(self, state: dict) -> None:
         if state["episode_length_buf"].shape == self.episode_length_buf.shape:  # same num_envs
             self.episode_length_buf[:] = state["episode_length_buf"]
+        if self.curriculum is not None and "curriculum" in state:
+            self.curriculum.load_state_dict(state["curriculum"])
 
     def set_observation_noise(self, enabled: bool) -> None:
         self.obs_manager.noise_enabled = enabled

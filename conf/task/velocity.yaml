@@ -51,4 +51,5 @@ terminations:
   time_out: {time_out: true}
   illegal_contact: {}
   bad_orientation: {params: {max_roll_rad: 1.0, max_pitch_rad: 1.0}}
+  out_of_terrain: {}   # never fires on a plane
 clip_reward_at_zero: true

@@ -28,4 +28,15 @@ def illegal_contact(env) -> torch.Tensor:
     return env.state.termination_contact.any(dim=1)
 
 
-TERMS = {f.__name__: f for f in (time_out, bad_orientation, base_too_low, illegal_contact)}
+def out_of_terrain(env) -> torch.Tensor:
+    """Base within curriculum.out_of_terrain_margin_m of the terrain grid's edge (never on a plane)."""
+    if env.terrain is None:
+        return torch.zeros(env.num_envs, dtype=torch.bool)
+    m = float(env.cfg.curriculum.out_of_terrain_margin_m)
+    x0, y0 = env.terrain.x0, env.terrain.y0
+    sx, sy = (float(v) for v in env.terrain.size_m)
+    xy = env.state.base_pos_w[:, :2]
+    return (xy[:, 0] < x0 + m) | (xy[:, 0] > x0 + sx - m) | (xy[:, 1] < y0 + m) | (xy[:, 1] > y0 + sy - m)
+
+
+TERMS = {f.__name__: f for f in (time_out, bad_orientation, base_too_low, illegal_contact, out_of_terrain)}

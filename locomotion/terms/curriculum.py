@@ -1,0 +1,64 @@
+"""Terrain curriculum (legged_gym's game-inspired rule) over a terrains.TerrainGrid.
+
+Each env owns a tile (level = row, type = column). At reset it moves up a level if it
+walked more than half a tile, down if it covered less than half the distance its command
+asked for; envs that pass the top level go to a random level, so the hardest tiles stay
+in the mix. With random_tile_at_reset, every reset draws a fresh random tile instead
+(seed 001 section 4.4).
+"""
+from __future__ import annotations
+
+import torch
+
+
+class TerrainCurriculum:
+    def __init__(self, grid, cfg, num_envs: int, gen: torch.Generator):
+        self.grid, self.cfg, self.gen = grid, cfg, gen
+        self.num_rows, self.num_cols = grid.num_rows, grid.num_cols
+        self.origins_w = torch.as_tensor(grid.origins_w, dtype=torch.float32)  # (R, C, 3)
+        self.types = list(grid.tile_types)
+        top = min(int(cfg.max_init_level), self.num_rows - 1)
+        self.level = torch.randint(0, top + 1, (num_envs,), generator=gen)
+        self.col = torch.arange(num_envs) % self.num_cols
+        self.enabled = bool(grid.cfg.curriculum)
+
+    def origin(self, ids: torch.Tensor) -> torch.Tensor:
+        """(n, 3) spawn points: the tile's origin plus a small jitter inside its flat patch."""
+        o = self.origins_w[self.level[ids], self.col[ids]].clone()
+        j = float(self.cfg.spawn_jitter_m)
+        o[:, :2] += j * (2 * torch.rand(len(ids), 2, generator=self.gen) - 1)
+        return o
+
+    def update(self, ids: torch.Tensor, distance_m: torch.Tensor, commanded_distance_m: torch.Tensor) -> None:
+        """Move the envs being reset between levels, from how far they walked this episode."""
+        if len(ids) == 0:
+            return
+        if self.cfg.random_tile_at_reset:
+            self.level[ids] = torch.randint(0, self.num_rows, (len(ids),), generator=self.gen)
+            self.col[ids] = torch.randint(0, self.num_cols, (len(ids),), generator=self.gen)
+            return
+        if not self.enabled:
+            return
+        up = distance_m > self.cfg.move_up_fraction * self.grid.tile_size_m
+        down = (distance_m < self.cfg.move_down_fraction * commanded_distance_m) & ~up
+        lvl = self.level[ids] + up.long() - down.long()
+        past_top = lvl >= self.num_rows
+        lvl[past_top] = torch.randint(0, self.num_rows, (int(past_top.sum()),), generator=self.gen)
+        self.level[ids] = lvl.clamp(min=0)
+
+    def mean_level_by_type(self) -> dict:
+        out = {}
+        for t in dict.fromkeys(self.types):
+            cols = [c for c, name in enumerate(self.types) if name == t]
+            mask = torch.isin(self.col, torch.tensor(cols))
+            if mask.any():
+                out[t] = self.level[mask].float().mean().item()
+        return out
+
+    def state_dict(self) -> dict:
+        return {"level": self.level.clone(), "col": self.col.clone()}
+
+    def load_state_dict(self, s: dict) -> None:
+        if s["level"].shape == self.level.shape:
+            self.level[:] = s["level"]
+            self.col[:] = s["col"]

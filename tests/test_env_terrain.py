@@ -1,0 +1,54 @@
+"""The env on a terrain grid: spawn on tiles, height above local ground, curriculum moves, out-of-terrain."""
+import torch
+
+from locomotion.env import LocomotionEnv
+from locomotion.envcfg import make_env_cfg
+
+SMALL_GRID = {"terrain.num_rows": 4, "terrain.num_cols": 2, "terrain.tile_size_m": 4.0, "terrain.border_m": 2.0,
+              "sim.num_threads": 1}
+
+
+def test_robots_spawn_on_tile_origins_and_stand_on_stairs():
+    cfg = make_env_cfg(terrain="stairs", num_envs=8, **SMALL_GRID)
+    env = LocomotionEnv(cfg)
+    cur = env.curriculum
+    origins = cur.origins_w[cur.level, cur.col]
+    assert torch.all(torch.linalg.norm(env.spawn_origins_w[:, :2] - origins[:, :2], dim=1) <= 0.3 * 2 ** 0.5 + 1e-6)
+    for _ in range(100):
+        _, _, done, _ = env.step(torch.zeros(8, 12))
+        assert not done.any()
+    h = env.base_height_m()
+    assert torch.all((h - env.info.nominal_base_height_m).abs() < 0.03), h
+    ground = torch.from_numpy(env.terrain.height_at(env.state.base_pos_w[:, 0].numpy(), env.state.base_pos_w[:, 1].numpy()))
+    assert torch.allclose(env.state.base_pos_w[:, 2] - ground.float(), h)
+
+
+def test_curriculum_moves_up_far_walkers_and_down_short_ones():
+    env = LocomotionEnv(make_env_cfg(terrain="stairs", num_envs=4, **SMALL_GRID))
+    cur = env.curriculum
+    cur.level[:] = 1
+    ids = torch.arange(4)
+    walked = torch.tensor([3.0, 0.1, 1.0, 3.0])  # tile 4 m: > 2 m is up
+    asked = torch.tensor([4.0, 4.0, 1.0, 4.0])
+    cur.level[3] = cur.num_rows - 1
+    cur.update(ids, walked, asked)
+    assert cur.level[0] == 2 and cur.level[1] == 0 and cur.level[2] == 1
+    assert 0 <= cur.level[3] < cur.num_rows  # past the top: a random level
+
+
+def test_out_of_terrain_terminates():
+    env = LocomotionEnv(make_env_cfg(terrain="stairs", num_envs=2, **SMALL_GRID))
+    b = env.info.base_qpos_adr
+    env.sim.qpos[0, b] = float(env.terrain.x0 + env.terrain.size_m[0] - 0.2)
+    env.sim.batch.forward()
+    _, _, done, extras = env.step(torch.zeros(2, 12))
+    assert done[0] and not done[1] and not extras["time_outs"][0]
+
+
+def test_bad_terrain_parameter_names_the_key():
+    import pytest
+    from locomotion.config import ConfigError
+    cfg = make_env_cfg(terrain="stairs", num_envs=2, **SMALL_GRID)
+    cfg.terrain.params["pyramid_stairs"]["step_height_min_m"] = -0.1
+    with pytest.raises(ConfigError, match=r"^terrain\.params\.pyramid_stairs\.step_height_min_m"):
+        LocomotionEnv(cfg)
