@@ -296,6 +296,7 @@ class TrainCfg(EnvCfg):
     max_iterations: int = 200
     save_interval: int = 50  # checkpoint every K iterations (and at the end)
     resume: Optional[str] = None  # checkpoint to continue from (iteration, optimizer, normalizer, RNG)
+    init_from: Optional[str] = None  # checkpoint whose actor/critic (and normalizers) start a new run
     torch_threads: int = 2
     device: str = "cpu"
     run_name: str = ""
@@ -329,10 +330,18 @@ def validate_train(cfg) -> None:
     _check_positive("torch_threads", cfg.torch_threads)
     if cfg.device != "cpu" and not cfg.device.startswith("cuda"):
         raise ConfigError("device", f"expected 'cpu' or 'cuda[:i]', got {cfg.device!r}")
-    if cfg.resume is not None:
-        from pathlib import Path
-        if not Path(cfg.resume).is_file():
-            raise ConfigError("resume", f"checkpoint not found: {cfg.resume}")
+    from pathlib import Path
+    for key in ("resume", "init_from"):
+        if cfg[key] is not None and not Path(cfg[key]).is_file():
+            raise ConfigError(key, f"checkpoint not found: {cfg[key]}")
+    for key in ("resume", "init_from"):
+        if cfg[key] is not None:
+            other = checkpoint_config(cfg[key])
+            if other and other.get("robot", {}).get("name") not in (None, cfg.robot.name):
+                raise ConfigError(key, f"checkpoint was trained on robot {other['robot']['name']!r}, "
+                                       f"this run is robot {cfg.robot.name!r}")
+    if cfg.resume is not None and cfg.init_from is not None:
+        raise ConfigError("init_from", "give resume (continue a run) or init_from (start from its weights), not both")
 
 
 @dataclass
@@ -362,3 +371,24 @@ def validate_evaluate(cfg) -> None:
     _check_positive("settle_s", cfg.settle_s, allow_zero=True)
     if cfg.settle_s >= cfg.episode_length_s:
         raise ConfigError("settle_s", f"must be shorter than episode_length_s ({cfg.episode_length_s})")
+
+
+def checkpoint_config(path) -> dict:
+    """The resolved config stored in one of our checkpoints ({} if it has none)."""
+    import torch
+    try:
+        d = torch.load(str(path), map_location="cpu", weights_only=False)
+    except Exception as e:
+        raise ConfigError("checkpoint", f"cannot read {path}: {str(e).splitlines()[0]}") from None
+    return ((d.get("infos") or {}).get("config") or {}) if isinstance(d, dict) else {}
+
+
+def check_writable_dir(key: str, path: str) -> None:
+    """path (or its nearest existing parent) must be a writable directory."""
+    import os
+    from pathlib import Path
+    p = Path(path).absolute()
+    while not p.exists():
+        p = p.parent
+    if not p.is_dir() or not os.access(p, os.W_OK | os.X_OK):
+        raise ConfigError(key, f"cannot write under {p}")

@@ -22,18 +22,46 @@ BAD_OVERRIDES = [
     (["resume=/nonexistent/model_1.pt"], "resume"),
     (["algo.ppo.learnin_rate=1e-3"], "algo.ppo.learnin_rate"),
     (["task.actions.kind=telepathy"], "task.actions.kind"),
+    (["task=nosuchtask"], "task"),
+    (["algo.ppo.num_mini_batches=0"], "algo.ppo.num_mini_batches"),
+    (["task.episode_length_s=0"], "task.episode_length_s"),
+    (["task.commands.standing_fraction=1.5"], "task.commands.standing_fraction"),
+    (["task.actions.clip=-1"], "task.actions.clip"),
+    (["terrain=stairs", "terrain.horizontal_scale_m=0"], "terrain.horizontal_scale_m"),
+    (["terrain=stairs", "terrain.params.pyramid_stairs.step_height_min_m=-0.1"],
+     "terrain.params.pyramid_stairs.step_height_min_m"),
+    (["terrain=rough", "+terrain.proportions.lava=0.5"], "terrain.proportions.lava"),
+    (["task.observations.policy.terms.joint_vel.noise=-1"], "task.observations.policy.terms.joint_vel.noise"),
+    (["algo.actor_hidden_dims=[]"], "algo.actor_hidden_dims"),
+    (["max_iterations=0"], "max_iterations"),
+    (["hydra.run.dir={tmp}/a_file/run"], "hydra.run.dir"),  # under a regular file: unwritable even for root
+    (["sim.timestep_s=-0.005"], "sim.timestep_s"),
 ]
 
 
 @pytest.mark.parametrize("overrides,key", BAD_OVERRIDES)
 def test_bad_cli_override_exits_2_with_one_line(overrides, key, tmp_path):
-    p = subprocess.run(TRAIN + overrides + [f"hydra.run.dir={tmp_path}/run"], cwd=ROOT, capture_output=True,
-                       text=True, timeout=120)
+    (tmp_path / "a_file").write_text("not a directory")
+    overrides = [o.replace("{tmp}", str(tmp_path)) for o in overrides]
+    if not any(o.startswith("hydra.run.dir=") for o in overrides):
+        overrides.append(f"hydra.run.dir={tmp_path}/run")
+    p = subprocess.run(TRAIN + overrides, cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert p.returncode == 2, p.stderr
     lines = [l for l in p.stderr.strip().splitlines() if l.strip()]
     assert len(lines) == 1, p.stderr
     assert lines[0].startswith("error:") and key in lines[0], lines[0]
     assert not (tmp_path / "run").exists()  # nothing was built
+    assert "Traceback" not in p.stderr
+
+
+def test_checkpoint_of_another_robot_is_refused(tmp_path):
+    import torch
+    ckpt = tmp_path / "other.pt"
+    torch.save({"actor_state_dict": {}, "iter": 0, "infos": {"config": {"robot": {"name": "anymal_c"}}}}, ckpt)
+    p = subprocess.run(TRAIN + [f"init_from={ckpt}", f"hydra.run.dir={tmp_path}/run"], cwd=ROOT,
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 2 and "init_from" in p.stderr and "anymal_c" in p.stderr, p.stderr
+    assert len(p.stderr.strip().splitlines()) == 1
 
 
 def test_validate_names_the_bad_key():

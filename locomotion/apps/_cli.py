@@ -43,7 +43,12 @@ def precheck(config_name: str, argv: list[str], validate: Callable) -> None:
     from omegaconf.errors import OmegaConfBaseException
 
     overrides = [a for a in argv if not a.startswith(("hydra.", "hydra/", "+hydra", "-"))]
+    from locomotion.config import check_writable_dir
     try:
+        for a in argv:
+            if a.startswith("hydra.run.dir="):
+                check_writable_dir("hydra.run.dir", a.split("=", 1)[1])
+        check_writable_dir("hydra.run.dir", ".")
         with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3", job_name=config_name):
             cfg = compose(config_name=config_name, overrides=overrides)
         validate(cfg)

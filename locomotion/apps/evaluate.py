@@ -94,19 +94,20 @@ def evaluate_velocity_grid(policy, train_cfg, envs_per_command=32, episode_lengt
     for i, (name, vx, vy, wz) in enumerate(commands):
         sl = slice(i * m, (i + 1) * m)
         ok = ~fell[sl]
-        k = max(int(ok.sum()), 1) * count
-        v = speed[sl].sum().item() / k
+        k = int(ok.sum()) * count  # metrics average over the envs that never fell
+        nan = float("nan")
+        v = speed[sl].sum().item() / k if k else nan
         rows.append({
             "command": name, "vx": vx, "vy": vy, "yaw_rate": wz,
-            "lin_vel_error_m_s": lin_err[sl].sum().item() / k,
-            "yaw_rate_error_rad_s": yaw_err[sl].sum().item() / k,
+            "lin_vel_error_m_s": lin_err[sl].sum().item() / k if k else nan,
+            "yaw_rate_error_rad_s": yaw_err[sl].sum().item() / k if k else nan,
             "fall_rate": fell[sl].float().mean().item(),
-            "mean_abs_torque_Nm": torque[sl].sum().item() / k,
-            "cost_of_transport": (power[sl].sum().item() / k) / (weight * v) if v > 0.05 else float("nan"),
-            "air_time_fraction": (air[sl].sum(0) / k).tolist(),
+            "mean_abs_torque_Nm": torque[sl].sum().item() / k if k else nan,
+            "cost_of_transport": (power[sl].sum().item() / k) / (weight * v) if k and v > 0.05 else nan,
+            "air_time_fraction": (air[sl].sum(0) / k).tolist() if k else [nan] * env.info.num_legs,
         })
     moving = [r for r in rows if abs(r["vx"]) <= 1.0 and (r["vx"], r["vy"]) != (0.0, 0.0)]
-    summary = {
+    summary = {  # NaN if every env of some command fell: then the fall rate is the story
         "lin_vel_error_m_s": float(np.mean([r["lin_vel_error_m_s"] for r in moving])),
         "yaw_rate_error_rad_s": float(np.mean([r["yaw_rate_error_rad_s"] for r in rows])),
         "fall_rate": float(fell.float().mean().item()),

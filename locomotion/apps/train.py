@@ -39,6 +39,9 @@ def train(cfg) -> Path:
     if cfg.resume:
         runner.load(cfg.resume)
         print(f"resumed from {cfg.resume} at iteration {runner.current_learning_iteration}", flush=True)
+    elif cfg.init_from:
+        runner.load(cfg.init_from, load_cfg={"actor": True, "critic": True, "optimizer": False, "iteration": False})
+        print(f"initialized weights from {cfg.init_from}", flush=True)
     startup = time.time() - t_start
     print(f"run dir {run_dir} | {env.num_envs} envs x {cfg.algo.num_steps_per_env} steps | "
           f"{cfg.max_iterations} iterations | start-up {startup:.1f} s", flush=True)
