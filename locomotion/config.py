@@ -392,3 +392,36 @@ def check_writable_dir(key: str, path: str) -> None:
         p = p.parent
     if not p.is_dir() or not os.access(p, os.W_OK | os.X_OK):
         raise ConfigError(key, f"cannot write under {p}")
+
+
+@dataclass
+class ReplayCfg:
+    checkpoint: str = MISSING
+    duration_s: float = 10.0
+    num_envs: int = 4
+    terrain: Optional[str] = None  # a conf/terrain/<name>.yaml; None: the checkpoint's own terrain
+    command: Optional[List[float]] = None  # fixed [vx, vy, yaw rate]; None: the task's resampled commands
+    rrd: bool = True
+    video: bool = False
+    video_width: int = 480
+    video_height: int = 320
+    out_dir: Optional[str] = None  # default: the checkpoint's run dir
+    num_threads: int = 0
+    seed: int = 2
+
+
+def validate_replay(cfg) -> None:
+    from pathlib import Path
+    if not Path(cfg.checkpoint).is_file():
+        raise ConfigError("checkpoint", f"checkpoint not found: {cfg.checkpoint}")
+    _check_positive("duration_s", cfg.duration_s)
+    _check_positive("num_envs", cfg.num_envs)
+    if cfg.command is not None and len(cfg.command) != 3:
+        raise ConfigError("command", f"expected [vx, vy, yaw_rate], got {list(cfg.command)}")
+    if cfg.terrain is not None:
+        conf = Path(__file__).resolve().parent.parent / "conf" / "terrain"
+        if not (conf / f"{cfg.terrain}.yaml").is_file():
+            known = sorted(p.stem for p in conf.glob("*.yaml"))
+            raise ConfigError("terrain", f"unknown terrain {cfg.terrain!r}; known: {', '.join(known)}")
+    if not (cfg.rrd or cfg.video):
+        raise ConfigError("rrd", "nothing to write: set rrd=true or video=true")

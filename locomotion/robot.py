@@ -119,6 +119,11 @@ def build_scene(robot_cfg, sim_cfg, add_ground: Optional[Callable[[mujoco.MjSpec
     opt.iterations = sim_cfg.solver_iterations
     opt.ls_iterations = sim_cfg.ls_iterations
     opt.cone = mujoco.mjtCone.mjCONE_PYRAMIDAL  # elliptic cones cost 6-10x on heightfields
+    light = spec.worldbody.add_light()  # for videos; physics ignores it
+    light.type = mujoco.mjtLightType.mjLIGHT_DIRECTIONAL
+    light.dir = [0.3, 0.3, -1.0]
+    light.pos = [0, 0, 5]
+    light.diffuse = [0.8, 0.8, 0.8]
     # the robot's geoms have conaffinity 0; the ground must accept them
     if add_ground is None:
         g = spec.worldbody.add_geom()
@@ -127,6 +132,7 @@ def build_scene(robot_cfg, sim_cfg, add_ground: Optional[Callable[[mujoco.MjSpec
         g.size = [0, 0, 0.05]
         g.contype, g.conaffinity = 1, 1
         g.friction = [1.0, 0.005, 0.0001]
+        g.rgba = [0.45, 0.5, 0.55, 1.0]
     else:
         add_ground(spec)
 

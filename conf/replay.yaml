@@ -1,0 +1,10 @@
+# replay checkpoint=outputs/<run>/model_199.pt [terrain=stairs] [video=true] [command=[0.5,0,0]]
+defaults:
+  - replay_schema
+  - _self_
+hydra:
+  run:
+    dir: outputs/replay/${now:%Y-%m-%d_%H-%M-%S}
+  output_subdir: null
+  job:
+    chdir: false

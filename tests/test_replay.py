@@ -1,0 +1,76 @@
+"""Replays: the .rrd read back with rerun's RrdReader, and a headless MP4."""
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture(scope="module")
+def checkpoint(tmp_path_factory):
+    run = tmp_path_factory.mktemp("replay") / "run"
+    cmd = [sys.executable, "-m", "locomotion.apps.train", "num_envs=8", "algo.num_steps_per_env=4", "max_iterations=1",
+           "sim.num_threads=1", "torch_threads=1", "export=false", f"hydra.run.dir={run}"]
+    p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=180)
+    assert p.returncode == 0, p.stderr[-2000:]
+    return run / "model_0.pt"
+
+
+def _env_and_policy(checkpoint, k):
+    from locomotion.apps.evaluate import load_policy, run_config
+    from locomotion.env import LocomotionEnv
+    cfg = run_config(checkpoint)
+    cfg.num_envs, cfg.sim.num_threads = k, 1
+    env = LocomotionEnv(cfg)
+    return env, load_policy(checkpoint, env, cfg)
+
+
+def test_rrd_has_the_scene_and_the_simulators_base_position(checkpoint, tmp_path):
+    from rerun.chunk import RrdReader
+    from locomotion.learn.replay import RerunRecorder, rollout
+    env, policy = _env_and_policy(checkpoint, 2)
+    rec = RerunRecorder(env, tmp_path / "replay.rrd", num_envs=2)
+    steps = rollout(env, policy, 0.5, [rec])
+    assert steps == 25
+    final_base = env.sim.qpos[1, :3].numpy().copy()
+
+    paths, trunk_rows = set(), []
+    for chunk in RrdReader(tmp_path / "replay.rrd").stream():
+        paths.add(chunk.entity_path)
+        if chunk.entity_path == "/world/env1/trunk" and not chunk.is_static:
+            rb = chunk.to_record_batch()
+            if "Transform3D:translation" in rb.schema.names:
+                t = rb.column("sim_time").cast("int64").to_pylist()
+                xyz = rb.column("Transform3D:translation").to_pylist()
+                trunk_rows += list(zip(t, xyz))
+    for p in ("/world/terrain", "/world/env0/trunk", "/world/env1/FR_foot", "/world/env0/contact_forces",
+              "/plots/velocity/vx", "/plots/velocity/vx_cmd", "/plots/reward/total",
+              "/plots/reward/tracking_lin_vel", "/plots/joint_pos/FR_calf_joint", "/plots/torque/RL_hip_joint",
+              "/plots/foot_height/leg3"):
+        assert p in paths, p
+    assert any(p.startswith("/world/env0/trunk/geom") for p in paths)
+    times = sorted({t for t, _ in trunk_rows})
+    assert len(times) == steps
+    last = max(trunk_rows, key=lambda r: r[0])[1]
+    np.testing.assert_allclose(np.asarray(last).reshape(3), final_base, atol=1e-6)  # stored as float32
+
+
+def test_headless_mp4_has_the_expected_frames_and_size(checkpoint, tmp_path):
+    pytest.importorskip("imageio_ffmpeg")
+    import imageio.v3 as iio
+    os.environ.setdefault("MUJOCO_GL", "egl")
+    from locomotion.learn.replay import VideoRecorder, rollout
+    env, policy = _env_and_policy(checkpoint, 1)
+    try:
+        video = VideoRecorder(env, tmp_path / "r.mp4", width=320, height=240)
+    except Exception as e:  # no OpenGL at all on this machine
+        pytest.skip(f"offscreen rendering unavailable: {e}")
+    rollout(env, policy, 0.4, [video])
+    frames = iio.imread(tmp_path / "r.mp4")
+    assert frames.shape == (20, 240, 320, 3)
+    assert frames.std() > 5  # not a blank image
