@@ -301,7 +301,9 @@ class TrainCfg(EnvCfg):
     device: str = "cpu"
     run_name: str = ""
     export: bool = True  # TorchScript + ONNX of the final policy into <run>/exported
-    evaluate_at_end: bool = False
+    evaluate_at_end: bool = False  # run `evaluate` on the final checkpoint; train returns its metric (sweeps)
+    sweep_metric: str = "lin_vel_error_m_s"  # the evaluate summary key a sweep optimizes
+    save_rank_weights: bool = False  # torchrun: every process writes rank<r>_actor.pt at the end (to check sync)
 
 
 _PPO_KEYS = {"num_learning_epochs", "num_mini_batches", "clip_param", "gamma", "lam", "value_loss_coef",

@@ -6,6 +6,7 @@ metrics.csv, checkpoints model_<it>.pt every save_interval iterations, and expor
 """
 from __future__ import annotations
 
+import os
 import time
 from pathlib import Path
 
@@ -24,6 +25,9 @@ def make_env(cfg):
 
 def train(cfg) -> Path:
     t_start = time.time()
+    rank, world = int(os.environ.get("RANK", "0")), int(os.environ.get("WORLD_SIZE", "1"))
+    if world > 1:  # torchrun: one env batch per process, each with its own seed
+        cfg.seed = int(cfg.seed) + rank
     torch.manual_seed(cfg.seed)
     torch.set_num_threads(int(cfg.torch_threads))
     try:
@@ -31,11 +35,13 @@ def train(cfg) -> Path:
     except ValueError:  # called outside Hydra (tests)
         run_dir = Path(cfg.get("run_dir", "outputs/run"))
     run_dir.mkdir(parents=True, exist_ok=True)
-    OmegaConf.save(cfg, run_dir / "config.yaml", resolve=True)
+    if rank == 0:
+        OmegaConf.save(cfg, run_dir / "config.yaml", resolve=True)
 
     from locomotion.learn.runner import Runner, rsl_rl_cfg
     env = make_env(cfg)
-    runner = Runner(env, rsl_rl_cfg(cfg), log_dir=str(run_dir), resolved_cfg=to_container(cfg), device=cfg.device)
+    runner = Runner(env, rsl_rl_cfg(cfg), log_dir=str(run_dir) if rank == 0 else None,
+                    resolved_cfg=to_container(cfg), device=cfg.device)
     if cfg.resume:
         runner.load(cfg.resume)
         print(f"resumed from {cfg.resume} at iteration {runner.current_learning_iteration}", flush=True)
@@ -43,12 +49,18 @@ def train(cfg) -> Path:
         runner.load(cfg.init_from, load_cfg={"actor": True, "critic": True, "optimizer": False, "iteration": False})
         print(f"initialized weights from {cfg.init_from}", flush=True)
     startup = time.time() - t_start
+    if world > 1:
+        print(f"process {rank}/{world}: {env.num_envs} envs, seed {cfg.seed}", flush=True)
     print(f"run dir {run_dir} | {env.num_envs} envs x {cfg.algo.num_steps_per_env} steps | "
           f"{cfg.max_iterations} iterations | start-up {startup:.1f} s", flush=True)
     t_learn = time.time()
     runner.learn_until(int(cfg.max_iterations))
     wall = time.time() - t_learn
     print(f"training wall time {wall:.1f} s (start-up {startup:.1f} s excluded)", flush=True)
+    if cfg.save_rank_weights:
+        torch.save(runner.alg.get_policy().state_dict(), run_dir / f"rank{rank}_actor.pt")
+    if rank != 0:
+        return run_dir
     if cfg.export:
         from locomotion.learn.export import export_policy
         obs_dim = env.get_observations()["policy"].shape[-1]

@@ -78,11 +78,31 @@ class Runner(OnPolicyRunner):
                 init_writer()
         self.logger.init_logging_writer = quiet_init
 
+    # ------------------------------------------------------------------ multi-process
+    def _configure_multi_gpu(self) -> None:
+        """rsl-rl's multi-process path, on CPU too: torchrun sets WORLD_SIZE/RANK/LOCAL_RANK; CPU uses gloo.
+
+        Each process steps its own env batch; rsl-rl all-reduces gradients (and normalizer stats,
+        KL) and broadcasts the initial weights from rank 0, which alone logs and saves."""
+        world = int(os.getenv("WORLD_SIZE", "1"))
+        if world <= 1 or str(self.device).startswith("cuda"):
+            return super()._configure_multi_gpu()
+        import torch.distributed as dist
+        self.gpu_world_size, self.is_distributed = world, True
+        self.gpu_local_rank = int(os.getenv("LOCAL_RANK", "0"))
+        self.gpu_global_rank = int(os.getenv("RANK", "0"))
+        self.cfg["multi_gpu"] = {"global_rank": self.gpu_global_rank, "local_rank": self.gpu_local_rank,
+                                 "world_size": world}
+        if not dist.is_initialized():
+            dist.init_process_group(backend="gloo", rank=self.gpu_global_rank, world_size=world)
+
     # ------------------------------------------------------------------ logging
     def _log(self, **kw):
         extras = self._mean_extras()
         with contextlib.redirect_stdout(io.StringIO()):
             self._rsl_log(**kw)
+        if getattr(self, "gpu_global_rank", 0) != 0:
+            return
         lg = self.logger
         it, total = kw["it"], self.total_iterations or kw["total_it"]
         now = time.time()
@@ -92,7 +112,7 @@ class Runner(OnPolicyRunner):
         elapsed = now - self._t0
         done = it - self._it0 + 1
         eta = elapsed / done * (total - 1 - it)
-        steps = self.cfg["num_steps_per_env"] * self.env.num_envs
+        steps = self.cfg["num_steps_per_env"] * self.env.num_envs * getattr(self, "gpu_world_size", 1)
         fps = steps / (kw["collect_time"] + kw["learn_time"])
         ret = float(np.mean(lg.rewbuffer)) if len(lg.rewbuffer) else float("nan")
         eplen = float(np.mean(lg.lenbuffer)) if len(lg.lenbuffer) else float("nan")

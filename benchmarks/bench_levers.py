@@ -1,0 +1,66 @@
+"""CPU levers: what one PPO iteration costs (collection vs update) for each setting, side by side.
+
+    .venv/bin/python benchmarks/bench_levers.py [--iterations 3]
+
+Each row builds the default training (Go1, flat) with one lever changed and times a few
+iterations after a warm-up one; it reports the median collection and update time per
+iteration and the end-to-end env-steps/s. What a lever does to learning per env-step
+is measured by training runs (docs/benchmarks.md), not here. Not a test.
+"""
+import argparse
+import statistics
+import time
+
+import torch
+
+from locomotion.env import LocomotionEnv
+from locomotion.envcfg import make_train_cfg
+from locomotion.learn.runner import Runner, rsl_rl_cfg
+
+LEVERS = [
+    ("default", []),
+    ("num_envs=512", ["num_envs=512"]),
+    ("num_envs=2048", ["num_envs=2048"]),
+    ("num_steps_per_env=48", ["algo.num_steps_per_env=48"]),
+    ("nets [512,256,128]", ["algo.actor_hidden_dims=[512,256,128]", "algo.critic_hidden_dims=[512,256,128]"]),
+    ("nets [128,64]", ["algo.actor_hidden_dims=[128,64]", "algo.critic_hidden_dims=[128,64]"]),
+    ("epochs=2", ["algo.ppo.num_learning_epochs=2"]),
+    ("minibatches=8", ["algo.ppo.num_mini_batches=8"]),
+    ("bf16 autocast off", ["algo.ppo.use_mixed_precision=false"]),
+    ("torch_threads=1", ["torch_threads=1"]),
+]
+
+
+def measure(overrides, iterations):
+    cfg = make_train_cfg(overrides)
+    torch.set_num_threads(int(cfg.torch_threads))
+    env = LocomotionEnv(cfg)
+    runner = Runner(env, rsl_rl_cfg(cfg), log_dir=None)
+    times = []
+    orig = runner.logger.log
+
+    def log(**kw):
+        times.append((kw["collect_time"], kw["learn_time"]))
+        return orig(**kw)
+    runner.logger.log = log
+    runner.learn(iterations + 1)
+    times = times[1:]
+    c = statistics.median(t[0] for t in times)
+    u = statistics.median(t[1] for t in times)
+    steps = cfg.num_envs * cfg.algo.num_steps_per_env
+    return c, u, steps / (c + u)
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("--iterations", type=int, default=3)
+    a = p.parse_args()
+    print("| lever | collect s/it | update s/it | env-steps/s end to end |")
+    print("|---|---|---|---|")
+    for name, ov in LEVERS:
+        c, u, fps = measure(ov, a.iterations)
+        print(f"| {name} | {c:.2f} | {u:.2f} | {fps:,.0f} |", flush=True)
+
+
+if __name__ == "__main__":
+    main()
