@@ -65,12 +65,12 @@ def run(config_name: str, task: Callable[[DictConfig], None], validate: Callable
     if not multirun and not info:
         precheck(config_name, argv, validate)
 
-    def checked(cfg: DictConfig) -> None:
+    def checked(cfg: DictConfig):
         try:
             validate(cfg)  # multirun jobs are checked here, each before its own simulation
         except ConfigError as e:
             fail(str(e))
-        task(cfg)
+        return task(cfg)
 
     hydra.main(config_path=CONF_DIR, config_name=config_name, version_base="1.3")(checked)()
 

@@ -130,21 +130,26 @@ def format_table(result) -> str:
     return "\n".join(lines)
 
 
-def evaluate(cfg) -> dict:
-    torch.set_num_threads(int(cfg.torch_threads))
-    train_cfg = run_config(cfg.checkpoint)
+def evaluate_checkpoint(checkpoint, envs_per_command=32, episode_length_s=20.0, settle_s=1.0, num_threads=0,
+                        seed=1, output_json=None, scenario="velocity_grid") -> dict:
+    train_cfg = run_config(checkpoint)
     from locomotion.env import LocomotionEnv
     probe_cfg = train_cfg.copy()
     probe_cfg.num_envs = 1
-    policy = load_policy(cfg.checkpoint, LocomotionEnv(probe_cfg), train_cfg)
-    result = evaluate_velocity_grid(policy, train_cfg, cfg.envs_per_command, cfg.episode_length_s, cfg.settle_s,
-                                    cfg.num_threads, cfg.seed)
-    result["checkpoint"] = str(cfg.checkpoint)
+    policy = load_policy(checkpoint, LocomotionEnv(probe_cfg), train_cfg)
+    result = evaluate_velocity_grid(policy, train_cfg, envs_per_command, episode_length_s, settle_s, num_threads, seed)
+    result["checkpoint"] = str(checkpoint)
     print(format_table(result), flush=True)
-    out = Path(cfg.output_json or Path(cfg.checkpoint).parent / f"eval_{cfg.scenario}.json")
+    out = Path(output_json or Path(checkpoint).parent / f"eval_{scenario}.json")
     out.write_text(json.dumps(result, indent=2))
     print(f"wrote {out}", flush=True)
     return result
+
+
+def evaluate(cfg) -> dict:
+    torch.set_num_threads(int(cfg.torch_threads))
+    return evaluate_checkpoint(cfg.checkpoint, cfg.envs_per_command, cfg.episode_length_s, cfg.settle_s,
+                               cfg.num_threads, cfg.seed, cfg.output_json, cfg.scenario)
 
 
 def main():

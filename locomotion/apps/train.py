@@ -25,6 +25,7 @@ def make_env(cfg):
 
 def train(cfg) -> Path:
     t_start = time.time()
+    _threads_for_this_job(cfg)
     rank, world = int(os.environ.get("RANK", "0")), int(os.environ.get("WORLD_SIZE", "1"))
     if world > 1:  # torchrun: one env batch per process, each with its own seed
         cfg.seed = int(cfg.seed) + rank
@@ -67,7 +68,32 @@ def train(cfg) -> Path:
         paths = export_policy(runner.alg.get_policy(), obs_dim, run_dir / "exported")
         print(f"exported {paths['torchscript']} and {paths['onnx']}", flush=True)
     (run_dir / "timing.txt").write_text(f"startup_s {startup:.2f}\ntrain_wall_s {wall:.2f}\n")
+    if cfg.evaluate_at_end:
+        from locomotion.apps.evaluate import evaluate_checkpoint
+        ckpt = max(run_dir.glob("model_*.pt"), key=lambda p: int(p.stem.split("_")[1]))
+        result = evaluate_checkpoint(ckpt, envs_per_command=8, num_threads=int(cfg.sim.num_threads),
+                                     output_json=run_dir / "eval_velocity_grid.json")
+        value = float(result["summary"][cfg.sweep_metric])
+        fall = float(result["summary"]["fall_rate"])
+        print(f"evaluate: {cfg.sweep_metric} {value:.4f}, fall rate {fall:.3f}", flush=True)
+        return value if value == value else 10.0 + fall  # NaN (every env of a command fell): rank last
     return run_dir
+
+
+def _threads_for_this_job(cfg) -> None:
+    """Under a local parallel sweep (joblib launcher), split the cores between the jobs."""
+    try:
+        hc = HydraConfig.get()
+    except ValueError:
+        return
+    n_jobs = int(OmegaConf.select(hc, "launcher.n_jobs", default=1) or 1)
+    if str(hc.mode) != "RunMode.MULTIRUN" or n_jobs <= 1:
+        return
+    n_jobs = min(n_jobs, os.cpu_count() or 1)
+    per_job = max(1, (os.cpu_count() or 1) // n_jobs)
+    if int(cfg.sim.num_threads) == 0:
+        cfg.sim.num_threads = per_job
+    cfg.torch_threads = min(int(cfg.torch_threads), per_job)
 
 
 def main():

@@ -1,0 +1,96 @@
+"""`sweep-summary <multirun dir>`: one table that says which run won.
+
+Reads every job's overrides (.hydra/overrides.yaml) and final metrics (evaluate's JSON when
+the job ran it, else the last row of metrics.csv), prints a ranked Markdown table, and writes
+summary.md, summary.csv and curves.png (learning curves, one line per job) into the sweep dir.
+"""
+from __future__ import annotations
+
+import csv
+import json
+import math
+import sys
+from pathlib import Path
+
+import yaml
+
+KEYS = [("eval_lin_vel_error_m_s", "eval lin err (m/s)"), ("eval_yaw_rate_error_rad_s", "eval yaw err (rad/s)"),
+        ("eval_fall_rate", "eval falls"), ("train_lin_vel_error_m_s", "train lin err (m/s)"),
+        ("mean_return", "return"), ("iterations", "iterations"), ("wall_time_s", "wall s")]
+
+
+def read_job(job: Path) -> dict | None:
+    metrics = job / "metrics.csv"
+    if not metrics.is_file():
+        return None
+    ov_file = job / ".hydra" / "overrides.yaml"
+    overrides = yaml.safe_load(ov_file.read_text()) if ov_file.is_file() else []
+    rows = list(csv.DictReader(open(metrics)))
+    last = rows[-1] if rows else {}
+    num = lambda v: float(v) if v not in (None, "") else math.nan
+    out = {"job": job.name, "overrides": " ".join(overrides or []) or "(defaults)", "dir": str(job),
+           "iterations": int(num(last.get("iteration", "nan"))) if last else 0,
+           "wall_time_s": num(last.get("wall_time_s")), "mean_return": num(last.get("mean_return")),
+           "train_lin_vel_error_m_s": num(last.get("Metrics/lin_vel_error_m_s"))}
+    ev = job / "eval_velocity_grid.json"
+    if ev.is_file():
+        s = json.loads(ev.read_text())["summary"]
+        out.update(eval_lin_vel_error_m_s=s["lin_vel_error_m_s"], eval_yaw_rate_error_rad_s=s["yaw_rate_error_rad_s"],
+                   eval_fall_rate=s["fall_rate"])
+    return out
+
+
+def rank_key(j: dict):
+    v = j.get("eval_lin_vel_error_m_s", math.nan)
+    if math.isnan(v):
+        v = j.get("train_lin_vel_error_m_s", math.nan)
+    return (math.isnan(v), v)
+
+
+def summarize(sweep_dir: str | Path) -> list[dict]:
+    sweep = Path(sweep_dir)
+    jobs = [j for j in (read_job(p) for p in sorted(sweep.iterdir()) if p.is_dir()) if j]
+    jobs.sort(key=rank_key)
+    return jobs
+
+
+def to_markdown(jobs) -> str:
+    head = "| rank | job | overrides | " + " | ".join(t for _, t in KEYS) + " |"
+    lines = [head, "|" + "---|" * (3 + len(KEYS))]
+    for i, j in enumerate(jobs, 1):
+        cells = []
+        for k, _ in KEYS:
+            v = j.get(k, math.nan)
+            cells.append("-" if isinstance(v, float) and math.isnan(v) else (f"{v:.3f}" if isinstance(v, float) else str(v)))
+        lines.append(f"| {i} | {j['job']} | {j['overrides']} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def main(argv=None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    if len(argv) != 1:
+        print("usage: sweep-summary MULTIRUN_DIR", file=sys.stderr)
+        return 2
+    sweep = Path(argv[0])
+    if not sweep.is_dir():
+        print(f"error: {sweep}: not a directory", file=sys.stderr)
+        return 2
+    jobs = summarize(sweep)
+    if not jobs:
+        print(f"error: {sweep}: no job with a metrics.csv (is it a multirun dir?)", file=sys.stderr)
+        return 2
+    md = to_markdown(jobs)
+    print(md)
+    (sweep / "summary.md").write_text(md + "\n")
+    with open(sweep / "summary.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, ["job", "overrides", *[k for k, _ in KEYS], "dir"], extrasaction="ignore")
+        w.writeheader()
+        w.writerows(jobs)
+    from locomotion.learn.plots import plot_runs
+    plot_runs([j["dir"] for j in jobs], sweep / "curves.png", labels=[j["overrides"] for j in jobs])
+    print(f"wrote {sweep / 'summary.md'}, {sweep / 'summary.csv'}, {sweep / 'curves.png'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

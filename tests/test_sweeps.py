@@ -1,0 +1,48 @@
+"""Sweeps and scale-out: joblib multirun + sweep-summary, Optuna, and 2-process gloo training."""
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import torch
+
+ROOT = Path(__file__).resolve().parents[1]
+TINY = ["num_envs=8", "algo.num_steps_per_env=4", "max_iterations=1", "export=false", "torch_threads=1"]
+
+
+def _run(cmd, timeout=300, env=None):
+    p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=timeout, env=env)
+    assert p.returncode == 0, (p.stdout[-1500:], p.stderr[-3000:])
+    return p
+
+
+def test_joblib_multirun_and_sweep_summary(tmp_path):
+    sweep = tmp_path / "sweep"
+    _run([sys.executable, "-m", "locomotion.apps.train", "-m", *TINY, "seed=0,1", "hydra/launcher=joblib",
+          "hydra.launcher.n_jobs=2", f"hydra.sweep.dir={sweep}"])
+    assert (sweep / "0" / "metrics.csv").is_file() and (sweep / "1" / "metrics.csv").is_file()
+    p = _run([sys.executable, "-m", "locomotion.apps.sweep_summary", str(sweep)])
+    table = [l for l in p.stdout.splitlines() if l.startswith("| ") and "seed=" in l]
+    assert len(table) == 2 and any("seed=0" in l for l in table) and any("seed=1" in l for l in table)
+    assert (sweep / "summary.csv").is_file() and (sweep / "curves.png").stat().st_size > 1000
+
+
+def test_optuna_sweep_of_2_trials(tmp_path):
+    sweep = tmp_path / "optuna"
+    p = _run([sys.executable, "-m", "locomotion.apps.train", "-m", *TINY, "+experiment=optuna_ppo",
+              "hydra.sweeper.n_trials=2", f"hydra.sweep.dir={sweep}", "sim.num_threads=1"], timeout=400)
+    assert "evaluate: lin_vel_error_m_s" in p.stdout
+    assert (sweep / "optimization_results.yaml").is_file()
+    assert (sweep / "0" / "eval_velocity_grid.json").is_file() and (sweep / "1" / "eval_velocity_grid.json").is_file()
+
+
+def test_two_process_gloo_training_ends_with_identical_weights(tmp_path):
+    run = tmp_path / "ddp"
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    _run([sys.executable, "-m", "torch.distributed.run", "--nproc_per_node=2", "--master_port=29561",
+          "-m", "locomotion.apps.train", *TINY, "max_iterations=2", "sim.num_threads=1", "save_rank_weights=true",
+          f"hydra.run.dir={run}"], env=env)
+    a, b = torch.load(run / "rank0_actor.pt"), torch.load(run / "rank1_actor.pt")
+    assert set(a) == set(b) and all(torch.equal(a[k], b[k]) for k in a)
+    cfg0 = (run / "config.yaml").read_text()
+    assert "seed: 0" in cfg0  # rank 0 logs; rank 1 ran with seed 1 on its own envs
