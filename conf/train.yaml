@@ -12,7 +12,8 @@ defaults:
 
 num_envs: 1024
 seed: 0
-max_iterations: 200
+max_iterations: 300
+max_time_min: 5.0      # the default run is "walking in 5 minutes": it stops at whichever limit comes first
 save_interval: 50
 torch_threads: 2
 sim:

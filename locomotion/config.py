@@ -57,6 +57,7 @@ class CommandCfg:
     heading_stiffness: float = 0.5
     resampling_time_s: float = 10.0
     standing_fraction: float = 0.02  # envs commanded to stand still
+    turn_in_place_fraction: float = 0.0  # envs commanded a yaw rate with zero linear velocity
     small_command_threshold: float = 0.2  # |v_xy| below this is set to zero (m/s)
     base_height: Optional[List[float]] = None  # z_ref range (m), seed 000; None: no height command
 
@@ -225,8 +226,9 @@ def validate_env(cfg) -> None:
     _check_range("task.commands.heading", c.heading, -math.pi - 1e-6, math.pi + 1e-6)
     _check_range("task.commands.base_height", c.base_height, 0.0)
     _check_positive("task.commands.resampling_time_s", c.resampling_time_s)
-    if not 0.0 <= c.standing_fraction <= 1.0:
-        raise ConfigError("task.commands.standing_fraction", f"must be in [0, 1], got {c.standing_fraction}")
+    for k in ("standing_fraction", "turn_in_place_fraction"):
+        if not 0.0 <= c[k] <= 1.0:
+            raise ConfigError(f"task.commands.{k}", f"must be in [0, 1], got {c[k]}")
     r = t.reset
     for k in ("joint_pos_noise_rad", "joint_vel_noise_rad_s", "base_lin_vel_noise_m_s",
               "base_ang_vel_noise_rad_s", "yaw_rad"):
@@ -294,6 +296,7 @@ class AlgoCfg:
 class TrainCfg(EnvCfg):
     algo: AlgoCfg = field(default_factory=AlgoCfg)
     max_iterations: int = 200
+    max_time_min: Optional[float] = None  # also stop (and save) after this much wall-clock training
     save_interval: int = 50  # checkpoint every K iterations (and at the end)
     resume: Optional[str] = None  # checkpoint to continue from (iteration, optimizer, normalizer, RNG)
     init_from: Optional[str] = None  # checkpoint whose actor/critic (and normalizers) start a new run
@@ -328,6 +331,8 @@ def validate_train(cfg) -> None:
     if "num_mini_batches" in a.ppo and cfg.num_envs * a.num_steps_per_env < a.ppo["num_mini_batches"]:
         raise ConfigError("algo.ppo.num_mini_batches", "more minibatches than samples per iteration")
     _check_positive("max_iterations", cfg.max_iterations)
+    if cfg.max_time_min is not None:
+        _check_positive("max_time_min", cfg.max_time_min)
     _check_positive("save_interval", cfg.save_interval)
     _check_positive("torch_threads", cfg.torch_threads)
     if cfg.device != "cpu" and not cfg.device.startswith("cuda"):

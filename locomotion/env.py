@@ -65,6 +65,7 @@ class LocomotionEnv(VecEnv):
         self.terminated = torch.zeros(self.num_envs, dtype=torch.bool)
         self.fault_counts = {}  # cause -> total count since start
         self.return_final_obs = False
+        self.sensors = {}  # lazily built scanners, keyed by their parameters
 
         self._prev_joint_vel = None
         self._started = False

@@ -110,3 +110,13 @@ def test_heading_mode_turns_towards_heading(env_cfg):
     env.command.heading_rad[:] = 0.5
     env.command.update(env.step_dt, env.state.base_quat_w)
     assert torch.allclose(env.command.vel[~env.command.standing, 2], torch.tensor(0.25), atol=0.02)
+
+
+def test_turn_in_place_fraction_zeroes_linear_commands(env_cfg):
+    env = LocomotionEnv(env_cfg(num_envs=400, **{"task.commands.turn_in_place_fraction": 0.5,
+                                                  "task.commands.standing_fraction": 0.0,
+                                                  "task.commands.lin_vel_x": [0.5, 1.0]}))
+    v = env.command.vel
+    turning = (v[:, :2] == 0).all(1)
+    assert 0.4 < turning.float().mean() < 0.6
+    assert torch.all(v[turning, 2] != 0)

@@ -3,12 +3,13 @@ name: velocity
 episode_length_s: 20.0
 commands:
   lin_vel_x: [-1.0, 1.0]
-  lin_vel_y: [-1.0, 1.0]
+  lin_vel_y: [-0.5, 0.5]
   ang_vel_z: [-1.0, 1.0]
   heading: [-3.14159, 3.14159]
-  heading_command: true
+  heading_command: false   # yaw rate sampled directly: learned ~2x faster than heading steering (docs/benchmarks.md)
   resampling_time_s: 10.0
   standing_fraction: 0.02
+  turn_in_place_fraction: 0.1   # in-place turning is learned last; give it its own share of commands
 actions:
   kind: joint_position
 observations:
@@ -40,7 +41,7 @@ rewards:   # legged_gym's velocity set; weights are per second (the env multipli
   lin_vel_z: {weight: -2.0}
   ang_vel_xy: {weight: -0.05}
   orientation: {weight: -0.0}
-  torques: {weight: -0.0002}
+  torques: {weight: -1.0e-5}
   dof_acc: {weight: -2.5e-7}
   action_rate: {weight: -0.01}
   feet_air_time: {weight: 1.0, params: {target_s: 0.5}}

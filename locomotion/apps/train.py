@@ -55,7 +55,7 @@ def train(cfg) -> Path:
     print(f"run dir {run_dir} | {env.num_envs} envs x {cfg.algo.num_steps_per_env} steps | "
           f"{cfg.max_iterations} iterations | start-up {startup:.1f} s", flush=True)
     t_learn = time.time()
-    runner.learn_until(int(cfg.max_iterations))
+    runner.learn_until(int(cfg.max_iterations), None if cfg.max_time_min is None else 60.0 * cfg.max_time_min)
     wall = time.time() - t_learn
     print(f"training wall time {wall:.1f} s (start-up {startup:.1f} s excluded)", flush=True)
     if cfg.save_rank_weights:

@@ -59,6 +59,10 @@ def set_rng_state(env, s: dict) -> None:
     env.gen.set_state(s["env"])
 
 
+class _TimeUp(Exception):
+    """Raised from the per-iteration log when the wall-clock budget is spent."""
+
+
 class Runner(OnPolicyRunner):
     def __init__(self, env, train_cfg: dict, log_dir: str | None, resolved_cfg: dict | None = None,
                  device: str = "cpu", quiet_build: bool = True):
@@ -67,6 +71,7 @@ class Runner(OnPolicyRunner):
             super().__init__(env, train_cfg, log_dir=log_dir, device=device)
         self.resolved_cfg = resolved_cfg
         self.total_iterations = None
+        self.deadline = None  # time.time() after which training stops (max_time_min)
         self._t0 = None
         self._rows = []
         self._rsl_log = self.logger.log
@@ -112,6 +117,8 @@ class Runner(OnPolicyRunner):
         elapsed = now - self._t0
         done = it - self._it0 + 1
         eta = elapsed / done * (total - 1 - it)
+        if self.deadline is not None:
+            eta = min(eta, max(0.0, self.deadline - now))
         steps = self.cfg["num_steps_per_env"] * self.env.num_envs * getattr(self, "gpu_world_size", 1)
         fps = steps / (kw["collect_time"] + kw["learn_time"])
         ret = float(np.mean(lg.rewbuffer)) if len(lg.rewbuffer) else float("nan")
@@ -127,6 +134,8 @@ class Runner(OnPolicyRunner):
                "collect_time_s": kw["collect_time"], "learn_time_s": kw["learn_time"],
                **{k: float(v) for k, v in kw["loss_dict"].items()}, **extras}
         self._write_row(row)
+        if self.deadline is not None and now >= self.deadline and it + 1 < total:
+            raise _TimeUp()
 
     def _mean_extras(self) -> dict:
         acc = {}
@@ -177,9 +186,18 @@ class Runner(OnPolicyRunner):
                 self.env.load_state_dict(infos["env_state"])
         return infos
 
-    def learn_until(self, total_iterations: int) -> None:
-        """Run until total_iterations are done (counting those a resumed checkpoint already did)."""
+    def learn_until(self, total_iterations: int, max_time_s: float | None = None) -> None:
+        """Run until total_iterations are done (counting those a resumed checkpoint already did),
+        or until max_time_s of wall-clock time has passed; either way the last iteration is saved."""
         self.total_iterations = total_iterations
+        self.deadline = None if max_time_s is None else time.time() + max_time_s
         remaining = total_iterations - self.current_learning_iteration
-        if remaining > 0:
+        if remaining <= 0:
+            return
+        try:
             self.learn(remaining, init_at_random_ep_len=self.current_learning_iteration == 0)
+        except _TimeUp:
+            if self.logger.writer is not None:
+                self.save(os.path.join(self.logger.log_dir, f"model_{self.current_learning_iteration}.pt"))
+                self.logger.stop_logging_writer()
+            print(f"time budget reached after iteration {self.current_learning_iteration + 1}", flush=True)

@@ -36,6 +36,7 @@ class VelocityCommand:
         self.vel[ids, 2] = _uniform(c.ang_vel_z, n, g)
         self.heading_rad[ids] = _uniform(c.heading, n, g)
         small = torch.linalg.norm(self.vel[ids, :2], dim=1) < c.small_command_threshold
+        small |= torch.rand(n, generator=g) < c.turn_in_place_fraction
         self.vel[ids[small], :2] = 0.0
         self.standing[ids] = torch.rand(n, generator=g) < c.standing_fraction
         self.vel[ids[self.standing[ids]]] = 0.0

@@ -64,7 +64,41 @@ def foot_air_time(env) -> torch.Tensor:
     return env.air_time.air_time_s
 
 
+def height_scan_feet(env, rings=None) -> torch.Tensor:
+    """Star pattern around each foot (4 x 52 for a quadruped), ground minus foot height (m)."""
+    from locomotion.sensors.height_scan import DEFAULT_RINGS, StarScanner
+    key = ("star", tuple(map(tuple, rings)) if rings else None)
+    scanner = env.sensors.get(key)
+    if scanner is None:
+        scanner = env.sensors[key] = StarScanner(rings or DEFAULT_RINGS)
+    return scanner.scan(env.terrain, env.state.foot_pos_w, env.state.base_quat_w)
+
+
+def height_scan_base(env, size_x_m: float = 1.6, size_y_m: float = 1.0, nx: int = 17, ny: int = 11) -> torch.Tensor:
+    """Grid under the base (legged_gym's 17 x 11 over 1.6 x 1.0 m), ground minus base height (m)."""
+    from locomotion.sensors.height_scan import GridScanner
+    key = ("grid", size_x_m, size_y_m, nx, ny)
+    scanner = env.sensors.get(key)
+    if scanner is None:
+        scanner = env.sensors[key] = GridScanner(size_x_m, size_y_m, nx, ny)
+    return scanner.scan(env.terrain, env.state.base_pos_w, env.state.base_quat_w)
+
+
+def foot_normals(env) -> torch.Tensor:
+    """Terrain normals under each foot (privileged), (N, 3 L)."""
+    if env.terrain is None:
+        return torch.tensor([0.0, 0.0, 1.0]).repeat(env.num_envs, env.info.num_legs)
+    xy = env.state.foot_pos_w[..., :2].numpy()
+    return torch.from_numpy(env.terrain.normal_at(xy[..., 0], xy[..., 1])).float().flatten(1)
+
+
+def thigh_contact(env) -> torch.Tensor:
+    """Upper-leg (penalized body) contacts (privileged)."""
+    return env.state.penalized_contact.float()
+
+
 TERMS = {f.__name__: f for f in (
+    height_scan_feet, height_scan_base, foot_normals, thigh_contact,
     base_lin_vel, base_ang_vel, projected_gravity, roll_pitch, base_height, velocity_command,
     base_height_command, joint_pos, joint_pos_rel, joint_vel, last_action, foot_contact,
     foot_contact_forces, foot_air_time)}

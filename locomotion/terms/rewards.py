@@ -93,11 +93,15 @@ def stand_still(env, command_threshold: float = 0.1) -> torch.Tensor:
 
 
 # --- feet and contacts ------------------------------------------------------------------
-def feet_air_time(env, target_s: float = 0.5, command_threshold: float = 0.1) -> torch.Tensor:
-    """sum over feet touching down this step of (swing time - target_s); only while commanded to move."""
+def feet_air_time(env, target_s: float = 0.5, command_threshold: float = 0.1, include_yaw: bool = True) -> torch.Tensor:
+    """sum over feet touching down this step of (swing time - target_s); only while commanded to move.
+
+    With include_yaw, a turn-in-place command counts as moving (legged_gym gates on v_xy only,
+    which leaves no reason to step while turning on the spot)."""
     at = env.air_time
     r = torch.sum((at.last_air_time_s - target_s) * at.first_contact, dim=1)
-    return r * (torch.linalg.norm(env.command.vel[:, :2], dim=1) > command_threshold)
+    cmd = env.command.vel if include_yaw else env.command.vel[:, :2]
+    return r * (torch.linalg.norm(cmd, dim=1) > command_threshold)
 
 
 def collision(env) -> torch.Tensor:
