@@ -65,6 +65,8 @@ class LocomotionEnv(VecEnv):
         self.terminated = torch.zeros(self.num_envs, dtype=torch.bool)
         self.fault_counts = {}  # cause -> total count since start
         self.return_final_obs = False
+        self._max_speed = float(t.max_joint_vel_rad_s)
+        self._episode_length_s = float(t.episode_length_s)
         self.sensors = {}  # lazily built scanners, keyed by their parameters
 
         self._prev_joint_vel = None
@@ -145,7 +147,7 @@ class LocomotionEnv(VecEnv):
         qpos, qvel = self.sim.qpos, self.sim.qvel
         speed = qvel.abs().amax(1)  # NaN propagates through amax
         faults["non_finite"] = ~(torch.isfinite(qpos.sum(1)) & torch.isfinite(speed))
-        faults["runaway_velocity"] = speed > float(self.cfg.task.max_joint_vel_rad_s)
+        faults["runaway_velocity"] = speed > self._max_speed
         masks = torch.stack(list(faults.values()))
         any_fault = masks.any(0)
         if any_fault.any():
@@ -165,11 +167,11 @@ class LocomotionEnv(VecEnv):
         log = {}
         if len(ids) == 0:
             return log
-        log.update(self.reward_manager.reset(ids, float(self.cfg.task.episode_length_s)))
+        log.update(self.reward_manager.reset(ids, self._episode_length_s))
         if self.curriculum is not None:
             if self._started:
                 walked = torch.linalg.norm(self.state.base_pos_w[ids, :2] - self.spawn_origins_w[ids, :2], dim=1)
-                asked = torch.linalg.norm(self.command.vel[ids, :2], dim=1) * self.cfg.task.episode_length_s
+                asked = torch.linalg.norm(self.command.vel[ids, :2], dim=1) * self._episode_length_s
                 self.curriculum.update(ids, walked, asked)
             self.spawn_origins_w[ids] = self.curriculum.origin(ids)
             for t, lvl in self.curriculum.mean_level_by_type().items():

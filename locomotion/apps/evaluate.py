@@ -81,7 +81,7 @@ def evaluate_velocity_grid(policy, train_cfg, envs_per_command=32, episode_lengt
             if t < settle:
                 continue
             s = env.state
-            ok = ~fell
+            ok = ~fell  # an env that falls later is masked out again at the end
             lin_err += torch.linalg.norm(s.base_lin_vel_b[:, :2] - cmd[:, :2], dim=1) * ok
             yaw_err += (s.base_ang_vel_b[:, 2] - cmd[:, 2]).abs() * ok
             speed += torch.linalg.norm(s.base_lin_vel_b[:, :2], dim=1) * ok
@@ -91,6 +91,10 @@ def evaluate_velocity_grid(policy, train_cfg, envs_per_command=32, episode_lengt
             count += 1
     rows = []
     weight = env.info.total_mass_kg * 9.81
+    survived = ~fell  # metrics: only envs that never fell, numerator and denominator alike
+    for acc in (lin_err, yaw_err, speed, power, torque):
+        acc *= survived
+    air *= survived[:, None]
     for i, (name, vx, vy, wz) in enumerate(commands):
         sl = slice(i * m, (i + 1) * m)
         ok = ~fell[sl]

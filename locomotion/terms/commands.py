@@ -15,7 +15,10 @@ class VelocityCommand:
     """Resampled every resampling_time_s; in heading mode the yaw rate steers to a sampled heading."""
 
     def __init__(self, cfg, num_envs: int, gen: torch.Generator):
-        self.cfg = cfg
+        from types import SimpleNamespace
+        from omegaconf import OmegaConf
+        # a plain namespace: OmegaConf attribute access is slow in the per-step path
+        self.cfg = SimpleNamespace(**OmegaConf.to_container(cfg, resolve=True)) if OmegaConf.is_config(cfg) else cfg
         self.gen = gen
         self.vel = torch.zeros(num_envs, 3)  # vx, vy (m/s, base frame), yaw rate (rad/s)
         self.heading_rad = torch.zeros(num_envs)
