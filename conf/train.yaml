@@ -8,6 +8,7 @@ defaults:
   - task: velocity
   - terrain: flat
   - algo: ppo
+  - randomization: none
   - _self_
 
 num_envs: 1024

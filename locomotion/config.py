@@ -168,8 +168,25 @@ class CurriculumCfg:
 
 
 @dataclass
+class RandomizationCfg:
+    """Ranges [min, max] redrawn per env at reset; null turns an entry off (conf/randomization/)."""
+
+    name: str = "none"
+    friction: Optional[List[float]] = None  # contact friction coefficient (seed 001 Table 2: [0.8, 1.0])
+    motor_strength: Optional[List[float]] = None  # scale of every actuator's torque limit
+    added_base_mass_kg: Optional[List[float]] = None  # seed 001: [-0.94, 0.94]
+    com_offset_m: Optional[List[float]] = None  # base centre-of-mass shift, each axis
+    kp_scale: Optional[List[float]] = None
+    kd_scale: Optional[List[float]] = None
+    action_latency_steps: Optional[List[int]] = None  # delay of new targets, in physics substeps
+    push_interval_s: Optional[float] = None
+    push_velocity_m_s: float = 1.0
+
+
+@dataclass
 class EnvCfg:
     num_envs: int = 1024
+    randomization: RandomizationCfg = field(default_factory=RandomizationCfg)
     curriculum: CurriculumCfg = field(default_factory=CurriculumCfg)
     robot: RobotCfg = field(default_factory=RobotCfg)
     task: TaskCfg = field(default_factory=TaskCfg)
@@ -268,6 +285,14 @@ def validate_env(cfg) -> None:
     except ValueError as e:  # "terrain config: <key>: <what>"
         key, _, what = str(e).removeprefix("terrain config: ").partition(": ")
         raise ConfigError(f"terrain.{key}", what or key) from None
+    rz = cfg.randomization
+    for k in ("friction", "motor_strength", "kp_scale", "kd_scale"):
+        _check_range(f"randomization.{k}", rz[k], 0.0)
+    _check_range("randomization.added_base_mass_kg", rz.added_base_mass_kg)
+    _check_range("randomization.com_offset_m", rz.com_offset_m)
+    _check_range("randomization.action_latency_steps", rz.action_latency_steps, 0, cfg.sim.decimation)
+    if rz.push_interval_s is not None:
+        _check_positive("randomization.push_interval_s", rz.push_interval_s)
     cu = cfg.curriculum
     _check_positive("curriculum.max_init_level", cu.max_init_level, allow_zero=True)
     _check_positive("curriculum.move_up_fraction", cu.move_up_fraction)

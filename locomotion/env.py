@@ -25,6 +25,8 @@ from locomotion.state import EnvState
 from locomotion.terms import actions, events, terminations
 from locomotion.terms.commands import VelocityCommand
 from locomotion.terms.curriculum import TerrainCurriculum
+from locomotion.terms.randomization import DomainRandomization
+from locomotion.sensors.history import History
 from locomotion.terms.observations import ObservationManager
 from locomotion.terms.rewards import RewardManager
 
@@ -46,6 +48,9 @@ class LocomotionEnv(VecEnv):
 
         self.model, self.info = build_scene(cfg.robot, cfg.sim, add_ground=ground)
         self.sim = BatchSim(self.model, self.num_envs, int(cfg.sim.num_threads))
+        self.randomization = DomainRandomization(cfg.randomization, self)
+        if not self.randomization.active:
+            self.randomization = None
         self.decimation = int(cfg.sim.decimation)
         self.step_dt = self.decimation * float(cfg.sim.timestep_s)  # policy period (s)
         self.max_episode_length = int(np.ceil(cfg.task.episode_length_s / self.step_dt))
@@ -74,6 +79,7 @@ class LocomotionEnv(VecEnv):
         self._reset_envs(torch.arange(self.num_envs))
         self._started = True
         self.state = EnvState.read(self.sim, self.info, None, self.step_dt)
+        self.history = History(self)
         self._obs = self.obs_manager.compute(self)
 
     # ------------------------------------------------------------------ helpers for terms
@@ -91,8 +97,16 @@ class LocomotionEnv(VecEnv):
 
     def step(self, action: torch.Tensor):
         self.action_term.process(action.to("cpu"))
-        self.action_term.apply(self.sim.ctrl)
-        faults = self.sim.step(self.decimation)
+        rz = self.randomization
+        if rz is not None and rz.cfg.action_latency_steps is not None:
+            old = self.sim.ctrl.clone()
+            self.action_term.apply(self.sim.ctrl)
+            faults = self.sim.step_with_latency(self.decimation, rz.latency_steps, old, self.sim.ctrl.clone())
+        else:
+            self.action_term.apply(self.sim.ctrl)
+            faults = self.sim.step(self.decimation)
+        if rz is not None:
+            rz.push(self.step_dt)
 
         self.episode_length_buf += 1
         self._prev_joint_vel = self.state.joint_vel
@@ -136,6 +150,7 @@ class LocomotionEnv(VecEnv):
         if len(ids):
             self.state = EnvState.read(self.sim, self.info, None, self.step_dt)
             self.state.joint_acc[:] = 0.0
+        self.history.push(self, ids)
         self._obs = self.obs_manager.compute(self)
         extras = {"time_outs": time_outs.to(self.device), "log": log, "terminated": terminated}
         if final_obs is not None:
@@ -176,6 +191,8 @@ class LocomotionEnv(VecEnv):
             self.spawn_origins_w[ids] = self.curriculum.origin(ids)
             for t, lvl in self.curriculum.mean_level_by_type().items():
                 log[f"Curriculum/level_{t}"] = lvl
+        if self.randomization is not None:
+            self.randomization.reset(ids)
         qpos, qvel = events.reset_robot(self, ids)
         self.sim.reset(ids.numpy(), qpos, qvel)
         self.sim.ctrl[ids] = 0.0

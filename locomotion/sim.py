@@ -50,8 +50,8 @@ class BatchSim:
     def nthread(self) -> int:
         return self.batch.nthread
 
-    def step(self, nstep: int) -> Dict[str, torch.Tensor]:
-        """Advance every env by nstep physics substeps; return per-cause fault masks (N,) bool.
+    def step(self, nstep: int, ids: np.ndarray | None = None) -> Dict[str, torch.Tensor]:
+        """Advance envs ids (all if None) by nstep physics substeps; return per-cause fault masks (N,) bool.
 
         An env whose MuJoCo call raised keeps its pre-step state; MuJoCo's own
         warnings (bad qacc: it resets that data itself) are reported, not raised.
@@ -60,12 +60,16 @@ class BatchSim:
         t_before = self.time.copy()
         raised = np.zeros(self.num_envs, dtype=bool)
         try:
-            self.batch.step(nstep=nstep)
+            self.batch.step(ids, nstep=nstep)
         except mujoco.batch.SimulationError as e:
             raised[e.ids] = True
         faults["mujoco_error"] = torch.from_numpy(raised)
         # MuJoCo resets a sim's data itself on NaN/huge qpos, qvel or qacc; its clock then restarts
-        expected = t_before + nstep * self.dt
+        expected = t_before.copy()
+        if ids is None:
+            expected += nstep * self.dt
+        else:
+            expected[ids] += nstep * self.dt
         faults["mujoco_reset"] = torch.from_numpy(~raised & (np.abs(self.time - expected) > 0.5 * self.dt))
         counts = self.batch.warning[:, self._warn_ids, 0]
         rose = counts > self._warn_seen
@@ -73,6 +77,22 @@ class BatchSim:
         rose_t = torch.from_numpy(rose)
         for i, name in enumerate(_WARNINGS):
             faults[name] = rose_t[:, i]
+        return faults
+
+    def step_with_latency(self, nstep: int, latency: torch.Tensor, old_ctrl: torch.Tensor,
+                          new_ctrl: torch.Tensor) -> Dict[str, torch.Tensor]:
+        """Envs with latency L (substeps) run L substeps on old_ctrl, then nstep - L on new_ctrl."""
+        faults = None
+        self.ctrl[:] = old_ctrl
+        for lat in sorted(set(latency.tolist())):
+            ids = torch.nonzero(latency == lat).flatten()
+            if lat > 0:
+                f = self.step(int(lat), ids.numpy())
+                faults = f if faults is None else {k: faults[k] | f[k] for k in f}
+            self.ctrl[ids] = new_ctrl[ids]
+            if nstep - lat > 0:
+                f = self.step(int(nstep - lat), ids.numpy())
+                faults = f if faults is None else {k: faults[k] | f[k] for k in f}
         return faults
 
     def reset(self, ids: np.ndarray, qpos: torch.Tensor, qvel: torch.Tensor) -> None:

@@ -96,17 +96,17 @@ def test_unstable_env_is_reset_and_counted(env_cfg):
 def test_commands_respect_ranges_and_standing(env_cfg):
     env = LocomotionEnv(env_cfg(num_envs=256, **{"task.commands.lin_vel_x": [0.2, 0.5],
                                                   "task.commands.heading_command": False,
-                                                  "task.commands.standing_fraction": 0.5}))
+                                                  "task.commands.standing_fraction": 0.5,
+                                                  "task.commands.turn_in_place_fraction": 0.0}))
     v = env.command.vel
     moving = ~env.command.standing
     assert torch.all(v[moving, 0] >= 0.2) and torch.all(v[moving, 0] <= 0.5)
-    assert torch.all(v[~env.command.standing] != 0).item() or True
     assert torch.all(v[env.command.standing] == 0)
     assert 0.35 < env.command.standing.float().mean() < 0.65
 
 
 def test_heading_mode_turns_towards_heading(env_cfg):
-    env = LocomotionEnv(env_cfg(**{"task.reset.yaw_rad": [0, 0]}))
+    env = LocomotionEnv(env_cfg(**{"task.reset.yaw_rad": [0, 0], "task.commands.heading_command": True}))
     env.command.heading_rad[:] = 0.5
     env.command.update(env.step_dt, env.state.base_quat_w)
     assert torch.allclose(env.command.vel[~env.command.standing, 2], torch.tensor(0.25), atol=0.02)

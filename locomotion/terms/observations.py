@@ -97,7 +97,32 @@ def thigh_contact(env) -> torch.Tensor:
     return env.state.penalized_contact.float()
 
 
+def joint_pos_rel_history(env, length: int = 3) -> torch.Tensor:
+    """The last `length` joint-position residuals (seed 004: 3 x 12), newest first."""
+    return env.history.get("joint_pos_rel", length)
+
+
+def joint_vel_history(env, length: int = 2) -> torch.Tensor:
+    return env.history.get("joint_vel", length)
+
+
+def action_history(env, length: int = 2) -> torch.Tensor:
+    return env.history.get("action", length)
+
+
+def randomized_params(env) -> torch.Tensor:
+    """The physical parameters domain randomization drew for each env (privileged), nominal when off."""
+    from locomotion.terms.randomization import PARAM_NAMES
+    if env.randomization is None:
+        out = torch.zeros(env.num_envs, len(PARAM_NAMES))
+        out[:, [1, 6, 7]] = 1.0
+        out[:, 0] = float(env.model.geom_friction[:, 0].max())
+        return out
+    return env.randomization.params
+
+
 TERMS = {f.__name__: f for f in (
+    joint_pos_rel_history, joint_vel_history, action_history, randomized_params,
     height_scan_feet, height_scan_base, foot_normals, thigh_contact,
     base_lin_vel, base_ang_vel, projected_gravity, roll_pitch, base_height, velocity_command,
     base_height_command, joint_pos, joint_pos_rel, joint_vel, last_action, foot_contact,

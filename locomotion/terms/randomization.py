@@ -1,0 +1,109 @@
+"""Domain randomization through per-sim model fields (mujoco.batch `expand`), redrawn at reset,
+plus random pushes and action latency. Each entry is a range in conf/randomization/*.yaml; null
+switches it off, and `randomization=none` switches all of them off.
+
+The drawn values are kept per env (`params`, the privileged `randomized_params` observation):
+friction coefficient, motor strength scale, added base mass (kg), base CoM offset (m, xyz),
+kp scale, kd scale.
+"""
+from __future__ import annotations
+
+import numpy as np
+import torch
+
+PARAM_NAMES = ("friction", "motor_strength", "added_base_mass_kg", "com_offset_x_m", "com_offset_y_m",
+               "com_offset_z_m", "kp_scale", "kd_scale")
+
+
+def _uniform(lo_hi, n: int, gen: torch.Generator) -> torch.Tensor:
+    lo, hi = float(lo_hi[0]), float(lo_hi[1])
+    return lo + (hi - lo) * torch.rand(n, generator=gen)
+
+
+class DomainRandomization:
+    def __init__(self, cfg, env):
+        self.cfg, self.env = cfg, env
+        n, m, info = env.num_envs, env.model, env.info
+        self.params = torch.zeros(n, len(PARAM_NAMES))
+        self.params[:, [1, 6, 7]] = 1.0  # unit scales
+        self.params[:, 0] = float(m.geom_friction[:, 0].max())  # nominal: MuJoCo mixes a pair's friction by max
+        sim = env.sim
+        self._act = info.actuator_ids
+        self._base = info.base_body_id
+        self._nominal = {
+            "forcerange": m.actuator_forcerange[self._act].copy(),
+            "gain": m.actuator_gainprm[self._act, 0].copy(),
+            "bias": m.actuator_biasprm[self._act, :3].copy(),
+            "mass": float(m.body_mass[self._base]),
+            "ipos": m.body_ipos[self._base].copy(),
+        }
+        c = cfg
+        self._fields = {}
+        if c.friction is not None:
+            self._fields["geom_friction"] = sim.expand("geom_friction")
+        if c.motor_strength is not None:
+            self._fields["actuator_forcerange"] = sim.expand("actuator_forcerange")
+        if c.kp_scale is not None or c.kd_scale is not None:
+            self._fields["actuator_gainprm"] = sim.expand("actuator_gainprm")
+            self._fields["actuator_biasprm"] = sim.expand("actuator_biasprm")
+        if c.added_base_mass_kg is not None:
+            self._fields["body_mass"] = sim.expand("body_mass")
+        if c.com_offset_m is not None:
+            self._fields["body_ipos"] = sim.expand("body_ipos")
+        self.latency_steps = torch.zeros(n, dtype=torch.long)
+        self.push_timer_s = torch.zeros(n)
+
+    @property
+    def active(self) -> bool:
+        return bool(self._fields) or self.cfg.action_latency_steps is not None or self.cfg.push_interval_s is not None
+
+    def reset(self, ids: torch.Tensor) -> None:
+        """Draw new physical parameters for envs ids and write them into their per-sim model fields."""
+        if len(ids) == 0:
+            return
+        c, g, n, f, nom = self.cfg, self.env.gen, len(ids), self._fields, self._nominal
+        idx = ids.numpy()
+        if c.friction is not None:
+            mu = _uniform(c.friction, n, g)
+            self.params[ids, 0] = mu
+            f["geom_friction"][idx, :, 0] = mu.numpy()[:, None]  # every geom: MuJoCo mixes pairs by max
+        if c.motor_strength is not None:
+            s = _uniform(c.motor_strength, n, g)
+            self.params[ids, 1] = s
+            f["actuator_forcerange"][idx[:, None], self._act] = nom["forcerange"][None] * s.numpy()[:, None, None]
+        if c.added_base_mass_kg is not None:
+            dm = _uniform(c.added_base_mass_kg, n, g)
+            self.params[ids, 2] = dm
+            f["body_mass"][idx, self._base] = nom["mass"] + dm.numpy()
+        if c.com_offset_m is not None:
+            off = torch.stack([_uniform(c.com_offset_m, n, g) for _ in range(3)], 1)
+            self.params[ids, 3:6] = off
+            f["body_ipos"][idx, self._base] = nom["ipos"][None] + off.numpy()
+        if c.kp_scale is not None or c.kd_scale is not None:
+            kp = _uniform(c.kp_scale, n, g) if c.kp_scale is not None else torch.ones(n)
+            kd = _uniform(c.kd_scale, n, g) if c.kd_scale is not None else torch.ones(n)
+            self.params[ids, 6], self.params[ids, 7] = kp, kd
+            gain = nom["gain"][None] * kp.numpy()[:, None]
+            f["actuator_gainprm"][idx[:, None], self._act, 0] = gain
+            f["actuator_biasprm"][idx[:, None], self._act, 1] = -gain
+            f["actuator_biasprm"][idx[:, None], self._act, 2] = nom["bias"][None, :, 2] * kd.numpy()[:, None]
+        if "body_mass" in f or "body_ipos" in f:
+            self.env.sim.batch.set_const(idx)  # derived inertia quantities follow the new mass/CoM
+        if c.action_latency_steps is not None:
+            lo, hi = int(c.action_latency_steps[0]), int(c.action_latency_steps[1])
+            self.latency_steps[ids] = torch.randint(lo, hi + 1, (n,), generator=g)
+        if c.push_interval_s is not None:
+            self.push_timer_s[ids] = float(c.push_interval_s)
+
+    def push(self, dt: float) -> None:
+        """Every push_interval_s, add a random horizontal velocity (m/s) to the base."""
+        if self.cfg.push_interval_s is None:
+            return
+        self.push_timer_s -= dt
+        due = torch.nonzero(self.push_timer_s <= 0).flatten()
+        if len(due) == 0:
+            return
+        v = self.env.info.base_qvel_adr
+        kick = float(self.cfg.push_velocity_m_s) * (2 * torch.rand(len(due), 2, generator=self.env.gen) - 1)
+        self.env.sim.qvel[due, v:v + 2] += kick.double()
+        self.push_timer_s[due] = float(self.cfg.push_interval_s)

@@ -1,0 +1,68 @@
+"""Domain randomization writes per-sim model fields that change the physics; history terms shift."""
+import numpy as np
+import torch
+
+from locomotion.config import ObsTermCfg
+from locomotion.env import LocomotionEnv
+from locomotion.envcfg import make_env_cfg
+
+DR = {"randomization.friction": [0.3, 1.2], "randomization.motor_strength": [0.5, 1.0],
+      "randomization.added_base_mass_kg": [-1.0, 1.0], "randomization.com_offset_m": [-0.02, 0.02],
+      "randomization.kp_scale": [0.8, 1.2], "randomization.kd_scale": [0.8, 1.2]}
+
+
+def test_randomized_fields_are_drawn_per_env_within_range_and_used_by_mujoco():
+    env = LocomotionEnv(make_env_cfg(num_envs=16, **{"sim.num_threads": 1, **DR}))
+    p = env.randomization.params
+    assert torch.all((p[:, 0] >= 0.3) & (p[:, 0] <= 1.2)) and p[:, 0].std() > 0.05
+    b = env.info.base_body_id
+    for i in (0, 7):
+        m = env.sim.batch.get_model(i)
+        assert np.isclose(m.geom_friction[0, 0], p[i, 0].item())
+        assert np.isclose(m.body_mass[b], env.model.body_mass[b] + p[i, 2].item())
+        a = env.info.actuator_ids[0]
+        assert np.isclose(m.actuator_forcerange[a, 1], env.model.actuator_forcerange[a, 1] * p[i, 1].item())
+        assert np.isclose(m.actuator_gainprm[a, 0], env.info.kp[0] * p[i, 6].item())
+        assert np.isclose(m.actuator_biasprm[a, 1], -m.actuator_gainprm[a, 0])
+    # the heavier robot presses harder on the ground: the physics reads the per-sim mass
+    for _ in range(60):
+        env.step(torch.zeros(16, 12))
+    fz = env.state.foot_force_w[..., 2].sum(1)
+    mass = env.info.total_mass_kg + p[:, 2]
+    assert torch.corrcoef(torch.stack([fz, mass]))[0, 1] > 0.9
+
+
+def test_latency_delays_the_new_targets_by_whole_substeps():
+    env = LocomotionEnv(make_env_cfg(num_envs=2, **{"sim.num_threads": 1, "randomization.action_latency_steps": [0, 0],
+                                                     "task.reset.joint_vel_noise_rad_s": [0, 0]}))
+    env.randomization.latency_steps[:] = torch.tensor([0, 3])
+    a = torch.zeros(2, 12)
+    a[:, 2] = 2.0  # a large knee step
+    q0 = env.sim.qpos[:, env.info.qpos_adr[2]].clone()
+    env.step(a)
+    moved = (env.sim.qpos[:, env.info.qpos_adr[2]] - q0).abs()
+    assert moved[0] > 2 * moved[1]  # the delayed env had one substep on the new target, the other four
+
+
+def test_pushes_kick_the_base_at_their_interval():
+    env = LocomotionEnv(make_env_cfg(num_envs=8, **{"sim.num_threads": 1, "randomization.push_interval_s": 0.1,
+                                                     "randomization.push_velocity_m_s": 1.0}))
+    speeds = []
+    for _ in range(6):
+        env.step(torch.zeros(8, 12))
+        speeds.append(torch.linalg.norm(env.state.base_lin_vel_w[:, :2], dim=1).max().item())
+    assert max(speeds) > 0.3
+
+
+def test_history_terms_hold_the_last_steps_newest_first():
+    cfg = make_env_cfg(num_envs=3, **{"sim.num_threads": 1})
+    cfg.task.observations.critic.terms["action_history"] = ObsTermCfg(params={"length": 2})
+    cfg.task.observations.critic.terms["randomized_params"] = ObsTermCfg()
+    env = LocomotionEnv(cfg)
+    a1, a2 = torch.full((3, 12), 0.1), torch.full((3, 12), -0.2)
+    env.step(a1)
+    obs, *_ = env.step(a2)
+    sl = env.obs_manager.term_slices("critic")["action_history"]
+    h = obs["critic"][:, sl].reshape(3, 2, 12)
+    assert torch.allclose(h[:, 0], a2) and torch.allclose(h[:, 1], a1)
+    assert env.history.get("joint_pos_rel", 3).shape == (3, 36)
