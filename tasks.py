@@ -49,7 +49,7 @@ def main(argv):
     if job == "train":
         cmd = [BIN / "train", *rest]
     else:
-        cmd = [PY, "-m", "pytest", *(rest or ["tests"])]
+        cmd = [PY, "-m", "pytest", "-q", *(rest or ["tests"])]
     return subprocess.run([str(c) for c in cmd], cwd=ROOT, env=env).returncode
 
 

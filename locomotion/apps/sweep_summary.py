@@ -41,10 +41,10 @@ def read_job(job: Path) -> dict | None:
 
 
 def rank_key(j: dict):
-    v = j.get("eval_lin_vel_error_m_s", math.nan)
-    if math.isnan(v):
-        v = j.get("train_lin_vel_error_m_s", math.nan)
-    return (math.isnan(v), v)
+    """Evaluated lin-vel error first (NaN last), then the training-time error as a tie-break."""
+    ev = j.get("eval_lin_vel_error_m_s", math.nan)
+    tr = j.get("train_lin_vel_error_m_s", math.nan)
+    return (math.isnan(ev), ev if not math.isnan(ev) else 0.0, math.isnan(tr), tr)
 
 
 def summarize(sweep_dir: str | Path) -> list[dict]:
