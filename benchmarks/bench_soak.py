@@ -34,7 +34,7 @@ def main():
     a, overrides = p.parse_known_args()
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
-    cmd = [sys.executable, "-m", "locomotion.apps.train", "max_iterations=100000", "save_interval=100",
+    cmd = [sys.executable, "-m", "locomotion.apps.train", "max_iterations=100000", "max_time_min=null", "save_interval=100",
            f"hydra.run.dir={out}/run", *overrides]
     proc = subprocess.Popen(cmd, cwd=ROOT, stdout=open(out / "train.log", "w"), stderr=subprocess.STDOUT)
     t0, rows = time.time(), []

@@ -1,6 +1,7 @@
 # replay checkpoint=outputs/<run>/model_199.pt [terrain=stairs] [video=true] [command=[0.5,0,0]]
 defaults:
   - replay_schema
+  - terrain: null
   - _self_
 hydra:
   run:

@@ -331,6 +331,8 @@ class TrainCfg(EnvCfg):
     export: bool = True  # TorchScript + ONNX of the final policy into <run>/exported
     evaluate_at_end: bool = False  # run `evaluate` on the final checkpoint; train returns its metric (sweeps)
     sweep_metric: str = "lin_vel_error_m_s"  # the evaluate summary key a sweep optimizes
+    video_every: int = 0  # every K iterations, record env 0 for video_length_s into <run>/videos/ (0: never)
+    video_length_s: float = 4.0
     save_rank_weights: bool = False  # torchrun: every process writes rank<r>_actor.pt at the end (to check sync)
 
 
@@ -360,6 +362,8 @@ def validate_train(cfg) -> None:
         _check_positive("max_time_min", cfg.max_time_min)
     _check_positive("save_interval", cfg.save_interval)
     _check_positive("torch_threads", cfg.torch_threads)
+    _check_positive("video_every", cfg.video_every, allow_zero=True)
+    _check_positive("video_length_s", cfg.video_length_s)
     if cfg.device != "cpu" and not cfg.device.startswith("cuda"):
         raise ConfigError("device", f"expected 'cpu' or 'cuda[:i]', got {cfg.device!r}")
     from pathlib import Path
@@ -431,7 +435,7 @@ class ReplayCfg:
     checkpoint: str = MISSING
     duration_s: float = 10.0
     num_envs: int = 4
-    terrain: Optional[str] = None  # a conf/terrain/<name>.yaml; None: the checkpoint's own terrain
+    terrain: Optional[TerrainSchemaCfg] = None  # `terrain=<conf/terrain/name>`; None: the checkpoint's own
     command: Optional[List[float]] = None  # fixed [vx, vy, yaw rate]; None: the task's resampled commands
     rrd: bool = True
     video: bool = False
@@ -451,9 +455,12 @@ def validate_replay(cfg) -> None:
     if cfg.command is not None and len(cfg.command) != 3:
         raise ConfigError("command", f"expected [vx, vy, yaw_rate], got {list(cfg.command)}")
     if cfg.terrain is not None:
-        conf = Path(__file__).resolve().parent.parent / "conf" / "terrain"
-        if not (conf / f"{cfg.terrain}.yaml").is_file():
-            known = sorted(p.stem for p in conf.glob("*.yaml"))
-            raise ConfigError("terrain", f"unknown terrain {cfg.terrain!r}; known: {', '.join(known)}")
+        from omegaconf import OmegaConf
+        from terrains.config import TerrainConfig
+        try:
+            TerrainConfig.from_dict(OmegaConf.to_container(cfg.terrain, resolve=True)).validate()
+        except ValueError as e:
+            key, _, what = str(e).removeprefix("terrain config: ").partition(": ")
+            raise ConfigError(f"terrain.{key}", what or key) from None
     if not (cfg.rrd or cfg.video):
         raise ConfigError("rrd", "nothing to write: set rrd=true or video=true")

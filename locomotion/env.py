@@ -73,6 +73,7 @@ class LocomotionEnv(VecEnv):
         self._max_speed = float(t.max_joint_vel_rad_s)
         self._episode_length_s = float(t.episode_length_s)
         self.sensors = {}  # lazily built scanners, keyed by their parameters
+        self.recorder, self.recorder_steps_left = None, 0
 
         self._prev_joint_vel = None
         self._started = False
@@ -152,6 +153,12 @@ class LocomotionEnv(VecEnv):
             self.state.joint_acc[:] = 0.0
         self.history.push(self, ids)
         self._obs = self.obs_manager.compute(self)
+        if self.recorder is not None:  # a training-time video (Runner.video_every)
+            self.recorder.log_step()
+            self.recorder_steps_left -= 1
+            if self.recorder_steps_left <= 0:
+                self.recorder.close()
+                self.recorder = None
         extras = {"time_outs": time_outs.to(self.device), "log": log, "terminated": terminated}
         if final_obs is not None:
             extras["final_obs"] = final_obs

@@ -74,3 +74,20 @@ def test_headless_mp4_has_the_expected_frames_and_size(checkpoint, tmp_path):
     frames = iio.imread(tmp_path / "r.mp4")
     assert frames.shape == (20, 240, 320, 3)
     assert frames.std() > 5  # not a blank image
+
+
+def test_train_records_a_video_every_k_iterations(tmp_path):
+    pytest.importorskip("imageio_ffmpeg")
+    import imageio.v3 as iio
+    run = tmp_path / "run"
+    cmd = [sys.executable, "-m", "locomotion.apps.train", "num_envs=8", "algo.num_steps_per_env=5", "max_iterations=4",
+           "video_every=2", "video_length_s=0.1", "sim.num_threads=1", "torch_threads=1", "export=false",
+           f"hydra.run.dir={run}"]
+    p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=180,
+                       env=dict(os.environ, MUJOCO_GL=os.environ.get("MUJOCO_GL", "egl")))
+    assert p.returncode == 0, p.stderr[-2000:]
+    if "video disabled" in p.stdout:
+        pytest.skip("offscreen rendering unavailable")
+    videos = sorted((run / "videos").glob("it_*.mp4"))
+    assert [v.name for v in videos] == ["it_00002.mp4"]  # iteration 4 is the last: nothing left to record
+    assert iio.imread(videos[0]).shape[0] == 5

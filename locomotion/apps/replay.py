@@ -20,14 +20,13 @@ ConfigStore.instance().store(name="replay_schema", node=ReplayCfg)
 def replay(cfg) -> dict:
     from locomotion.apps.evaluate import load_policy, run_config
     from locomotion.env import LocomotionEnv
-    from locomotion.envcfg import CONF_DIR
     from locomotion.learn.replay import RerunRecorder, VideoRecorder, rollout
     train_cfg = run_config(cfg.checkpoint)
     train_cfg.num_envs = int(cfg.num_envs)
     train_cfg.seed = int(cfg.seed)
     train_cfg.sim.num_threads = int(cfg.num_threads)
     if cfg.terrain is not None:
-        train_cfg.terrain = OmegaConf.merge(train_cfg.terrain, OmegaConf.load(Path(CONF_DIR) / "terrain" / f"{cfg.terrain}.yaml"))
+        train_cfg.terrain = cfg.terrain
     env = LocomotionEnv(train_cfg)
     policy = load_policy(cfg.checkpoint, env, train_cfg)
     out = Path(cfg.out_dir or Path(cfg.checkpoint).parent)

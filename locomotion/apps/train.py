@@ -43,6 +43,7 @@ def train(cfg) -> Path:
     env = make_env(cfg)
     runner = Runner(env, rsl_rl_cfg(cfg), log_dir=str(run_dir) if rank == 0 else None,
                     resolved_cfg=to_container(cfg), device=cfg.device)
+    runner.video_every, runner.video_length_s = int(cfg.video_every), float(cfg.video_length_s)
     if cfg.resume:
         runner.load(cfg.resume)
         print(f"resumed from {cfg.resume} at iteration {runner.current_learning_iteration}", flush=True)

@@ -134,8 +134,23 @@ class Runner(OnPolicyRunner):
                "collect_time_s": kw["collect_time"], "learn_time_s": kw["learn_time"],
                **{k: float(v) for k, v in kw["loss_dict"].items()}, **extras}
         self._write_row(row)
+        self._maybe_start_video(it + 1)
         if self.deadline is not None and now >= self.deadline and it + 1 < total:
             raise _TimeUp()
+
+    def _maybe_start_video(self, iteration: int) -> None:
+        """Every video_every iterations, record env 0 during the next rollout(s) (env.step feeds the recorder)."""
+        every = int(getattr(self, "video_every", 0) or 0)
+        if not every or iteration % every or self.logger.log_dir is None or getattr(self.env, "recorder", None):
+            return
+        from locomotion.learn.replay import VideoRecorder
+        path = Path(self.logger.log_dir) / "videos" / f"it_{iteration:05d}.mp4"
+        try:
+            self.env.recorder = VideoRecorder(self.env, path)
+            self.env.recorder_steps_left = int(round(self.video_length_s / self.env.step_dt))
+        except Exception as e:  # no offscreen OpenGL: training goes on without videos
+            print(f"video disabled: {str(e).splitlines()[0]}", flush=True)
+            self.video_every = 0
 
     def _mean_extras(self) -> dict:
         acc = {}
