@@ -48,7 +48,7 @@ def test_rrd_has_the_scene_and_the_simulators_base_position(checkpoint, tmp_path
                 t = rb.column("sim_time").cast("int64").to_pylist()
                 xyz = rb.column("Transform3D:translation").to_pylist()
                 trunk_rows += list(zip(t, xyz))
-    for p in ("/world/terrain", "/world/env0/trunk", "/world/env1/FR_foot", "/world/env0/contact_forces",
+    for p in ("/world/terrain", "/world/env0/trunk", "/world/env0/height_scan", "/world/env1/FR_foot", "/world/env0/contact_forces",
               "/plots/velocity/vx", "/plots/velocity/vx_cmd", "/plots/reward/total",
               "/plots/reward/tracking_lin_vel", "/plots/joint_pos/FR_calf_joint", "/plots/torque/RL_hip_joint",
               "/plots/foot_height/leg3"):

@@ -5,6 +5,7 @@ The recorder runs a policy on a LocomotionEnv and, per policy step, logs for K e
   world/env{i}/{body}                 body poses (Transform3D, quaternion xyzw) on the `sim_time` timeline
   world/env{i}/{body}/geom{j}         static primitives/meshes in the body frame
   world/env{i}/contact_forces         foot ground-reaction forces as arrows
+  world/env{i}/height_scan            the star-pattern samples around each foot, coloured by height
   plots/...                           env 0: commanded vs actual velocity, reward terms, joints, feet, torques
 """
 from __future__ import annotations
@@ -57,6 +58,8 @@ class RerunRecorder:
         robot_bodies = [b for b in range(1, env.model.nbody)]
         self.bodies = [(b, mujoco.mj_id2name(env.model, mujoco.mjtObj.mjOBJ_BODY, b) or f"body{b}") for b in robot_bodies]
         self.steps = 0
+        from locomotion.sensors.height_scan import StarScanner
+        self.scanner = StarScanner()
         self._log_static()
 
     def _log_static(self):
@@ -94,6 +97,14 @@ class RerunRecorder:
                 rec.log(f"world/env{i}/{name}", rr.Transform3D(translation=d.xpos[b], quaternion=rr.Quaternion(
                     xyzw=_wxyz_to_xyzw(d.xquat[b]))))
             feet = d.xpos[env.info.foot_body_ids]
+            foot_t = torch.as_tensor(feet, dtype=torch.float32)[None]
+            quat_t = torch.as_tensor(d.qpos[env.info.base_qpos_adr + 3:env.info.base_qpos_adr + 7],
+                                     dtype=torch.float32)[None]
+            xy = self.scanner.points_w(foot_t, quat_t)[0].reshape(-1, 2).numpy()
+            z = env.terrain.height_at(xy[:, 0], xy[:, 1]) if env.terrain is not None else np.zeros(len(xy))
+            rel = np.clip((z - feet[:, 2].repeat(self.scanner.points_per_foot) + 0.25) / 0.5, 0, 1)
+            colors = np.stack([255 * rel, 80 + 0 * rel, 255 * (1 - rel)], 1).astype(np.uint8)
+            rec.log(f"world/env{i}/height_scan", rr.Points3D(np.column_stack([xy, z]), colors=colors, radii=0.008))
             rec.log(f"world/env{i}/contact_forces", rr.Arrows3D(
                 origins=feet, vectors=s.foot_force_w[i].numpy() * FORCE_ARROW_M_PER_N, colors=[[230, 60, 60]]))
         cmd = env.command.vel[0]
