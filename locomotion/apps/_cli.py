@@ -25,7 +25,10 @@ def one_line(exc: BaseException) -> str:
     while e is not None:
         for line in str(e).splitlines():
             line = line.strip()
-            if line and not line.startswith("object_type") and line not in msgs:
+            if line.startswith("Config search path"):
+                break
+            if line and not line.startswith(("object_type", "reference_type", "To append", "provider=")) \
+                    and line not in msgs:
                 msgs.append(line)
         e = e.__cause__ or e.__context__
     return "; ".join(msgs) or type(exc).__name__
