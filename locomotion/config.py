@@ -12,6 +12,8 @@ from typing import Any, Dict, List, Optional
 
 from omegaconf import MISSING
 
+from terrains.config import TerrainConfig
+
 
 class ConfigError(ValueError):
     """A bad configuration value; str() is one line naming the key."""
@@ -134,25 +136,12 @@ class SimCfg:
     ls_iterations: int = 20
 
 
-@dataclass
-class TerrainSchemaCfg:
-    """Mirrors terrains.config.TerrainConfig field for field (see its docstring), so Hydra type-checks it."""
+def _plane() -> TerrainConfig:
+    return TerrainConfig(kind="plane", proportions={"flat": 1.0})
 
-    kind: str = "plane"
-    num_rows: int = 10
-    num_cols: int = 20
-    tile_size_m: float = 8.0
-    border_m: float = 4.0
-    horizontal_scale_m: float = 0.1
-    box_resolution_m: float = 0.05
-    spawn_patch_m: float = 1.0
-    proportions: Dict[str, float] = field(default_factory=lambda: {"flat": 1.0})
-    params: Dict[str, Dict[str, Any]] = field(default_factory=dict)
-    seed: int = 0
-    curriculum: bool = True
-    difficulty_range: List[float] = field(default_factory=lambda: [0.0, 1.0])
-    hfield_base_m: float = 1.0
-    max_memory_gb: float = 2.0
+
+# the terrain package's own dataclass is the Hydra schema: one definition, checked key by key
+TerrainSchemaCfg = TerrainConfig
 
 
 @dataclass
@@ -190,7 +179,7 @@ class EnvCfg:
     curriculum: CurriculumCfg = field(default_factory=CurriculumCfg)
     robot: RobotCfg = field(default_factory=RobotCfg)
     task: TaskCfg = field(default_factory=TaskCfg)
-    terrain: TerrainSchemaCfg = field(default_factory=TerrainSchemaCfg)
+    terrain: TerrainConfig = field(default_factory=_plane)
     sim: SimCfg = field(default_factory=SimCfg)
     seed: int = 0
 
