@@ -136,12 +136,9 @@ class SimCfg:
     ls_iterations: int = 20
 
 
+# the terrain package's own dataclass is the Hydra schema: one definition, checked key by key
 def _plane() -> TerrainConfig:
     return TerrainConfig(kind="plane", proportions={"flat": 1.0})
-
-
-# the terrain package's own dataclass is the Hydra schema: one definition, checked key by key
-TerrainSchemaCfg = TerrainConfig
 
 
 @dataclass
@@ -213,6 +210,17 @@ def _check_names(key: str, names, known):
             raise ConfigError(f"{key}.{name}", f"unknown term {func!r}; known: {', '.join(sorted(known))}")
 
 
+def validate_terrain(terrain) -> None:
+    """The terrain package's own checks, re-raised as a ConfigError keyed under `terrain.`."""
+    from omegaconf import OmegaConf
+    tc = OmegaConf.to_container(terrain, resolve=True) if OmegaConf.is_config(terrain) else dict(terrain)
+    try:
+        TerrainConfig.from_dict(tc).validate()
+    except ValueError as e:  # "terrain config: <key>: <what>"
+        key, _, what = str(e).removeprefix("terrain config: ").partition(": ")
+        raise ConfigError(f"terrain.{key}", what or key) from None
+
+
 def validate_env(cfg) -> None:
     """Checks a (composed) EnvCfg-shaped config; raises ConfigError on the first bad key."""
     from locomotion.terms import observations, rewards, terminations, actions
@@ -266,14 +274,7 @@ def validate_env(cfg) -> None:
             _check_positive(f"robot.{k}.{pat}", v, allow_zero=(k == "kd"))
     if cfg.terrain.kind not in ("plane", "grid"):
         raise ConfigError("terrain.kind", f"unknown kind {cfg.terrain.kind!r}; known: plane, grid")
-    from omegaconf import OmegaConf
-    from terrains.config import TerrainConfig
-    tc = OmegaConf.to_container(cfg.terrain, resolve=True) if OmegaConf.is_config(cfg.terrain) else dict(cfg.terrain)
-    try:
-        TerrainConfig.from_dict(tc).validate()
-    except ValueError as e:  # "terrain config: <key>: <what>"
-        key, _, what = str(e).removeprefix("terrain config: ").partition(": ")
-        raise ConfigError(f"terrain.{key}", what or key) from None
+    validate_terrain(cfg.terrain)
     rz = cfg.randomization
     for k in ("friction", "motor_strength", "kp_scale", "kd_scale"):
         _check_range(f"randomization.{k}", rz[k], 0.0)
@@ -424,7 +425,7 @@ class ReplayCfg:
     checkpoint: str = MISSING
     duration_s: float = 10.0
     num_envs: int = 4
-    terrain: Optional[TerrainSchemaCfg] = None  # `terrain=<conf/terrain/name>`; None: the checkpoint's own
+    terrain: Optional[TerrainConfig] = None  # `terrain=<conf/terrain/name>`; None: the checkpoint's own
     command: Optional[List[float]] = None  # fixed [vx, vy, yaw rate]; None: the task's resampled commands
     rrd: bool = True
     video: bool = False
@@ -444,12 +445,6 @@ def validate_replay(cfg) -> None:
     if cfg.command is not None and len(cfg.command) != 3:
         raise ConfigError("command", f"expected [vx, vy, yaw_rate], got {list(cfg.command)}")
     if cfg.terrain is not None:
-        from omegaconf import OmegaConf
-        from terrains.config import TerrainConfig
-        try:
-            TerrainConfig.from_dict(OmegaConf.to_container(cfg.terrain, resolve=True)).validate()
-        except ValueError as e:
-            key, _, what = str(e).removeprefix("terrain config: ").partition(": ")
-            raise ConfigError(f"terrain.{key}", what or key) from None
+        validate_terrain(cfg.terrain)
     if not (cfg.rrd or cfg.video):
         raise ConfigError("rrd", "nothing to write: set rrd=true or video=true")

@@ -75,10 +75,13 @@ class LocomotionEnv(VecEnv):
         self.sensors = {}  # lazily built scanners, keyed by their parameters
         self.recorder, self.recorder_steps_left = None, 0
 
-        self._prev_joint_vel = None
         self._started = False
-        self._reset_envs(torch.arange(self.num_envs))
+        self.reset_all()
         self._started = True
+
+    def reset_all(self) -> None:
+        """Restart every env: fresh state, history and observations (construction, gymnasium's reset)."""
+        self._reset_envs(torch.arange(self.num_envs))
         self.state = EnvState.read(self.sim, self.info, None, self.step_dt)
         self.history = History(self)
         self._obs = self.obs_manager.compute(self)
@@ -110,8 +113,7 @@ class LocomotionEnv(VecEnv):
             rz.push(self.step_dt)
 
         self.episode_length_buf += 1
-        self._prev_joint_vel = self.state.joint_vel
-        self.state = EnvState.read(self.sim, self.info, self._prev_joint_vel, self.step_dt)
+        self.state = EnvState.read(self.sim, self.info, self.state.joint_vel, self.step_dt)
         fault = self._detect_faults(faults)
         self.air_time.update(self.state.foot_contact, self.step_dt)
         self.command.update(self.step_dt, self.state.base_quat_w)
@@ -149,8 +151,7 @@ class LocomotionEnv(VecEnv):
         for cause, n in self.fault_counts.items():
             log[f"Faults/{cause}"] = float(n)
         if len(ids):
-            self.state = EnvState.read(self.sim, self.info, None, self.step_dt)
-            self.state.joint_acc[:] = 0.0
+            self.state = EnvState.read(self.sim, self.info, None, self.step_dt)  # joint_acc 0: no previous step
         self.history.push(self, ids)
         self._obs = self.obs_manager.compute(self)
         if self.recorder is not None:  # a training-time video (Runner.video_every)

@@ -31,9 +31,7 @@ class GymVectorEnv(gym.vector.VectorEnv):
     def reset(self, *, seed=None, options=None):
         if seed is not None:
             self.env.gen.manual_seed(int(seed))
-        self.env._reset_envs(torch.arange(self.num_envs))
-        self.env.state = type(self.env.state).read(self.env.sim, self.env.info, None, self.env.step_dt)
-        self.env._obs = self.env.obs_manager.compute(self.env)
+        self.env.reset_all()
         return self._policy(self.env.get_observations()), {}
 
     def step(self, actions):

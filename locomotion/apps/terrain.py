@@ -12,12 +12,13 @@ from hydra.core.hydra_config import HydraConfig
 from omegaconf import OmegaConf
 
 from locomotion.apps._cli import run
-from locomotion.config import ConfigError, TerrainSchemaCfg
+from locomotion.config import ConfigError, validate_terrain
+from terrains import TerrainConfig
 
 
 @dataclass
 class TerrainExportCfg:
-    terrain: TerrainSchemaCfg = field(default_factory=TerrainSchemaCfg)
+    terrain: TerrainConfig = field(default_factory=TerrainConfig)
     out_dir: Optional[str] = None  # default: the Hydra run dir
     name: str = "terrain"
     formats: List[str] = field(default_factory=lambda: ["obj", "stl", "glb"])
@@ -29,19 +30,13 @@ FORMATS = ("obj", "stl", "glb")
 
 
 def validate(cfg) -> None:
-    from terrains import TerrainConfig
     for f in cfg.formats:
         if f not in FORMATS:
             raise ConfigError("formats", f"unknown format {f!r}; known: {', '.join(FORMATS)}")
-    try:
-        TerrainConfig.from_dict(OmegaConf.to_container(cfg.terrain, resolve=True)).validate()
-    except ValueError as e:
-        key, _, what = str(e).removeprefix("terrain config: ").partition(": ")
-        raise ConfigError(f"terrain.{key}", what or key) from None
+    validate_terrain(cfg.terrain)
 
 
 def export(cfg) -> dict:
-    from terrains import TerrainConfig
     from terrains.cli import export_terrain
     out = cfg.out_dir or HydraConfig.get().runtime.output_dir
     tc = TerrainConfig.from_dict(OmegaConf.to_container(cfg.terrain, resolve=True))
