@@ -1,6 +1,7 @@
 """Env throughput against raw mujoco.batch stepping of the same compiled model.
 
     .venv/bin/python benchmarks/bench_env_throughput.py [--num-envs 256 1024 4096] [--threads 2]
+    .venv/bin/python benchmarks/bench_env_throughput.py --num-envs 1024 --terrain rough --task rough_teacher --scanner
 
 Same N, decimation and threads, side by side in one run; repeats alternate env/raw
 and the median is reported. The env step includes actions, physics, state, commands,
@@ -36,6 +37,16 @@ def time_raw(env, steps, actions):
     return time.perf_counter() - t
 
 
+def time_scanner(env, steps):
+    """The star scan alone (4 x 52 heights per env) on the env's current state, as the observation calls it."""
+    from locomotion.sensors.height_scan import StarScanner
+    scanner, s = StarScanner(), env.state
+    t = time.perf_counter()
+    for _ in range(steps):
+        scanner.scan(env.terrain, s.foot_pos_w, s.base_quat_w)
+    return time.perf_counter() - t
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("--num-envs", type=int, nargs="+", default=[256, 1024, 4096])
@@ -43,22 +54,33 @@ def main():
     p.add_argument("--steps", type=int, default=100)
     p.add_argument("--repeats", type=int, default=5)
     p.add_argument("--terrain", default=None)
+    p.add_argument("--task", default="velocity")
+    p.add_argument("--randomization", default=None, help="a conf/randomization preset (default: none)")
+    p.add_argument("--scanner", action="store_true", help="also time the star height scan alone")
     a = p.parse_args()
     torch.set_num_threads(1)
-    print(f"| N | env steps/s | raw mujoco.batch steps/s | env / raw |  (threads={a.threads}, decimation 4, terrain={a.terrain or 'plane'})")
+    print(f"| N | env steps/s | raw mujoco.batch steps/s | env / raw |  (threads={a.threads}, decimation 4, "
+          f"terrain={a.terrain or 'plane'}, task={a.task}, randomization={a.randomization or 'none'})")
     print("|---|---|---|---|")
     for n in a.num_envs:
-        cfg = make_env_cfg(terrain=a.terrain, num_envs=n, **{"sim.num_threads": a.threads})
+        cfg = make_env_cfg(task=a.task, terrain=a.terrain, randomization=a.randomization, num_envs=n,
+                           **{"sim.num_threads": a.threads})
         env = LocomotionEnv(cfg)
         g = torch.Generator().manual_seed(0)
         actions = [0.3 * torch.randn(n, env.num_actions, generator=g) for _ in range(8)]
         time_env(env, 10, actions)
-        e, r = [], []
+        e, r, sc = [], [], []
         for _ in range(a.repeats):
             e.append(n * a.steps / time_env(env, a.steps, actions))
             r.append(n * a.steps / time_raw(env, a.steps, actions))
+            if a.scanner:
+                sc.append(n * a.steps / time_scanner(env, a.steps))
         me, mr = statistics.median(e), statistics.median(r)
         print(f"| {n} | {me:,.0f} | {mr:,.0f} | {me / mr:.2f} |", flush=True)
+        if a.scanner:  # per-step times: the scan's share of one env step
+            ms = statistics.median(sc)
+            print(f"star scan alone: {1e3 * n / ms:.2f} ms per step of {n} envs, env step {1e3 * n / me:.2f} ms: "
+                  f"{100 * me / ms:.1f} % of the step (task={a.task})", flush=True)
 
 
 if __name__ == "__main__":

@@ -381,9 +381,16 @@ class EvaluateCfg:
     torch_threads: int = 2
     output_json: Optional[str] = None  # default: <run dir>/eval_<scenario>.json
     seed: int = 1
+    # terrain scenarios (locomotion/apps/scenarios.py); envs_per_command robots per row
+    speed_m_s: float = 0.5  # forward command, heading held
+    stairs_time_limit_s: float = 10.0
+    step_heights_m: List[float] = field(default_factory=lambda: [0.08, 0.12, 0.16])
+    difficulties: List[float] = field(default_factory=lambda: [0.5, 1.0])  # fractal, blocks
+    push_velocities_m_s: List[float] = field(default_factory=lambda: [0.5, 1.0, 1.5])
+    frictions: List[float] = field(default_factory=lambda: [0.5, 0.75, 1.0, 1.25])
 
 
-SCENARIOS = ("velocity_grid",)
+SCENARIOS = ("velocity_grid", "stairs_up", "stairs_down", "fractal", "blocks", "push", "friction")
 
 
 def validate_evaluate(cfg) -> None:
@@ -397,6 +404,144 @@ def validate_evaluate(cfg) -> None:
     _check_positive("settle_s", cfg.settle_s, allow_zero=True)
     if cfg.settle_s >= cfg.episode_length_s:
         raise ConfigError("settle_s", f"must be shorter than episode_length_s ({cfg.episode_length_s})")
+    _check_positive("speed_m_s", cfg.speed_m_s, allow_zero=True)
+    _check_positive("stairs_time_limit_s", cfg.stairs_time_limit_s)
+    if cfg.settle_s >= cfg.stairs_time_limit_s:
+        raise ConfigError("settle_s", f"must be shorter than stairs_time_limit_s ({cfg.stairs_time_limit_s})")
+    for key, lo, hi in (("step_heights_m", 0.0, 0.5), ("difficulties", 0.0, 1.0),
+                        ("push_velocities_m_s", 0.0, 10.0), ("frictions", 0.0, 5.0)):
+        values = list(cfg[key])
+        if not values:
+            raise ConfigError(key, "needs at least one value")
+        bad = [v for v in values if not lo <= v <= hi]
+        if bad or (key in ("step_heights_m", "frictions") and min(values) <= 0):
+            raise ConfigError(key, f"values must be in {'(' if key in ('step_heights_m', 'frictions') else '['}"
+                                   f"{lo}, {hi}], got {values}")
+
+
+# --------------------------------------------------------------------------- distillation
+
+
+@dataclass
+class StudentCfg:
+    """The student network (locomotion/learn/student.py)."""
+
+    recurrent: bool = True  # GRU/LSTM belief encoder; false: the MLP ablation
+    rnn_type: str = "gru"
+    rnn_hidden_dim: int = 256
+    rnn_num_layers: int = 1
+    hidden_dims: List[int] = field(default_factory=lambda: [256, 128])  # action head
+    decoder_hidden_dims: List[int] = field(default_factory=lambda: [256])  # reconstruction head
+    activation: str = "elu"
+    obs_normalization: bool = True
+    init_noise_std: float = 0.1  # the student's exploration noise while it collects data
+
+
+@dataclass
+class DistillAlgoCfg:
+    num_steps_per_env: int = 24
+    num_learning_epochs: int = 5
+    gradient_length: int = 8  # BPTT window (steps); must divide num_steps_per_env * num_learning_epochs
+    learning_rate: float = 1.0e-3
+    max_grad_norm: float = 1.0
+    loss_type: str = "mse"
+    privileged_loss_coef: float = 0.5  # seed 004 eq. 5.1
+    heights_loss_coef: float = 0.5
+    beta: float = 0.0  # DAgger mixing: probability of executing the teacher's action (0: off)
+    beta_decay: float = 0.95  # beta *= beta_decay after every update
+    use_mixed_precision: bool = False
+
+
+@dataclass
+class DistillCfg:
+    teacher: str = MISSING  # a train run's checkpoint; robot, terrain, task and randomization come from its run
+    observations: Dict[str, ObsGroupCfg] = field(default_factory=dict)  # policy (the student), teacher, reconstruction
+    heights_term: str = "height_scan_feet"  # the reconstruction group's term that holds the clean heights
+    student: StudentCfg = field(default_factory=StudentCfg)
+    algo: DistillAlgoCfg = field(default_factory=DistillAlgoCfg)
+    noise_scale_start: float = 0.0  # height-noise curriculum: scale from this ...
+    noise_curriculum_iterations: int = 100  # ... to 1 over this many iterations (0: full noise at once)
+    num_envs: int = 1024
+    seed: int = 0
+    max_iterations: int = 100000
+    max_time_min: Optional[float] = 45.0
+    save_interval: int = 50
+    resume: Optional[str] = None
+    torch_threads: int = 2
+    num_threads: int = 0  # physics threads (0: all cores)
+    run_name: str = ""
+    export: bool = True
+
+
+STUDENT_GROUPS = ("policy", "teacher", "reconstruction")  # policy: the student's own inputs
+
+
+def _layout(group) -> list:
+    """What fixes a group's columns: term names, functions, params, scales and clips (not noise)."""
+    from omegaconf import OmegaConf
+    g = OmegaConf.to_container(group, resolve=True) if OmegaConf.is_config(group) else dict(group)
+    return [(name, t.get("func") or name, t.get("params") or {}, float(t.get("scale", 1.0)), t.get("clip"))
+            for name, t in g["terms"].items()]
+
+
+def check_teacher_layout(student_teacher_group, teacher_policy_group) -> None:
+    """The `teacher` group must feed the teacher exactly the columns it was trained on."""
+    mine, theirs = _layout(student_teacher_group), _layout(teacher_policy_group)
+    if mine == theirs:
+        return
+    for i, (a, b) in enumerate(zip(mine, theirs)):
+        if a != b:
+            raise ConfigError(f"observations.teacher.terms.{a[0]}",
+                              f"term {i} differs from the teacher's policy observation {b[0]!r} "
+                              f"(func, params, scale, clip {b[1:]} vs {a[1:]})")
+    longer, n = ("student config", len(mine)) if len(mine) > len(theirs) else ("teacher", len(theirs))
+    raise ConfigError("observations.teacher.terms",
+                      f"{len(mine)} terms, the teacher's policy group has {len(theirs)} "
+                      f"(first unmatched in the {longer}: term {min(len(mine), len(theirs))} of {n})")
+
+
+def validate_distill(cfg) -> None:
+    from pathlib import Path
+    from locomotion.terms import observations
+    if not Path(cfg.teacher).is_file():
+        raise ConfigError("teacher", f"checkpoint not found: {cfg.teacher}")
+    teacher = checkpoint_config(cfg.teacher)
+    if not teacher or "task" not in teacher:
+        raise ConfigError("teacher", f"{cfg.teacher} carries no training config (not a `train` checkpoint?)")
+    for g in STUDENT_GROUPS:
+        if g not in cfg.observations:
+            raise ConfigError("observations", f"needs a {g!r} group; has {', '.join(cfg.observations) or 'none'}")
+    for g, grp in cfg.observations.items():
+        _check_names(f"observations.{g}.terms", grp.terms, observations.TERMS)
+    if cfg.heights_term not in cfg.observations.reconstruction.terms:
+        raise ConfigError("heights_term", f"{cfg.heights_term!r} is not a term of observations.reconstruction")
+    check_teacher_layout(cfg.observations.teacher, teacher["task"]["observations"]["policy"])
+    _check_positive("num_envs", cfg.num_envs)
+    _check_positive("max_iterations", cfg.max_iterations)
+    if cfg.max_time_min is not None:
+        _check_positive("max_time_min", cfg.max_time_min)
+    _check_positive("save_interval", cfg.save_interval)
+    _check_positive("noise_curriculum_iterations", cfg.noise_curriculum_iterations, allow_zero=True)
+    if not 0.0 <= cfg.noise_scale_start <= 1.0:
+        raise ConfigError("noise_scale_start", f"must be in [0, 1], got {cfg.noise_scale_start}")
+    a = cfg.algo
+    for k in ("num_steps_per_env", "num_learning_epochs", "gradient_length", "learning_rate"):
+        _check_positive(f"algo.{k}", a[k])
+    if (a.num_steps_per_env * a.num_learning_epochs) % a.gradient_length:
+        raise ConfigError("algo.gradient_length", f"{a.gradient_length} must divide num_steps_per_env x "
+                                                  f"num_learning_epochs = {a.num_steps_per_env * a.num_learning_epochs}")
+    for k in ("privileged_loss_coef", "heights_loss_coef"):
+        _check_positive(f"algo.{k}", a[k], allow_zero=True)
+    if not 0.0 <= a.beta <= 1.0:
+        raise ConfigError("algo.beta", f"must be in [0, 1], got {a.beta}")
+    if a.loss_type not in ("mse", "huber"):
+        raise ConfigError("algo.loss_type", f"unknown {a.loss_type!r}; known: mse, huber")
+    st = cfg.student
+    if st.rnn_type not in ("gru", "lstm"):
+        raise ConfigError("student.rnn_type", f"unknown {st.rnn_type!r}; known: gru, lstm")
+    _check_positive("student.init_noise_std", st.init_noise_std)
+    if cfg.resume is not None and not Path(cfg.resume).is_file():
+        raise ConfigError("resume", f"checkpoint not found: {cfg.resume}")
 
 
 def checkpoint_config(path) -> dict:

@@ -86,6 +86,23 @@ class LocomotionEnv(VecEnv):
         self.history = History(self)
         self._obs = self.obs_manager.compute(self)
 
+    def place(self, ids: torch.Tensor, pos_xy_w: torch.Tensor, yaw_rad: torch.Tensor) -> None:
+        """Restart envs ids standing on the ground at pos_xy_w (n, 2), facing yaw_rad (evaluation scenarios)."""
+        self._reset_envs(ids)
+        b, v = self.info.base_qpos_adr, self.info.base_qvel_adr
+        ground = torch.zeros(len(ids)) if self.terrain is None else torch.from_numpy(
+            self.terrain.height_at(pos_xy_w[:, 0].numpy(), pos_xy_w[:, 1].numpy())).float()
+        self.spawn_origins_w[ids] = torch.cat([pos_xy_w, ground[:, None]], 1)
+        qpos, qvel = self.sim.qpos[ids].clone(), torch.zeros_like(self.sim.qvel[ids])
+        qpos[:, b:b + 2] = pos_xy_w.double()
+        qpos[:, b + 2] = (ground + self.info.init_base_height_m).double()
+        qpos[:, b + 3:b + 7] = lm.quat_from_yaw(yaw_rad).double()
+        qpos[:, self.info.qpos_adr] = torch.as_tensor(self.info.default_joint_pos).double()
+        self.sim.reset(ids.numpy(), qpos, qvel)
+        self.state = EnvState.read(self.sim, self.info, None, self.step_dt)
+        self.history.push(self, ids)
+        self._obs = self.obs_manager.compute(self)
+
     # ------------------------------------------------------------------ helpers for terms
     def base_height_m(self) -> torch.Tensor:
         """Base height above the ground directly under it (m)."""
@@ -208,6 +225,9 @@ class LocomotionEnv(VecEnv):
             self.info.default_joint_pos).to(self.sim.ctrl.dtype)
         self.action_term.reset(ids)
         self.air_time.reset(ids)
+        for sensor in self.sensors.values():  # per-episode sensor state (height-map offsets)
+            if hasattr(sensor, "reset"):
+                sensor.reset(ids)
         self.command.resample(ids)
         self.episode_length_buf[ids] = 0
         return log

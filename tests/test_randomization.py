@@ -66,3 +66,15 @@ def test_history_terms_hold_the_last_steps_newest_first():
     h = obs["critic"][:, sl].reshape(3, 2, 12)
     assert torch.allclose(h[:, 0], a2) and torch.allclose(h[:, 1], a1)
     assert env.history.get("joint_pos_rel", 3).shape == (3, 36)
+
+
+def test_physical_parameters_are_redrawn_when_an_env_resets():
+    env = LocomotionEnv(make_env_cfg(num_envs=4, **{"sim.num_threads": 1, **DR}))
+    before = env.randomization.params.clone()
+    env._reset_envs(torch.tensor([1]))
+    after = env.randomization.params
+    assert torch.equal(after[[0, 2, 3]], before[[0, 2, 3]])  # the others keep theirs
+    assert (after[1] != before[1]).all()  # every entry of env 1 is drawn anew
+    m = env.sim.batch.get_model(1)
+    assert np.isclose(m.geom_friction[0, 0], after[1, 0].item())
+    assert np.isclose(m.body_mass[env.info.base_body_id], env.model.body_mass[env.info.base_body_id] + after[1, 2].item())

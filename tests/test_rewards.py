@@ -101,7 +101,7 @@ def test_air_time_bookkeeping():
     assert not at.first_contact.any()
 
 
-def test_collision_counts_thigh_contacts(env):
+def test_collision_counts_thigh_and_shank_contacts(env):
     env.state.penalized_contact[:] = False
     env.state.penalized_contact[1, :2] = True
     assert R.collision(env).tolist() == [0, 2, 0, 0]

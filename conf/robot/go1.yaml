@@ -22,5 +22,5 @@ action_scale: 0.25
 nominal_base_height_m: 0.29   # measured standing height under zero action (tests/test_env.py)
 init_base_height_m: 0.33
 termination_contact_bodies: [trunk, FR_hip, FL_hip, RR_hip, RL_hip]
-penalized_contact_bodies: [FR_thigh, FL_thigh, RR_thigh, RL_thigh]
+penalized_contact_bodies: [FR_thigh, FL_thigh, RR_thigh, RL_thigh, FR_calf, FL_calf, RR_calf, RL_calf]
 foot_radius_m: 0.023

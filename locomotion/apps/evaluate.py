@@ -1,6 +1,7 @@
 """`evaluate`: a checkpoint on a fixed grid of commands, training noise off, 20 s episodes.
 
     evaluate checkpoint=outputs/<run>/model_199.pt [envs_per_command=32]
+    evaluate checkpoint=... scenario=stairs_up step_heights_m=[0.12]   # terrain scenarios: scenarios.py
 
 Prints a table (tracking errors, fall rate, |torque|, cost of transport, per-foot air-time
 fraction) and writes it as JSON beside the checkpoint.
@@ -37,10 +38,28 @@ VELOCITY_GRID = [
 
 
 def load_policy(checkpoint: str | Path, env, train_cfg):
+    """The deterministic policy of a `train` (teacher) or `distill` (student) checkpoint. A recurrent
+    student keeps its hidden state between calls; `policy.reset()` clears it."""
     from locomotion.learn.runner import Runner, rsl_rl_cfg
-    runner = Runner(env, rsl_rl_cfg(train_cfg), log_dir=None)
-    runner.load(str(checkpoint), load_cfg={"actor": True, "critic": False, "optimizer": False, "iteration": False})
+    ckpt = torch.load(str(checkpoint), map_location="cpu", weights_only=False)
+    if "student_state_dict" in ckpt:
+        from locomotion.apps.distill import rsl_rl_distill_cfg
+        from locomotion.config import DistillCfg, TrainCfg
+        infos = ckpt["infos"]
+        dcfg = OmegaConf.merge(OmegaConf.structured(DistillCfg), infos["distill"])
+        teacher_cfg = OmegaConf.merge(OmegaConf.structured(TrainCfg), infos["teacher_config"])
+        runner = Runner(env, rsl_rl_distill_cfg(dcfg, teacher_cfg, env), log_dir=None)
+        runner.load(str(checkpoint), load_cfg={"student": True, "teacher": True, "iteration": False})
+    else:
+        runner = Runner(env, rsl_rl_cfg(train_cfg), log_dir=None)
+        runner.load(str(checkpoint), load_cfg={"actor": True, "critic": False, "optimizer": False,
+                                               "iteration": False})
     return runner.get_inference_policy()
+
+
+def reset_policy(policy) -> None:
+    if hasattr(policy, "reset"):
+        policy.reset()
 
 
 def run_config(checkpoint: str | Path):
@@ -67,6 +86,7 @@ def evaluate_velocity_grid(policy, train_cfg, envs_per_command=32, episode_lengt
     cmd = torch.tensor([c[1:] for c in commands], dtype=torch.float32).repeat_interleave(m, 0)
     env.command.set(cmd)
     obs = env.get_observations()
+    reset_policy(policy)
     steps, settle = int(round(episode_length_s / env.step_dt)), int(round(settle_s / env.step_dt))
     n = env.num_envs
     fell = torch.zeros(n, dtype=torch.bool)
@@ -135,15 +155,27 @@ def format_table(result) -> str:
 
 
 def evaluate_checkpoint(checkpoint, envs_per_command=32, episode_length_s=20.0, settle_s=1.0, num_threads=0,
-                        seed=1, output_json=None, scenario="velocity_grid") -> dict:
+                        seed=1, output_json=None, scenario="velocity_grid", scenario_cfg=None) -> dict:
+    """scenario_cfg: an EvaluateCfg with the terrain scenarios' rows (default: the schema's defaults)."""
+    from locomotion.apps import scenarios
+    from locomotion.config import EvaluateCfg
     train_cfg = run_config(checkpoint)
     from locomotion.env import LocomotionEnv
     probe_cfg = train_cfg.copy()
     probe_cfg.num_envs = 1
     policy = load_policy(checkpoint, LocomotionEnv(probe_cfg), train_cfg)
-    result = evaluate_velocity_grid(policy, train_cfg, envs_per_command, episode_length_s, settle_s, num_threads, seed)
+    if scenario == "velocity_grid":
+        result = evaluate_velocity_grid(policy, train_cfg, envs_per_command, episode_length_s, settle_s,
+                                        num_threads, seed)
+        table = format_table(result)
+    else:
+        sc = OmegaConf.merge(OmegaConf.structured(EvaluateCfg(checkpoint=str(checkpoint))), scenario_cfg or {})
+        sc.envs_per_command, sc.episode_length_s, sc.num_threads, sc.seed = (
+            envs_per_command, episode_length_s, num_threads, seed)
+        result = scenarios.evaluate_scenario(policy, train_cfg, scenario, sc)
+        table = scenarios.format_table(result)
     result["checkpoint"] = str(checkpoint)
-    print(format_table(result), flush=True)
+    print(table, flush=True)
     out = Path(output_json or Path(checkpoint).parent / f"eval_{scenario}.json")
     out.write_text(json.dumps(result, indent=2))
     print(f"wrote {out}", flush=True)
@@ -153,7 +185,7 @@ def evaluate_checkpoint(checkpoint, envs_per_command=32, episode_length_s=20.0, 
 def evaluate(cfg) -> dict:
     torch.set_num_threads(int(cfg.torch_threads))
     return evaluate_checkpoint(cfg.checkpoint, cfg.envs_per_command, cfg.episode_length_s, cfg.settle_s,
-                               cfg.num_threads, cfg.seed, cfg.output_json, cfg.scenario)
+                               cfg.num_threads, cfg.seed, cfg.output_json, cfg.scenario, scenario_cfg=cfg)
 
 
 def main():

@@ -70,6 +70,8 @@ class Runner(OnPolicyRunner):
         with contextlib.redirect_stdout(out) if quiet_build else contextlib.nullcontext():
             super().__init__(env, train_cfg, log_dir=log_dir, device=device)
         self.resolved_cfg = resolved_cfg
+        self.extra_infos = {}  # more for every checkpoint's infos (distill: its settings, the teacher's config)
+        self.on_iteration = None  # called with the number of finished iterations (curricula that follow it)
         self.total_iterations = None
         self.deadline = None  # time.time() after which training stops (max_time_min)
         self._t0 = None
@@ -134,6 +136,8 @@ class Runner(OnPolicyRunner):
                "collect_time_s": kw["collect_time"], "learn_time_s": kw["learn_time"],
                **{k: float(v) for k, v in kw["loss_dict"].items()}, **extras}
         self._write_row(row)
+        if self.on_iteration is not None:
+            self.on_iteration(it + 1)
         self._maybe_start_video(it + 1)
         if self.deadline is not None and now >= self.deadline and it + 1 < total:
             raise _TimeUp()
@@ -186,7 +190,7 @@ class Runner(OnPolicyRunner):
     def save(self, path: str, infos: dict | None = None) -> None:
         saved = self.alg.save()
         saved["iter"] = self.current_learning_iteration
-        saved["infos"] = {**(infos or {}), "rng": rng_state(self.env), "config": self.resolved_cfg,
+        saved["infos"] = {**self.extra_infos, **(infos or {}), "rng": rng_state(self.env), "config": self.resolved_cfg,
                           "env_state": self.env.state_dict() if hasattr(self.env, "state_dict") else None}
         atomic_torch_save(saved, path)
 

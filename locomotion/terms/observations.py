@@ -71,7 +71,26 @@ def height_scan_feet(env, rings=None) -> torch.Tensor:
     scanner = env.sensors.get(key)
     if scanner is None:
         scanner = env.sensors[key] = StarScanner(rings or DEFAULT_RINGS)
-    return scanner.scan(env.terrain, env.state.foot_pos_w, env.state.base_quat_w)
+    cached = env.sensors.get(("scan",) + key)
+    if cached is not None and cached[0] is env.state:  # this step's scan, already taken by another term
+        return cached[1]
+    h = scanner.scan(env.terrain, env.state.foot_pos_w, env.state.base_quat_w)
+    env.sensors[("scan",) + key] = (env.state, h)
+    return h
+
+
+def height_scan_feet_noisy(env, rings=None, gaussian_std_m: float = 0.02, foot_offset_std_m: float = 0.03,
+                           outlier_prob: float = 0.02, outlier_m: float = 0.3, missing_prob: float = 0.05,
+                           fill_m: float = 0.0) -> torch.Tensor:
+    """The star scan through a real elevation map's noise (sensors/height_noise.py): what the student sees."""
+    from locomotion.sensors.height_noise import HeightNoise
+    clean = height_scan_feet(env, rings)
+    key = ("height_noise", gaussian_std_m, foot_offset_std_m, outlier_prob, outlier_m, missing_prob, fill_m)
+    noise = env.sensors.get(key)
+    if noise is None:
+        noise = env.sensors[key] = HeightNoise(env.num_envs, env.info.num_legs, env.gen, gaussian_std_m,
+                                               foot_offset_std_m, outlier_prob, outlier_m, missing_prob, fill_m)
+    return noise.apply(clean)
 
 
 def height_scan_base(env, size_x_m: float = 1.6, size_y_m: float = 1.0, nx: int = 17, ny: int = 11) -> torch.Tensor:
@@ -92,8 +111,8 @@ def foot_normals(env) -> torch.Tensor:
     return torch.from_numpy(env.terrain.normal_at(xy[..., 0], xy[..., 1])).float().flatten(1)
 
 
-def thigh_contact(env) -> torch.Tensor:
-    """Upper-leg (penalized body) contacts (privileged)."""
+def leg_contact(env) -> torch.Tensor:
+    """Contacts of the robot's penalized bodies, thighs then shanks for Go1 (privileged)."""
     return env.state.penalized_contact.float()
 
 
@@ -123,7 +142,7 @@ def randomized_params(env) -> torch.Tensor:
 
 TERMS = {f.__name__: f for f in (
     joint_pos_rel_history, joint_vel_history, action_history, randomized_params,
-    height_scan_feet, height_scan_base, foot_normals, thigh_contact,
+    height_scan_feet, height_scan_feet_noisy, height_scan_base, foot_normals, leg_contact,
     base_lin_vel, base_ang_vel, projected_gravity, roll_pitch, base_height, velocity_command,
     base_height_command, joint_pos, joint_pos_rel, joint_vel, last_action, foot_contact,
     foot_contact_forces, foot_air_time)}
@@ -159,9 +178,16 @@ class ObservationManager:
     def compute(self, env) -> dict:
         if not self.groups:
             self._build(env)
-        out = {}
+        out, memo = {}, {}  # a term shared by groups (the critic repeats the actor's) is computed once
+
+        def value(func, params):
+            key = (func, tuple(sorted((k, repr(v)) for k, v in params.items())))
+            if key not in memo:
+                memo[key] = func(env, **params).float()
+            return memo[key]
+
         for gname, (terms, noise, lo, hi, scale) in self.groups.items():
-            x = torch.cat([func(env, **params).float() for _, func, params, _ in terms], dim=-1)
+            x = torch.cat([value(func, params) for _, func, params, _ in terms], dim=-1)
             if self.noise_enabled and bool(noise.any()):
                 x = x + noise * (2 * torch.rand(x.shape, generator=self.gen) - 1)
             x = torch.minimum(torch.maximum(x, lo), hi) * scale

@@ -105,7 +105,7 @@ def feet_air_time(env, target_s: float = 0.5, command_threshold: float = 0.1, in
 
 
 def collision(env) -> torch.Tensor:
-    """Number of penalized bodies (thighs) touching anything."""
+    """Number of penalized bodies (thighs and shanks for Go1) touching anything."""
     return torch.sum(env.state.penalized_contact.float(), dim=1)
 
 

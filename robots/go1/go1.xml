@@ -4,8 +4,9 @@
   0.08 m, thigh and calf 0.213 m, joint ranges and torque limits of the Go1
   motors (23.7 N m hip/thigh, 35.55 N m knee).
 
-  Collision: box trunk, capsule thighs, sphere feet. Calves and hips are visual
-  only (contype/conaffinity 0). Nothing collides with itself: robot geoms have
+  Collision: box trunk, capsule thighs and shanks (the shank capsule stops short
+  of the foot, so a foot on the ground is not a shank contact), sphere feet. Hips
+  are visual only (contype/conaffinity 0). Nothing collides with itself: robot geoms have
   conaffinity 0, so they only touch the terrain (contype 1, conaffinity 1).
   Actuator gains (kp, kv) are set from conf/robot/go1.yaml when the scene is built.
 -->
@@ -52,6 +53,7 @@
             <inertial pos="0.0047 0 -0.1080" mass="0.135" diaginertia="0.0011 0.0011 0.00003"/>
             <joint name="FR_calf_joint" class="calf"/>
             <geom type="capsule" fromto="0 0 0 0 0 -0.19" size="0.013"/>
+            <geom name="FR_calf" class="collide" type="capsule" fromto="0 0 0 0 0 -0.16" size="0.013"/>
             <body name="FR_foot" pos="0 0 -0.213">
               <inertial pos="0 0 0" mass="0.06" diaginertia="1.6e-5 1.6e-5 1.6e-5"/>
               <geom name="FR_foot" class="collide" type="sphere" size="0.023" rgba="0.1 0.1 0.1 1"/>
@@ -72,6 +74,7 @@
             <inertial pos="0.0047 0 -0.1080" mass="0.135" diaginertia="0.0011 0.0011 0.00003"/>
             <joint name="FL_calf_joint" class="calf"/>
             <geom type="capsule" fromto="0 0 0 0 0 -0.19" size="0.013"/>
+            <geom name="FL_calf" class="collide" type="capsule" fromto="0 0 0 0 0 -0.16" size="0.013"/>
             <body name="FL_foot" pos="0 0 -0.213">
               <inertial pos="0 0 0" mass="0.06" diaginertia="1.6e-5 1.6e-5 1.6e-5"/>
               <geom name="FL_foot" class="collide" type="sphere" size="0.023" rgba="0.1 0.1 0.1 1"/>
@@ -92,6 +95,7 @@
             <inertial pos="0.0047 0 -0.1080" mass="0.135" diaginertia="0.0011 0.0011 0.00003"/>
             <joint name="RR_calf_joint" class="calf"/>
             <geom type="capsule" fromto="0 0 0 0 0 -0.19" size="0.013"/>
+            <geom name="RR_calf" class="collide" type="capsule" fromto="0 0 0 0 0 -0.16" size="0.013"/>
             <body name="RR_foot" pos="0 0 -0.213">
               <inertial pos="0 0 0" mass="0.06" diaginertia="1.6e-5 1.6e-5 1.6e-5"/>
               <geom name="RR_foot" class="collide" type="sphere" size="0.023" rgba="0.1 0.1 0.1 1"/>
@@ -112,6 +116,7 @@
             <inertial pos="0.0047 0 -0.1080" mass="0.135" diaginertia="0.0011 0.0011 0.00003"/>
             <joint name="RL_calf_joint" class="calf"/>
             <geom type="capsule" fromto="0 0 0 0 0 -0.19" size="0.013"/>
+            <geom name="RL_calf" class="collide" type="capsule" fromto="0 0 0 0 0 -0.16" size="0.013"/>
             <body name="RL_foot" pos="0 0 -0.213">
               <inertial pos="0 0 0" mass="0.06" diaginertia="1.6e-5 1.6e-5 1.6e-5"/>
               <geom name="RL_foot" class="collide" type="sphere" size="0.023" rgba="0.1 0.1 0.1 1"/>

@@ -1,0 +1,28 @@
+# The perceptive teacher (seed 004 section 4, after Miki et al. 2022) on the rough curriculum grid.
+# Actor: proprioception + histories (seed 004 Table 4.1) + the star heights around each foot (4 x 52).
+# Critic: the same, noise-free, + privileged state (Table 4.3) + the randomized physics.
+# Rewards, commands and terminations: the flat-ground recipe (conf/task/velocity.yaml).
+defaults:
+  - velocity
+  - _self_
+name: rough_teacher
+observations:
+  policy:
+    enable_noise: true
+    terms:
+      joint_pos_rel_history: {params: {length: 3}, noise: 0.01}
+      joint_vel_history: {params: {length: 2}, scale: 0.05, noise: 1.5}
+      action_history: {params: {length: 2}}
+      height_scan_feet: {noise: 0.02, clip: 1.0}
+  critic:
+    enable_noise: false
+    terms:
+      joint_pos_rel_history: {params: {length: 3}}
+      joint_vel_history: {params: {length: 2}, scale: 0.05}
+      action_history: {params: {length: 2}}
+      height_scan_feet: {clip: 1.0}
+      foot_contact_forces: {scale: 0.01, clip: 500.0}
+      foot_normals: {}
+      leg_contact: {}
+      foot_air_time: {}
+      randomized_params: {}
