@@ -44,6 +44,7 @@ class RobotCfg:
     termination_contact_bodies: List[str] = field(default_factory=list)
     penalized_contact_bodies: List[str] = field(default_factory=list)
     foot_radius_m: float = 0.02
+    foot_box_m: Optional[Dict[str, List[float]]] = None  # task-space foot box {x, y, z: [min, max]} in the leg frame
 
 
 # --------------------------------------------------------------------------- task
@@ -66,9 +67,17 @@ class CommandCfg:
 
 @dataclass
 class ActionCfg:
-    kind: str = "joint_position"
-    scale: Optional[float] = None  # None: the robot's action_scale
+    kind: str = "joint_position"  # joint_position, torque, task_space, task_space_ik, cpg (terms/actions.py)
+    scale: Optional[float] = None  # joint_position: rad per unit action; None: the robot's action_scale
     clip: float = 100.0
+    cartesian_kp: float = 500.0  # task_space: N/m (seed 001)
+    cartesian_kd: float = 10.0  # task_space: N s/m
+    cartesian_gravity_compensation: bool = False  # task_space: add MuJoCo's bias torques (seed 001: no)
+    ik_iterations: int = 6  # task_space_ik, cpg: damped least-squares steps per policy step
+    base_frequency_hz: float = 2.0  # cpg
+    max_frequency_offset_hz: float = 1.0  # cpg: |a_f| = 1 shifts a leg's frequency by this much
+    swing_height_m: float = 0.06  # cpg: foot lift at mid-swing
+    residual_scale_m: float = 0.05  # cpg: foot residual per unit action
 
 
 @dataclass
@@ -138,7 +147,8 @@ class SimCfg:
 
 # the terrain package's own dataclass is the Hydra schema: one definition, checked key by key
 def _plane() -> TerrainConfig:
-    return TerrainConfig(kind="plane", proportions={"flat": 1.0})
+    # empty mappings: Hydra merges dicts key by key, so a default entry here would join every terrain preset's
+    return TerrainConfig(kind="plane", proportions={}, params={})
 
 
 @dataclass
@@ -251,6 +261,20 @@ def validate_env(cfg) -> None:
     if t.actions.kind not in actions.ACTIONS:
         raise ConfigError("task.actions.kind", f"unknown action {t.actions.kind!r}; known: {', '.join(actions.ACTIONS)}")
     _check_positive("task.actions.clip", t.actions.clip)
+    from locomotion.terms.actions import ACTIONS as _A
+    term = _A[t.actions.kind]
+    rz_ = cfg.randomization
+    if term.physics_rate and rz_.action_latency_steps is not None:
+        raise ConfigError("randomization.action_latency_steps",
+                          f"not supported with task.actions.kind={t.actions.kind} (it computes torques every substep)")
+    if term.torque_mode and (rz_.kp_scale is not None or rz_.kd_scale is not None):
+        raise ConfigError("randomization.kp_scale", f"task.actions.kind={t.actions.kind} drives the motors "
+                                                    "directly; there are no joint PD gains to randomize")
+    if cfg.robot.foot_box_m is not None:
+        for ax in ("x", "y", "z"):
+            if ax not in cfg.robot.foot_box_m:
+                raise ConfigError("robot.foot_box_m", f"needs x, y and z ranges; missing {ax!r}")
+            _check_range(f"robot.foot_box_m.{ax}", cfg.robot.foot_box_m[ax])
     if "policy" not in t.observations:
         raise ConfigError("task.observations", "needs a 'policy' group")
     for group, g in t.observations.items():

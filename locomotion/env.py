@@ -47,19 +47,24 @@ class LocomotionEnv(VecEnv):
             ground = lambda spec: self.terrain.add_to_spec(spec, friction=[1.0, 0.005, 0.0001])
 
         self.model, self.info = build_scene(cfg.robot, cfg.sim, add_ground=ground)
+        self.decimation = int(cfg.sim.decimation)
+        self.step_dt = self.decimation * float(cfg.sim.timestep_s)  # policy period (s)
+        t = cfg.task
+        self.action_term = actions.ACTIONS[t.actions.kind](t.actions, self.info, self.num_envs, cfg.robot.action_scale,
+                                                           model=self.model, robot_cfg=cfg.robot, step_dt=self.step_dt)
+        self.num_actions = self.action_term.dim
+        if self.action_term.torque_mode:  # the actuators become motors: force = ctrl
+            ids = self.info.actuator_ids
+            self.model.actuator_gainprm[ids, 0] = 1.0
+            self.model.actuator_biasprm[ids, :3] = 0.0
         self.sim = BatchSim(self.model, self.num_envs, int(cfg.sim.num_threads))
         self.randomization = DomainRandomization(cfg.randomization, self)
         if not self.randomization.active:
             self.randomization = None
-        self.decimation = int(cfg.sim.decimation)
-        self.step_dt = self.decimation * float(cfg.sim.timestep_s)  # policy period (s)
         self.max_episode_length = int(np.ceil(cfg.task.episode_length_s / self.step_dt))
         self.episode_length_buf = torch.zeros(self.num_envs, dtype=torch.long)
         self.joint_limits = torch.as_tensor(self.info.joint_limits, dtype=torch.float32)
 
-        t = cfg.task
-        self.action_term = actions.ACTIONS[t.actions.kind](t.actions, self.info, self.num_envs, cfg.robot.action_scale)
-        self.num_actions = self.action_term.dim
         self.command = VelocityCommand(t.commands, self.num_envs, self.gen)
         self.air_time = FootAirTime(self.num_envs, self.info.num_legs)
         self.obs_manager = ObservationManager(t.observations, self.gen)
@@ -119,7 +124,15 @@ class LocomotionEnv(VecEnv):
     def step(self, action: torch.Tensor):
         self.action_term.process(action.to("cpu"))
         rz = self.randomization
-        if rz is not None and rz.cfg.action_latency_steps is not None:
+        if self.action_term.physics_rate:  # torques recomputed from the state before every substep
+            faults = None
+            qa, va, ids = self.info.qpos_adr, self.info.qvel_adr, self.info.actuator_ids
+            for _ in range(self.decimation):
+                tau = self.action_term.substep(self.sim.qpos[:, qa], self.sim.qvel[:, va], self.sim.qfrc_bias[:, va])
+                self.sim.ctrl[:, ids] = tau.to(self.sim.ctrl.dtype)
+                f = self.sim.step(1)
+                faults = f if faults is None else {k: faults[k] | f[k] for k in f}
+        elif rz is not None and rz.cfg.action_latency_steps is not None:
             old = self.sim.ctrl.clone()
             self.action_term.apply(self.sim.ctrl)
             faults = self.sim.step_with_latency(self.decimation, rz.latency_steps, old, self.sim.ctrl.clone())
@@ -221,8 +234,9 @@ class LocomotionEnv(VecEnv):
         qpos, qvel = events.reset_robot(self, ids)
         self.sim.reset(ids.numpy(), qpos, qvel)
         self.sim.ctrl[ids] = 0.0
-        self.sim.ctrl[ids[:, None], torch.as_tensor(self.info.actuator_ids)] = torch.as_tensor(
-            self.info.default_joint_pos).to(self.sim.ctrl.dtype)
+        if not self.action_term.torque_mode:  # position actuators hold the homing pose until the first action
+            self.sim.ctrl[ids[:, None], torch.as_tensor(self.info.actuator_ids)] = torch.as_tensor(
+                self.info.default_joint_pos).to(self.sim.ctrl.dtype)
         self.action_term.reset(ids)
         self.air_time.reset(ids)
         for sensor in self.sensors.values():  # per-episode sensor state (height-map offsets)

@@ -42,6 +42,7 @@ class BatchSim:
         self.sensordata = _as_tensor(b.bind("sensordata"))  # (N, nsensordata)
         self.xpos = _as_tensor(b.bind("xpos"))  # (N, nbody, 3)
         self.actuator_force = _as_tensor(b.bind("actuator_force"))  # (N, nu)
+        self.qfrc_bias = _as_tensor(b.bind("qfrc_bias"))  # (N, nv) gravity + Coriolis, from the last substep
         self._warn_ids = np.array([int(w) for w in _WARNINGS.values()])
         self._warn_seen = np.zeros((num_envs, len(_WARNINGS)), dtype=np.int64)
         self.dt = float(model.opt.timestep)

@@ -24,3 +24,7 @@ init_base_height_m: 0.33
 termination_contact_bodies: [trunk, FR_hip, FL_hip, RR_hip, RL_hip]
 penalized_contact_bodies: [FR_thigh, FL_thigh, RR_thigh, RL_thigh, FR_calf, FL_calf, RR_calf, RL_calf]
 foot_radius_m: 0.02
+foot_box_m:   # task-space actions: seed 001 section 3.1's A1 box, leg frame (origin at the thigh joint)
+  x: [-0.2, 0.2]
+  y: [-0.05, 0.05]
+  z: [-0.33, -0.15]

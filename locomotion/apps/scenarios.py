@@ -59,7 +59,7 @@ def _make_env(train_cfg, n: int, terrain, duration_s: float, seed: int, threads:
     cfg.randomization = OmegaConf.structured(RandomizationCfg(name="eval", friction=friction))
     if terrain is None:
         terrain = OmegaConf.load(Path(__file__).resolve().parents[2] / "conf" / "terrain" / "flat.yaml")
-    cfg.terrain = OmegaConf.merge(OmegaConf.structured(TerrainConfig), terrain)
+    cfg.terrain = OmegaConf.merge(OmegaConf.structured(TerrainConfig(proportions={}, params={})), terrain)
     env = LocomotionEnv(cfg)
     env.set_observation_noise(False)
     return env

@@ -1,5 +1,24 @@
-"""Action terms: a policy output (N, A) becomes actuator targets written to the sim's ctrl."""
+"""Action terms: a policy output (N, A) becomes what the sim's actuators get (`task.actions.kind`).
+
+  joint_position  residual joint targets around the homing pose, MuJoCo's position actuators track them
+  torque          joint torques, effort_limit * clip(a, -1, 1) (seed 001's first joint-space baseline)
+  task_space      foot positions in per-leg boxes of the leg frame, tracked by Cartesian PD
+                  tau = J^T (Kp (p_d - p) - Kd v) at the physics rate (seed 001 section 3.1)
+  task_space_ik   the same foot targets, turned into joint targets by inverse kinematics at the policy rate
+  cpg             a periodic foot-trajectory generator per leg whose frequency the policy modulates, plus
+                  foot-position residuals, through inverse kinematics (seed 004 Table 4.1)
+
+Every term has `dim`, `default` (the homing pose, for joint observations), `action`/`last_action`,
+`process(a)` once per policy step, `apply(ctrl)`, `reset(ids)`. Terms with `torque_mode` drive the
+actuators as motors (gain 1, no bias); terms with `physics_rate` also get `substep(qpos_j, qvel_j)`
+before every physics substep and return the torques for it.
+
+The leg frame of leg l: origin at the leg's second joint at zero angles (the thigh joint of a quadruped,
+the femur joint of the hexapod), axes of the base.
+"""
 from __future__ import annotations
+
+import math
 
 import torch
 
@@ -10,7 +29,10 @@ class JointPositionAction:
     """Residual joint positions around the homing pose (seed 000 section 3.1):
     target = q_homing + scale * clip(a); tracked by MuJoCo's position actuators at the physics rate."""
 
-    def __init__(self, cfg, info: RobotInfo, num_envs: int, robot_action_scale: float):
+    torque_mode = False
+    physics_rate = False
+
+    def __init__(self, cfg, info: RobotInfo, num_envs: int, robot_action_scale: float, **_):
         self.scale = float(cfg.scale if cfg.scale is not None else robot_action_scale)
         self.clip = float(cfg.clip)
         self.default = torch.as_tensor(info.default_joint_pos, dtype=torch.float32)
@@ -34,4 +56,165 @@ class JointPositionAction:
         self.target[ids] = self.default
 
 
-ACTIONS = {"joint_position": JointPositionAction}
+class TorqueAction(JointPositionAction):
+    """tau = effort_limit * clip(a, -1, 1), held for the whole policy step."""
+
+    torque_mode = True
+
+    def __init__(self, cfg, info: RobotInfo, num_envs: int, robot_action_scale: float, **kw):
+        super().__init__(cfg, info, num_envs, robot_action_scale)
+        self.clip = 1.0
+        self.limit_nm = torch.as_tensor(info.effort_limits, dtype=torch.float32)
+        self.target = torch.zeros(num_envs, self.dim)  # N m
+
+    def process(self, action: torch.Tensor) -> None:
+        self.last_action = self.action
+        self.action = torch.clamp(action.detach().float(), -1.0, 1.0)
+        self.target = self.limit_nm * self.action
+
+    def reset(self, ids: torch.Tensor) -> None:
+        super().reset(ids)
+        self.target[ids] = 0.0
+
+
+def foot_boxes(robot_cfg, kin, default_q: torch.Tensor):
+    """(L, 3) lower and upper corners (m) of each leg's foot box in its leg frame: robot.foot_box_m if set
+    (seed 001 gives A1's), else centred on the homing foot position in x/y, with half-widths 0.5 and 0.125
+    leg lengths and z from -0.825 to -0.375 leg lengths (seed 001's A1 box scaled by its 0.4 m leg)."""
+    L = kin.num_legs
+    if getattr(robot_cfg, "foot_box_m", None):
+        b = robot_cfg.foot_box_m
+        lo = torch.tensor([b["x"][0], b["y"][0], b["z"][0]]).expand(L, 3)
+        hi = torch.tensor([b["x"][1], b["y"][1], b["z"][1]]).expand(L, 3)
+        return lo.clone(), hi.clone()
+    home = kin.foot_pos(default_q[None])[0] - kin.hip_pos_b  # (L, 3)
+    leg_len = torch.stack([(kin.joint_anchor(torch.zeros_like(default_q[None]), 1)[0, l]
+                            - kin.foot_pos(torch.zeros_like(default_q[None]))[0, l]).norm() for l in range(L)])
+    half = torch.stack([0.5 * leg_len, 0.125 * leg_len], 1)
+    lo = torch.cat([home[:, :2] - half, -0.825 * leg_len[:, None]], 1)
+    hi = torch.cat([home[:, :2] + half, -0.375 * leg_len[:, None]], 1)
+    return lo, hi
+
+
+class TaskSpaceAction:
+    """Foot positions: a in [-1, 1]^(3 L) scaled into each leg's box, tracked by Cartesian PD at the physics
+    rate with per-substep Jacobians (seed 001: Kp = 500, Kd = 10)."""
+
+    torque_mode = True
+    physics_rate = True
+
+    def __init__(self, cfg, info: RobotInfo, num_envs: int, robot_action_scale: float, model=None,
+                 robot_cfg=None, **_):
+        from locomotion.kinematics import LegKinematics
+        self.kin = LegKinematics(model, info)
+        self.clip = 1.0
+        self.default = torch.as_tensor(info.default_joint_pos, dtype=torch.float32)
+        self.actuator_ids = torch.as_tensor(info.actuator_ids)
+        self.limit_nm = torch.as_tensor(info.effort_limits, dtype=torch.float32)
+        self.kp, self.kd = float(cfg.cartesian_kp), float(cfg.cartesian_kd)
+        self.gravity_compensation = bool(getattr(cfg, "cartesian_gravity_compensation", False))
+        self.box_lo, self.box_hi = foot_boxes(robot_cfg, self.kin, self.default)
+        L = self.kin.num_legs
+        self.dim = 3 * L
+        self.action = torch.zeros(num_envs, self.dim)
+        self.last_action = torch.zeros(num_envs, self.dim)
+        self.home_b = self.kin.foot_pos(self.default[None])[0]
+        self.target_b = self.home_b.expand(num_envs, L, 3).clone()  # (N, L, 3) foot targets, base frame
+        self.tau = torch.zeros(num_envs, len(info.qpos_adr))
+
+    def targets_from_action(self, a: torch.Tensor) -> torch.Tensor:
+        a = a.view(a.shape[0], -1, 3)
+        return self.kin.hip_pos_b + self.box_lo + 0.5 * (a + 1.0) * (self.box_hi - self.box_lo)
+
+    def process(self, action: torch.Tensor) -> None:
+        self.last_action = self.action
+        self.action = torch.clamp(action.detach().float(), -1.0, 1.0)
+        self.target_b = self.targets_from_action(self.action)
+
+    def substep(self, q: torch.Tensor, qd: torch.Tensor, bias: torch.Tensor | None = None) -> torch.Tensor:
+        """Joint torques (N, J) for joint angles q and velocities qd (N, J), in the robot's joint order;
+        with cartesian_gravity_compensation, plus bias (N, J): MuJoCo's gravity and Coriolis torques."""
+        p, J = self.kin.foot_pos_and_jacobian(q.float())
+        for leg, cols in enumerate(self.kin.cols):
+            Jl = J[:, leg]
+            v = (Jl @ qd[:, cols].float()[..., None]).squeeze(-1)
+            force = self.kp * (self.target_b[:, leg] - p[:, leg]) - self.kd * v
+            self.tau[:, cols] = (Jl.transpose(1, 2) @ force[..., None]).squeeze(-1)
+        if self.gravity_compensation and bias is not None:
+            self.tau += bias.float()
+        return torch.maximum(torch.minimum(self.tau, self.limit_nm), -self.limit_nm)
+
+    def apply(self, ctrl: torch.Tensor) -> None:
+        pass  # physics_rate: the env writes substep()'s torques before every substep
+
+    def reset(self, ids: torch.Tensor) -> None:
+        self.action[ids] = 0.0
+        self.last_action[ids] = 0.0
+        self.target_b[ids] = self.home_b
+
+
+class TaskSpaceIKAction(TaskSpaceAction):
+    """The same foot boxes; inverse kinematics (warm-started damped least squares) turns the targets into
+    joint targets once per policy step, and the position actuators track them."""
+
+    torque_mode = False
+    physics_rate = False
+
+    def __init__(self, cfg, info: RobotInfo, num_envs: int, robot_action_scale: float, model=None,
+                 robot_cfg=None, **_):
+        super().__init__(cfg, info, num_envs, robot_action_scale, model=model, robot_cfg=robot_cfg)
+        self.iterations = int(cfg.ik_iterations)
+        self.limits = torch.as_tensor(info.joint_limits, dtype=torch.float32).clamp(-10, 10)
+        self.q_target = self.default.expand(num_envs, -1).clone()
+
+    def process(self, action: torch.Tensor) -> None:
+        super().process(action)
+        self.q_target = self.kin.inverse(self.target_b, self.q_target, self.iterations, limits=self.limits)
+
+    def apply(self, ctrl: torch.Tensor) -> None:
+        ctrl[:, self.actuator_ids] = self.q_target.to(ctrl.dtype)
+
+    def reset(self, ids: torch.Tensor) -> None:
+        super().reset(ids)
+        self.q_target[ids] = self.default
+
+
+class CPGAction(TaskSpaceIKAction):
+    """A central pattern generator (seed 004 Table 4.1, after Lee et al. 2020 and Miki et al. 2022).
+    Each leg's phase advances at base_frequency_hz + max_frequency_offset_hz * a_f; during the first half of
+    a cycle the foot follows a swing arc of swing_height_m above its homing position, during the second it
+    stays down. a = [L frequency offsets, 3 L foot residuals * residual_scale_m]; the sum goes through IK."""
+
+    def __init__(self, cfg, info: RobotInfo, num_envs: int, robot_action_scale: float, model=None,
+                 robot_cfg=None, step_dt: float = 0.02, **_):
+        super().__init__(cfg, info, num_envs, robot_action_scale, model=model, robot_cfg=robot_cfg)
+        L = self.kin.num_legs
+        self.dim = 4 * L
+        self.action = torch.zeros(num_envs, self.dim)
+        self.last_action = torch.zeros(num_envs, self.dim)
+        self.step_dt = float(step_dt)
+        self.f0, self.df = float(cfg.base_frequency_hz), float(cfg.max_frequency_offset_hz)
+        self.swing_m, self.residual_m = float(cfg.swing_height_m), float(cfg.residual_scale_m)
+        # a trot for 4 legs (diagonal pairs in phase), a tripod for 6 (alternate legs in phase)
+        self.phase0 = torch.tensor([math.pi * ((l + (l // 2 if L == 4 else 0)) % 2) for l in range(L)])
+        self.phase = self.phase0.expand(num_envs, L).clone()
+
+    def process(self, action: torch.Tensor) -> None:
+        self.last_action = self.action
+        self.action = torch.clamp(action.detach().float(), -1.0, 1.0)
+        L = self.kin.num_legs
+        freq = self.f0 + self.df * self.action[:, :L]
+        self.phase = torch.remainder(self.phase + 2 * math.pi * freq * self.step_dt, 2 * math.pi)
+        lift = self.swing_m * torch.clamp(torch.sin(self.phase), min=0.0)  # swing in [0, pi), stance after
+        target = self.home_b + self.residual_m * self.action[:, L:].view(-1, L, 3)
+        target[..., 2] += lift
+        self.target_b = target
+        self.q_target = self.kin.inverse(target, self.q_target, self.iterations, limits=self.limits)
+
+    def reset(self, ids: torch.Tensor) -> None:
+        super().reset(ids)
+        self.phase[ids] = self.phase0
+
+
+ACTIONS = {"joint_position": JointPositionAction, "torque": TorqueAction, "task_space": TaskSpaceAction,
+           "task_space_ik": TaskSpaceIKAction, "cpg": CPGAction}

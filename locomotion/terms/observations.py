@@ -52,6 +52,14 @@ def last_action(env) -> torch.Tensor:
     return env.action_term.action
 
 
+def cpg_phase(env) -> torch.Tensor:
+    """sin and cos of each leg's pattern-generator phase (task.actions.kind=cpg), (N, 2 L)."""
+    phase = getattr(env.action_term, "phase", None)
+    if phase is None:
+        raise ValueError("observation cpg_phase needs task.actions.kind=cpg")
+    return torch.cat([torch.sin(phase), torch.cos(phase)], dim=1)
+
+
 def foot_contact(env) -> torch.Tensor:
     return env.state.foot_contact.float()
 
@@ -144,7 +152,7 @@ TERMS = {f.__name__: f for f in (
     joint_pos_rel_history, joint_vel_history, action_history, randomized_params,
     height_scan_feet, height_scan_feet_noisy, height_scan_base, foot_normals, leg_contact,
     base_lin_vel, base_ang_vel, projected_gravity, roll_pitch, base_height, velocity_command,
-    base_height_command, joint_pos, joint_pos_rel, joint_vel, last_action, foot_contact,
+    base_height_command, joint_pos, joint_pos_rel, joint_vel, last_action, cpg_phase, foot_contact,
     foot_contact_forces, foot_air_time)}
 
 

@@ -57,6 +57,7 @@
             <body name="FR_foot" pos="0 0 -0.213">
               <inertial pos="0 0 0" mass="0.06" diaginertia="1.6e-5 1.6e-5 1.6e-5"/>
               <geom name="FR_foot" class="collide" type="sphere" size="0.023" rgba="0.1 0.1 0.1 1"/>
+              <site name="FR_foot" pos="0 0 0"/>
             </body>
           </body>
         </body>
@@ -78,6 +79,7 @@
             <body name="FL_foot" pos="0 0 -0.213">
               <inertial pos="0 0 0" mass="0.06" diaginertia="1.6e-5 1.6e-5 1.6e-5"/>
               <geom name="FL_foot" class="collide" type="sphere" size="0.023" rgba="0.1 0.1 0.1 1"/>
+              <site name="FL_foot" pos="0 0 0"/>
             </body>
           </body>
         </body>
@@ -99,6 +101,7 @@
             <body name="RR_foot" pos="0 0 -0.213">
               <inertial pos="0 0 0" mass="0.06" diaginertia="1.6e-5 1.6e-5 1.6e-5"/>
               <geom name="RR_foot" class="collide" type="sphere" size="0.023" rgba="0.1 0.1 0.1 1"/>
+              <site name="RR_foot" pos="0 0 0"/>
             </body>
           </body>
         </body>
@@ -120,6 +123,7 @@
             <body name="RL_foot" pos="0 0 -0.213">
               <inertial pos="0 0 0" mass="0.06" diaginertia="1.6e-5 1.6e-5 1.6e-5"/>
               <geom name="RL_foot" class="collide" type="sphere" size="0.023" rgba="0.1 0.1 0.1 1"/>
+              <site name="RL_foot" pos="0 0 0"/>
             </body>
           </body>
         </body>

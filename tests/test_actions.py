@@ -1,0 +1,138 @@
+"""Leg kinematics against MuJoCo, and the action spaces: task-space PD, IK, torque, CPG."""
+import math
+from types import SimpleNamespace
+
+import mujoco
+import numpy as np
+import pytest
+import torch
+
+from locomotion.env import LocomotionEnv
+from locomotion.envcfg import make_env_cfg
+from locomotion.kinematics import LegKinematics
+from locomotion.robot import build_scene, resolve_mjcf
+from locomotion.terms.actions import TaskSpaceAction
+
+ROBOTS = ["go1", "a1", "aliengo", "anymal_c", "spot", "hexapod"]
+
+
+@pytest.mark.parametrize("robot", ROBOTS)
+def test_leg_forward_kinematics_and_jacobian_match_mujoco(robot):
+    cfg = make_env_cfg(robot=robot)
+    model, info = build_scene(cfg.robot, cfg.sim)
+    kin = LegKinematics(model, info, dtype=torch.float64)
+    d = mujoco.MjData(model)
+    rng = np.random.default_rng(0)
+    lo, hi = np.clip(info.joint_limits.T, -3.0, 3.0)
+    for _ in range(5):
+        q = rng.uniform(lo, hi)
+        d.qpos[:] = model.qpos0
+        d.qpos[info.qpos_adr] = q
+        quat = rng.normal(size=4)
+        d.qpos[info.base_qpos_adr + 3:info.base_qpos_adr + 7] = quat / np.linalg.norm(quat)
+        mujoco.mj_forward(model, d)
+        R, p0 = d.xmat[info.base_body_id].reshape(3, 3), d.xpos[info.base_body_id]
+        p, J = kin.foot_pos_and_jacobian(torch.as_tensor(q)[None])
+        for leg, body in enumerate(info.foot_body_ids):
+            site = model.site(cfg.robot.foot_bodies[leg]).id  # every robot has a site at each foot
+            np.testing.assert_allclose(p[0, leg].numpy(), R.T @ (d.site_xpos[site] - p0), atol=1e-9)
+            jac = np.zeros((3, model.nv))
+            mujoco.mj_jacBody(model, d, jac, None, int(body))
+            cols = info.qvel_adr[kin.cols[leg]]
+            np.testing.assert_allclose(J[0, leg].numpy(), R.T @ jac[:, cols], atol=1e-9)
+
+
+def fixed_base_a1():
+    """A1 hanging from the world (its free joint removed), motors in torque mode."""
+    cfg = make_env_cfg(robot="a1")
+    _, floating = build_scene(cfg.robot, cfg.sim)
+    spec = mujoco.MjSpec.from_file(str(resolve_mjcf("a1/a1.xml")))
+    spec.delete(spec.joint("root"))
+    model = spec.compile()
+    model.actuator_gainprm[:, 0] = 1.0
+    model.actuator_biasprm[:, :3] = 0.0
+    info = SimpleNamespace(**{**vars(floating), "qpos_adr": floating.qpos_adr - 7, "qvel_adr": floating.qvel_adr - 6})
+    return model, info, cfg
+
+
+@pytest.mark.parametrize("gravity", ["off", "compensated"])
+def test_task_space_pd_drives_each_foot_to_its_target_within_5_mm(gravity):
+    """Seed 001's law tau = J^T (Kp (p_d - p) - Kd v), Kp = 500, Kd = 10, on a fixed base. Under gravity the
+    bare law sags by the leg's weight over Kp (about 1 cm on A1); MuJoCo's bias torques cancel that."""
+    model, info, cfg = fixed_base_a1()
+    if gravity == "off":
+        model.opt.gravity[:] = 0.0
+    act_cfg = SimpleNamespace(cartesian_kp=500.0, cartesian_kd=10.0,
+                              cartesian_gravity_compensation=gravity == "compensated")
+    term = TaskSpaceAction(act_cfg, info, 1, 0.25, model=model, robot_cfg=cfg.robot)
+    a = torch.tensor([[0.5, -0.3, -0.2, -0.4, 0.6, 0.1, 0.2, 0.2, -0.8, -0.6, -0.5, 0.3]])
+    term.process(a)
+    target_leg = term.target_b[0] - term.kin.hip_pos_b  # in each leg frame
+    lo, hi = torch.tensor([-0.2, -0.05, -0.33]), torch.tensor([0.2, 0.05, -0.15])
+    assert torch.all((target_leg >= lo) & (target_leg <= hi))  # seed 001's box
+    d = mujoco.MjData(model)
+    d.qpos[info.qpos_adr] = info.default_joint_pos
+    for _ in range(1000):  # 1 s at MuJoCo's 2 ms default step
+        q = torch.as_tensor(d.qpos[info.qpos_adr])[None]
+        qd = torch.as_tensor(d.qvel[info.qvel_adr])[None]
+        bias = torch.as_tensor(d.qfrc_bias[info.qvel_adr])[None]
+        d.ctrl[info.actuator_ids] = term.substep(q, qd, bias)[0].numpy()
+        mujoco.mj_step(model, d)
+    base = model.body("trunk").id
+    for leg, body in enumerate(info.foot_body_ids):
+        foot_b = d.xmat[base].reshape(3, 3).T @ (d.xpos[body] - d.xpos[base])
+        assert np.linalg.norm(foot_b - term.target_b[0, leg].numpy()) < 0.005
+
+
+def test_ik_reaches_reachable_foot_targets():
+    cfg = make_env_cfg(robot="go1")
+    model, info = build_scene(cfg.robot, cfg.sim)
+    kin = LegKinematics(model, info)
+    q_true = torch.as_tensor(info.default_joint_pos, dtype=torch.float32)[None] + 0.2 * torch.randn(
+        64, 12, generator=torch.Generator().manual_seed(0))
+    target = kin.foot_pos(q_true)
+    q0 = torch.as_tensor(info.default_joint_pos, dtype=torch.float32).expand(64, 12)
+    q = kin.inverse(target, q0, iterations=10)
+    assert (kin.foot_pos(q) - target).norm(dim=-1).max() < 1e-3
+
+
+def test_torque_action_commands_the_motors_directly():
+    env = LocomotionEnv(make_env_cfg(robot="go1", num_envs=2, **{"sim.num_threads": 1, "task.actions.kind": "torque"}))
+    a = torch.zeros(2, 12)
+    a[0, 2], a[1, 1] = 0.5, -2.0  # the second is clipped to -1
+    env.step(a)
+    tau = env.state.joint_torque
+    assert tau[0, 2] == pytest.approx(0.5 * 35.55, rel=1e-5) and tau[1, 1] == pytest.approx(-23.7, rel=1e-5)
+    assert tau[0, 0] == 0.0
+
+
+def test_task_space_robot_stands_on_its_box_centre_springs():
+    """a = 0 puts every foot target at the box centre, 0.24 m below the thigh joint. The four Cartesian springs
+    (Kp = 500 N/m) then carry the body: base height = 0.24 + foot radius - m g / (4 Kp)."""
+    still = {"task.reset.joint_pos_noise_rad": [0, 0], "task.reset.base_lin_vel_noise_m_s": [0, 0],
+             "task.reset.base_ang_vel_noise_rad_s": [0, 0], "robot.init_base_height_m": 0.26}
+    env = LocomotionEnv(make_env_cfg(robot="a1", num_envs=2, **{"sim.num_threads": 1, "task.actions.kind": "task_space",
+                                                                **still}))
+    for _ in range(int(5.0 / env.step_dt)):
+        _, _, _, ex = env.step(torch.zeros(2, 12))
+        assert not ex["terminated"].any()
+    expected = 0.24 + 0.02 - env.info.total_mass_kg * 9.81 / (4 * 500.0)
+    assert env.state.foot_contact.all()
+    assert env.state.base_pos_w[:, 2].mean().item() == pytest.approx(expected, abs=0.01)
+
+
+def test_cpg_trots_diagonal_pairs_and_lifts_the_swing_feet():
+    from locomotion.config import ObsTermCfg
+    cfg = make_env_cfg(robot="go1", num_envs=1, **{"sim.num_threads": 1, "task.actions.kind": "cpg"})
+    cfg.task.observations.policy.terms["cpg_phase"] = ObsTermCfg()
+    env = LocomotionEnv(cfg)
+    assert env.num_actions == 16 and env.get_observations()["policy"].shape[1] == 48 + 4 + 8
+    term = env.action_term
+    p0 = term.phase.clone()
+    env.step(torch.zeros(1, 16))
+    advance = torch.remainder(term.phase - p0, 2 * math.pi)
+    assert torch.allclose(advance, torch.full((1, 4), 2 * math.pi * 2.0 * env.step_dt), atol=1e-5)
+    assert term.phase[0, 0] == term.phase[0, 3] and term.phase[0, 1] == term.phase[0, 2]  # FR+RL, FL+RR
+    swing = torch.sin(term.phase[0]) > 0
+    lift = term.target_b[0, :, 2] - term.home_b[:, 2]
+    assert torch.all(lift[swing] > 0) and torch.all(lift[~swing] == 0)
