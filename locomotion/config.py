@@ -45,6 +45,8 @@ class RobotCfg:
     penalized_contact_bodies: List[str] = field(default_factory=list)
     foot_radius_m: float = 0.02
     foot_box_m: Optional[Dict[str, List[float]]] = None  # task-space foot box {x, y, z: [min, max]} in the leg frame
+    mapping: Optional[str] = None  # robot=custom: a YAML with the keys above for a user MJCF/URDF (docs/robots.md)
+    effort_limit_nm: Optional[float] = None  # for joints the model gives no actuator (URDF): their torque limit
 
 
 # --------------------------------------------------------------------------- task
@@ -220,6 +222,37 @@ def _check_names(key: str, names, known):
             raise ConfigError(f"{key}.{name}", f"unknown term {func!r}; known: {', '.join(sorted(known))}")
 
 
+ROBOT_REQUIRED = ("mjcf", "base_body", "foot_bodies", "joint_names", "default_joint_pos", "kp", "kd",
+                  "nominal_base_height_m", "init_base_height_m")
+
+
+def resolve_robot(cfg) -> None:
+    """robot.mapping (robot=custom): merge the user's YAML into cfg.robot, key by key against RobotCfg, and
+    name every required key that is still missing in one error."""
+    from pathlib import Path
+    from omegaconf import OmegaConf
+    from omegaconf import OmegaConf as _oc
+    r = cfg.robot
+    if _oc.is_config(r) and _oc.is_missing(r, "mapping"):
+        raise ConfigError("robot.mapping", f"robot {r.name!r} needs robot.mapping=<yaml> naming its base, feet, "
+                                           "joints, homing pose and gains (docs/robots.md)")
+    if r.mapping:
+        path = Path(r.mapping)
+        if not path.is_file():
+            raise ConfigError("robot.mapping", f"file not found: {path}")
+        try:
+            user = OmegaConf.load(path)
+            merged = OmegaConf.merge(OmegaConf.structured(RobotCfg), r, user)
+        except Exception as e:
+            raise ConfigError("robot.mapping", f"{path}: {str(e).splitlines()[0]}") from None
+        cfg.robot = merged
+        r = cfg.robot
+    missing = [k for k in ROBOT_REQUIRED if OmegaConf.is_missing(r, k)] if OmegaConf.is_config(r) else []
+    if missing:
+        where = f" (add them to {r.mapping})" if r.mapping else " (set them, or robot.mapping=<yaml>)"
+        raise ConfigError(f"robot.{missing[0]}", f"robot {r.name!r} is missing {', '.join(missing)}{where}")
+
+
 def validate_terrain(terrain) -> None:
     """The terrain package's own checks, re-raised as a ConfigError keyed under `terrain.`."""
     from omegaconf import OmegaConf
@@ -236,6 +269,7 @@ def validate_env(cfg) -> None:
     from locomotion.terms import observations, rewards, terminations, actions
 
     _check_positive("num_envs", cfg.num_envs)
+    resolve_robot(cfg)
     s = cfg.sim
     _check_positive("sim.timestep_s", s.timestep_s)
     _check_positive("sim.decimation", s.decimation)

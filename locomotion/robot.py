@@ -96,6 +96,28 @@ def _add_contact_sensor(spec: mujoco.MjSpec, name: str, body: str, force: bool) 
     s.intprm = np.array([3 if force else 1, 3, 1], dtype=np.int32)
 
 
+def _complete_description(spec: mujoco.MjSpec, robot_cfg) -> None:
+    """What a URDF (or a bare MJCF) lacks for this env: a free joint on the base, a position actuator on every
+    named joint, and robot geoms that touch the terrain only (contype 1, conaffinity 0)."""
+    base = spec.body(robot_cfg.base_body)
+    if base is None:
+        return  # build_scene's name check reports it
+    if not any(j.type == mujoco.mjtJoint.mjJNT_FREE for j in base.joints):
+        base.add_freejoint()
+    have = {a.target for a in spec.actuators}
+    for j in robot_cfg.joint_names:
+        if j in have or spec.joint(j) is None:
+            continue
+        a = spec.add_actuator(name=j, target=j, trntype=mujoco.mjtTrn.mjTRN_JOINT)
+        a.set_to_position(kp=1.0)  # gains are set from robot.kp/kd below
+        if robot_cfg.effort_limit_nm is not None:
+            a.forcelimited = True
+            a.forcerange = [-float(robot_cfg.effort_limit_nm), float(robot_cfg.effort_limit_nm)]
+    for g in spec.geoms:
+        if g.contype or g.conaffinity:
+            g.contype, g.conaffinity = 1, 0
+
+
 def build_scene(robot_cfg, sim_cfg, add_ground: Optional[Callable[[mujoco.MjSpec], None]] = None):
     """Compile robot + ground; returns (model, RobotInfo). Raises ConfigError on bad names."""
     path = resolve_mjcf(robot_cfg.mjcf)
@@ -104,6 +126,8 @@ def build_scene(robot_cfg, sim_cfg, add_ground: Optional[Callable[[mujoco.MjSpec
     except Exception as e:  # MuJoCo's parser message is one line plus context
         raise ConfigError("robot.mjcf", f"{path}: {str(e).splitlines()[0]}") from None
 
+    if path.suffix.lower() == ".urdf" or not any(a.name for a in spec.actuators):
+        _complete_description(spec, robot_cfg)
     bodies = _names(spec.bodies)
     joints = [j.name for j in spec.joints if j.name and j.type != mujoco.mjtJoint.mjJNT_FREE]
     _require("robot.base_body", [robot_cfg.base_body], bodies, "body")
