@@ -147,10 +147,17 @@ class SimCfg:
     ls_iterations: int = 20
 
 
-# the terrain package's own dataclass is the Hydra schema: one definition, checked key by key
-def _plane() -> TerrainConfig:
-    # empty mappings: Hydra merges dicts key by key, so a default entry here would join every terrain preset's
-    return TerrainConfig(kind="plane", proportions={}, params={})
+@dataclass
+class TerrainSchema(TerrainConfig):
+    """The terrain package's TerrainConfig as the Hydra schema, every key checked, but with empty mappings:
+    Hydra merges dicts key by key, so the package's default type mixture would join every preset's types."""
+
+    proportions: Dict[str, float] = field(default_factory=dict)
+    params: Dict[str, Dict[str, Any]] = field(default_factory=dict)
+
+
+def _plane() -> TerrainSchema:
+    return TerrainSchema(kind="plane")
 
 
 @dataclass
@@ -188,7 +195,7 @@ class EnvCfg:
     curriculum: CurriculumCfg = field(default_factory=CurriculumCfg)
     robot: RobotCfg = field(default_factory=RobotCfg)
     task: TaskCfg = field(default_factory=TaskCfg)
-    terrain: TerrainConfig = field(default_factory=_plane)
+    terrain: TerrainSchema = field(default_factory=_plane)
     sim: SimCfg = field(default_factory=SimCfg)
     seed: int = 0
 
@@ -628,7 +635,7 @@ class ReplayCfg:
     checkpoint: str = MISSING
     duration_s: float = 10.0
     num_envs: int = 4
-    terrain: Optional[TerrainConfig] = None  # `terrain=<conf/terrain/name>`; None: the checkpoint's own
+    terrain: Optional[TerrainSchema] = None  # `terrain=<conf/terrain/name>`; None: the checkpoint's own
     command: Optional[List[float]] = None  # fixed [vx, vy, yaw rate]; None: the task's resampled commands
     rrd: bool = True
     video: bool = False

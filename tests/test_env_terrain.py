@@ -63,3 +63,8 @@ def test_a_terrain_preset_sets_the_proportions_exactly():
         assert dict(make_train_cfg([f"terrain={preset}"]).terrain.proportions) == dict(want)
     assert dict(make_train_cfg(["+experiment=teacher_rough"]).terrain.proportions) == dict(
         OmegaConf.load(CONF_DIR / "terrain" / "rough.yaml").proportions)
+    import locomotion.apps.replay  # noqa: F401  (the replay and terrain apps take a terrain preset too)
+    import locomotion.apps.terrain  # noqa: F401
+    stairs = dict(OmegaConf.load(CONF_DIR / "terrain" / "stairs.yaml").proportions)
+    assert dict(make_train_cfg(["checkpoint=x", "terrain=stairs"], config_name="replay").terrain.proportions) == stairs
+    assert dict(make_train_cfg(["terrain=stairs"], config_name="terrain_export").terrain.proportions) == stairs

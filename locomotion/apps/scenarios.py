@@ -24,8 +24,7 @@ import torch
 from omegaconf import OmegaConf
 
 from locomotion import math as lm
-from locomotion.config import RandomizationCfg
-from terrains.config import TerrainConfig
+from locomotion.config import RandomizationCfg, TerrainSchema
 
 TERRAIN_SCENARIOS = ("stairs_up", "stairs_down", "fractal", "blocks", "push", "friction")
 HEADING_GAIN = 1.0  # commanded yaw rate (rad/s) per rad of heading error
@@ -59,7 +58,7 @@ def _make_env(train_cfg, n: int, terrain, duration_s: float, seed: int, threads:
     cfg.randomization = OmegaConf.structured(RandomizationCfg(name="eval", friction=friction))
     if terrain is None:
         terrain = OmegaConf.load(Path(__file__).resolve().parents[2] / "conf" / "terrain" / "flat.yaml")
-    cfg.terrain = OmegaConf.merge(OmegaConf.structured(TerrainConfig(proportions={}, params={})), terrain)
+    cfg.terrain = OmegaConf.merge(OmegaConf.structured(TerrainSchema), terrain)
     env = LocomotionEnv(cfg)
     env.set_observation_noise(False)
     return env

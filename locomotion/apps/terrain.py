@@ -12,13 +12,13 @@ from hydra.core.hydra_config import HydraConfig
 from omegaconf import OmegaConf
 
 from locomotion.apps._cli import run
-from locomotion.config import ConfigError, validate_terrain
+from locomotion.config import ConfigError, TerrainSchema, validate_terrain
 from terrains import TerrainConfig
 
 
 @dataclass
 class TerrainExportCfg:
-    terrain: TerrainConfig = field(default_factory=TerrainConfig)
+    terrain: TerrainSchema = field(default_factory=TerrainSchema)  # conf/terrain_export.yaml picks rough
     out_dir: Optional[str] = None  # default: the Hydra run dir
     name: str = "terrain"
     formats: List[str] = field(default_factory=lambda: ["obj", "stl", "glb"])

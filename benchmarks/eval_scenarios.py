@@ -1,0 +1,49 @@
+"""Every terrain scenario of `evaluate` on one checkpoint, as markdown tables plus one JSON.
+
+    .venv/bin/python benchmarks/eval_scenarios.py outputs/<run>/model_<it>.pt [--envs 64] [--out eval_all.json]
+
+Rows: stairs up/down at 8, 12 and 16 cm risers, fractal and blocks at difficulty 0.5 and 1, lateral pushes of
+0.5/1.0/1.5 m/s, friction 0.5-1.25 on fractal terrain (locomotion/apps/scenarios.py).
+"""
+import argparse
+import json
+import time
+from pathlib import Path
+
+import torch
+
+from locomotion.apps import scenarios
+from locomotion.apps.evaluate import load_policy, run_config
+from locomotion.config import EvaluateCfg
+from locomotion.env import LocomotionEnv
+from omegaconf import OmegaConf
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("checkpoint")
+    p.add_argument("--envs", type=int, default=64)
+    p.add_argument("--threads", type=int, default=0)
+    p.add_argument("--scenarios", nargs="+", default=list(scenarios.TERRAIN_SCENARIOS))
+    p.add_argument("--out", default=None)
+    a = p.parse_args()
+    torch.set_num_threads(2)
+    train_cfg = run_config(a.checkpoint)
+    probe = train_cfg.copy()
+    probe.num_envs = 1
+    policy = load_policy(a.checkpoint, LocomotionEnv(probe), train_cfg)
+    cfg = OmegaConf.structured(EvaluateCfg(checkpoint=a.checkpoint, envs_per_command=a.envs, num_threads=a.threads))
+    results = {}
+    for name in a.scenarios:
+        t = time.time()
+        r = scenarios.evaluate_scenario(policy, train_cfg, name, cfg)
+        r["wall_s"] = round(time.time() - t, 1)
+        results[name] = r
+        print(scenarios.format_table(r), f"\n({r['wall_s']} s)\n", flush=True)
+    out = Path(a.out or Path(a.checkpoint).parent / "eval_scenarios.json")
+    out.write_text(json.dumps({"checkpoint": a.checkpoint, "results": results}, indent=2))
+    print(f"wrote {out}")
+
+
+if __name__ == "__main__":
+    main()
