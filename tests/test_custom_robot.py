@@ -105,3 +105,10 @@ def test_custom_robot_without_a_mapping_fails_on_the_command_line(robot_files, t
     assert len(lines) == 1 and lines[0].startswith("error: robot.base_body: robot 'custom' is missing base_body, "
                                                    "foot_bodies, joint_names"), p.stderr
     assert "robot.mapping=<yaml>" in lines[0]
+
+
+def test_a_typo_in_the_mapping_names_the_key(robot_files):
+    urdf, mapping = robot_files
+    mapping.write_text(MAPPING.replace("kd:", "kdd:"))
+    with pytest.raises(ConfigError, match=r"^robot.mapping: .*kdd"):
+        LocomotionEnv(custom_cfg(urdf, mapping))

@@ -6,6 +6,11 @@ defaults:
   - velocity
   - _self_
 name: rough_teacher
+commands:
+  # legged_gym's rough-terrain commands: a heading to hold, not a yaw rate. The curriculum promotes an env
+  # that walked half a tile; with sampled yaw rates robots walk circles (0.5 m radius at 0.5 m/s, 1 rad/s)
+  # and were demoted for "not walking" (measured: mean stairs level fell from 2 to 0.2 in 13 minutes).
+  heading_command: true
 observations:
   policy:
     enable_noise: true
