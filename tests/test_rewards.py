@@ -123,3 +123,18 @@ def test_clip_at_zero(env_cfg):
                                                 "task.rewards.tracking_ang_vel.weight": 0.0}))
     _, rew, _, _ = env.step(torch.randn(4, 12))
     assert torch.all(rew == 0.0)
+
+
+def test_feet_clearance_pays_for_lifted_swing_feet_up_to_the_target(env):
+    env.command.vel[:] = torch.tensor([0.5, 0.0, 0.0])
+    s = env.state
+    s.foot_contact[:] = True
+    s.foot_contact[1, 0] = False  # env 1 swings its first foot 4 cm clear: half the 8 cm target
+    s.foot_contact[2, :] = False  # env 2: every foot far above the target: capped at 1
+    r = env.cfg.robot.foot_radius_m
+    s.foot_pos_w[1, 0, 2] = r + 0.04
+    s.foot_pos_w[2, :, 2] = r + 0.5
+    out = R.feet_clearance(env, target_m=0.08)
+    assert out[0] == 0.0 and out[1] == pytest.approx(0.5 / 4, abs=1e-5) and out[2] == pytest.approx(1.0)
+    env.command.vel[:] = 0.0
+    assert R.feet_clearance(env).abs().max() == 0.0  # nothing for standing still

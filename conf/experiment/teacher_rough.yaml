@@ -7,6 +7,15 @@ defaults:
   - override /task: rough_teacher
   - override /terrain: rough
   - override /randomization: teacher
+terrain:
+  proportions:   # rough.yaml's types, weighted towards stairs (the scenarios the teacher is judged on)
+    pyramid_stairs: 0.3
+    pyramid_stairs_inverted: 0.3
+    discrete_blocks: 0.15
+    fractal: 0.1
+    pyramid_slope: 0.05
+    pyramid_slope_inverted: 0.05
+    random_uniform: 0.05
 max_iterations: 100000
 max_time_min: 110.0
 save_interval: 100

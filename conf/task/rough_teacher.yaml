@@ -11,6 +11,8 @@ commands:
   # that walked half a tile; with sampled yaw rates robots walk circles (0.5 m radius at 0.5 m/s, 1 rad/s)
   # and were demoted for "not walking" (measured: mean stairs level fell from 2 to 0.2 in 13 minutes).
   heading_command: true
+rewards:
+  feet_clearance: {weight: 0.3, params: {target_m: 0.08}}   # lift swing feet 8 cm over the ground below them
 observations:
   policy:
     enable_noise: true

@@ -104,6 +104,21 @@ def feet_air_time(env, target_s: float = 0.5, command_threshold: float = 0.1, in
     return r * (torch.linalg.norm(cmd, dim=1) > command_threshold)
 
 
+def feet_clearance(env, target_m: float = 0.08, command_threshold: float = 0.1) -> torch.Tensor:
+    """Mean over swinging feet of min(foot height above the ground under it / target_m, 1), while commanded
+    to move: pays for lifting the feet over a step edge instead of scuffing (rough-terrain teacher)."""
+    foot = env.state.foot_pos_w
+    if env.terrain is None:
+        ground = torch.zeros(foot.shape[:2])
+    else:
+        xy = foot[..., :2].numpy()
+        ground = torch.from_numpy(env.terrain.height_at(xy[..., 0], xy[..., 1])).float()
+    clearance = (foot[..., 2] - float(env.cfg.robot.foot_radius_m) - ground).clamp(min=0.0) / target_m
+    swing = (~env.state.foot_contact).float()
+    r = (clearance.clamp(max=1.0) * swing).mean(dim=1)
+    return r * (torch.linalg.norm(env.command.vel[:, :2], dim=1) > command_threshold)
+
+
 def collision(env) -> torch.Tensor:
     """Number of penalized bodies (thighs and shanks for Go1) touching anything."""
     return torch.sum(env.state.penalized_contact.float(), dim=1)
@@ -117,7 +132,7 @@ def termination(env) -> torch.Tensor:
 TERMS = {f.__name__: f for f in (
     tracking_lin_vel, tracking_ang_vel, lin_vel_z, ang_vel_xy, orientation, roll_pitch, base_height,
     base_height_to_ref, torques, dof_acc, dof_vel, action_rate, pose_similarity, dof_pos_limits,
-    stand_still, feet_air_time, collision, termination)}
+    stand_still, feet_air_time, feet_clearance, collision, termination)}
 
 
 class RewardManager:
