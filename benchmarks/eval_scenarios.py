@@ -26,6 +26,7 @@ def main():
     p.add_argument("--threads", type=int, default=0)
     p.add_argument("--scenarios", nargs="+", default=list(scenarios.TERRAIN_SCENARIOS))
     p.add_argument("--out", default=None)
+    p.add_argument("--step-heights", type=float, nargs="+", default=None, help="stairs risers (m)")
     a = p.parse_args()
     torch.set_num_threads(2)
     train_cfg = run_config(a.checkpoint)
@@ -33,6 +34,8 @@ def main():
     probe.num_envs = 1
     policy = load_policy(a.checkpoint, LocomotionEnv(probe), train_cfg)
     cfg = OmegaConf.structured(EvaluateCfg(checkpoint=a.checkpoint, envs_per_command=a.envs, num_threads=a.threads))
+    if a.step_heights:
+        cfg.step_heights_m = a.step_heights
     results = {}
     for name in a.scenarios:
         t = time.time()

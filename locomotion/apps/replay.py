@@ -27,6 +27,8 @@ def replay(cfg) -> dict:
     train_cfg.sim.num_threads = int(cfg.num_threads)
     if cfg.terrain is not None:
         train_cfg.terrain = cfg.terrain
+    if cfg.command is not None:  # a fixed command means a fixed yaw rate too, not heading steering
+        train_cfg.task.commands.heading_command = False
     env = LocomotionEnv(train_cfg)
     policy = load_policy(cfg.checkpoint, env, train_cfg)
     out = Path(cfg.out_dir or Path(cfg.checkpoint).parent)
