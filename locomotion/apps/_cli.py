@@ -78,5 +78,16 @@ def run(config_name: str, task: Callable[[DictConfig], None], validate: Callable
     hydra.main(config_path=CONF_DIR, config_name=config_name, version_base="1.3")(checked)()
 
 
+def run_dir(cfg, default: str) -> Path:
+    """Hydra's output dir for this job (created); outside Hydra (tests) cfg.run_dir or default."""
+    from hydra.core.hydra_config import HydraConfig
+    try:
+        path = Path(HydraConfig.get().runtime.output_dir)
+    except ValueError:
+        path = Path(cfg.get("run_dir", default))
+    path.mkdir(parents=True, exist_ok=True)
+    return path
+
+
 def to_container(cfg) -> dict:
     return OmegaConf.to_container(cfg, resolve=True)

@@ -15,10 +15,10 @@ from pathlib import Path
 
 import torch
 from hydra.core.config_store import ConfigStore
-from hydra.core.hydra_config import HydraConfig
 from omegaconf import OmegaConf
 
 from locomotion.apps._cli import run, to_container
+from locomotion.apps._cli import run_dir as job_run_dir
 from locomotion.config import DistillCfg, validate_distill
 
 ConfigStore.instance().store(name="distill_schema", node=DistillCfg)
@@ -95,11 +95,7 @@ def distill(cfg) -> Path:
     t_start = time.time()
     torch.manual_seed(cfg.seed)
     torch.set_num_threads(int(cfg.torch_threads))
-    try:
-        run_dir = Path(HydraConfig.get().runtime.output_dir)
-    except ValueError:  # called outside Hydra (tests)
-        run_dir = Path(cfg.get("run_dir", "outputs/distill"))
-    run_dir.mkdir(parents=True, exist_ok=True)
+    run_dir = job_run_dir(cfg, "outputs/distill")
     OmegaConf.save(cfg, run_dir / "config.yaml", resolve=True)
     teacher_cfg = run_config(cfg.teacher)
     env, runner = build(cfg, teacher_cfg, log_dir=str(run_dir))

@@ -18,13 +18,13 @@ error and time to the goal. Training noise and domain randomization are off unle
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import torch
 from omegaconf import OmegaConf
 
 from locomotion import math as lm
 from locomotion.config import RandomizationCfg, TerrainSchema
+from locomotion.envcfg import CONF_DIR
 
 TERRAIN_SCENARIOS = ("stairs_up", "stairs_down", "fractal", "blocks", "push", "friction")
 HEADING_GAIN = 1.0  # commanded yaw rate (rad/s) per rad of heading error
@@ -37,7 +37,7 @@ def _tile_cfg(train_cfg, kind: str, difficulty: float, params: dict | None = Non
     (conf/terrain/rough.yaml's when the run trained on a plane)."""
     t = train_cfg.terrain
     if t.kind != "grid" or kind not in t.params:
-        t = OmegaConf.load(Path(__file__).resolve().parents[2] / "conf" / "terrain" / "rough.yaml")
+        t = OmegaConf.load(CONF_DIR / "terrain" / "rough.yaml")
     p = dict(OmegaConf.to_container(t.params, resolve=True).get(kind) or {})
     p.update(params or {})
     return OmegaConf.create({
@@ -57,7 +57,7 @@ def _make_env(train_cfg, n: int, terrain, duration_s: float, seed: int, threads:
     cfg.task.commands.heading_command = False
     cfg.randomization = OmegaConf.structured(RandomizationCfg(name="eval", friction=friction))
     if terrain is None:
-        terrain = OmegaConf.load(Path(__file__).resolve().parents[2] / "conf" / "terrain" / "flat.yaml")
+        terrain = OmegaConf.load(CONF_DIR / "terrain" / "flat.yaml")
     cfg.terrain = OmegaConf.merge(OmegaConf.structured(TerrainSchema), terrain)
     env = LocomotionEnv(cfg)
     env.set_observation_noise(False)

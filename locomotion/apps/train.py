@@ -15,6 +15,7 @@ from hydra.core.hydra_config import HydraConfig
 from omegaconf import OmegaConf
 
 from locomotion.apps._cli import run, to_container
+from locomotion.apps._cli import run_dir as job_run_dir
 from locomotion.config import validate_train
 
 
@@ -31,11 +32,7 @@ def train(cfg) -> Path:
         cfg.seed = int(cfg.seed) + rank
     torch.manual_seed(cfg.seed)
     torch.set_num_threads(int(cfg.torch_threads))
-    try:
-        run_dir = Path(HydraConfig.get().runtime.output_dir)
-    except ValueError:  # called outside Hydra (tests)
-        run_dir = Path(cfg.get("run_dir", "outputs/run"))
-    run_dir.mkdir(parents=True, exist_ok=True)
+    run_dir = job_run_dir(cfg, "outputs/run")
     if rank == 0:
         OmegaConf.save(cfg, run_dir / "config.yaml", resolve=True)
 

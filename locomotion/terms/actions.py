@@ -88,8 +88,7 @@ def foot_boxes(robot_cfg, kin, default_q: torch.Tensor):
         hi = torch.tensor([b["x"][1], b["y"][1], b["z"][1]]).expand(L, 3)
         return lo.clone(), hi.clone()
     home = kin.foot_pos(default_q[None])[0] - kin.hip_pos_b  # (L, 3)
-    leg_len = torch.stack([(kin.joint_anchor(torch.zeros_like(default_q[None]), 1)[0, l]
-                            - kin.foot_pos(torch.zeros_like(default_q[None]))[0, l]).norm() for l in range(L)])
+    leg_len = (kin.foot_pos(torch.zeros_like(default_q[None]))[0] - kin.hip_pos_b).norm(dim=1)  # straight leg
     half = torch.stack([0.5 * leg_len, 0.125 * leg_len], 1)
     lo = torch.cat([home[:, :2] - half, -0.825 * leg_len[:, None]], 1)
     hi = torch.cat([home[:, :2] + half, -0.375 * leg_len[:, None]], 1)

@@ -186,16 +186,9 @@ class ObservationManager:
     def compute(self, env) -> dict:
         if not self.groups:
             self._build(env)
-        out, memo = {}, {}  # a term shared by groups (the critic repeats the actor's) is computed once
-
-        def value(func, params):
-            key = (func, tuple(sorted((k, repr(v)) for k, v in params.items())))
-            if key not in memo:
-                memo[key] = func(env, **params).float()
-            return memo[key]
-
+        out = {}
         for gname, (terms, noise, lo, hi, scale) in self.groups.items():
-            x = torch.cat([value(func, params) for _, func, params, _ in terms], dim=-1)
+            x = torch.cat([func(env, **params).float() for _, func, params, _ in terms], dim=-1)
             if self.noise_enabled and bool(noise.any()):
                 x = x + noise * (2 * torch.rand(x.shape, generator=self.gen) - 1)
             x = torch.minimum(torch.maximum(x, lo), hi) * scale
