@@ -63,6 +63,7 @@ class CommandCfg:
     resampling_time_s: float = 10.0
     standing_fraction: float = 0.02  # envs commanded to stand still
     turn_in_place_fraction: float = 0.0  # envs commanded a yaw rate with zero linear velocity
+    turn_in_place_min_rad_s: float = 0.0  # in-place turns get |yaw rate| >= this (within ang_vel_z)
     small_command_threshold: float = 0.2  # |v_xy| below this is set to zero (m/s)
     base_height: Optional[List[float]] = None  # z_ref range (m), seed 000; None: no height command
 
@@ -294,6 +295,10 @@ def validate_env(cfg) -> None:
     for k in ("standing_fraction", "turn_in_place_fraction"):
         if not 0.0 <= c[k] <= 1.0:
             raise ConfigError(f"task.commands.{k}", f"must be in [0, 1], got {c[k]}")
+    max_yaw = max(abs(float(c.ang_vel_z[0])), abs(float(c.ang_vel_z[1])))
+    if not 0.0 <= c.turn_in_place_min_rad_s <= max_yaw:
+        raise ConfigError("task.commands.turn_in_place_min_rad_s",
+                          f"must be in [0, {max_yaw}] (the largest |ang_vel_z|), got {c.turn_in_place_min_rad_s}")
     r = t.reset
     for k in ("joint_pos_noise_rad", "joint_vel_noise_rad_s", "base_lin_vel_noise_m_s",
               "base_ang_vel_noise_rad_s", "yaw_rad"):
@@ -442,6 +447,7 @@ class EvaluateCfg:
     envs_per_command: int = 32
     episode_length_s: float = 20.0
     settle_s: float = 1.0  # transient after reset excluded from tracking errors
+    command_scale: Optional[float] = None  # velocity grid speeds x this; None: fit to the trained vx range
     num_threads: int = 0
     torch_threads: int = 2
     output_json: Optional[str] = None  # default: <run dir>/eval_<scenario>.json
@@ -467,6 +473,8 @@ def validate_evaluate(cfg) -> None:
     _check_positive("envs_per_command", cfg.envs_per_command)
     _check_positive("episode_length_s", cfg.episode_length_s)
     _check_positive("settle_s", cfg.settle_s, allow_zero=True)
+    if cfg.command_scale is not None and not 0.0 < cfg.command_scale <= 2.0:
+        raise ConfigError("command_scale", f"must be in (0, 2], got {cfg.command_scale}")
     if cfg.settle_s >= cfg.episode_length_s:
         raise ConfigError("settle_s", f"must be shorter than episode_length_s ({cfg.episode_length_s})")
     _check_positive("speed_m_s", cfg.speed_m_s, allow_zero=True)

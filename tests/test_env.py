@@ -120,3 +120,17 @@ def test_turn_in_place_fraction_zeroes_linear_commands(env_cfg):
     turning = (v[:, :2] == 0).all(1)
     assert 0.4 < turning.float().mean() < 0.6
     assert torch.all(v[turning, 2] != 0)
+
+
+def test_turn_in_place_min_rate_bounds_in_place_yaw(env_cfg):
+    env = LocomotionEnv(env_cfg(num_envs=400, **{"task.commands.turn_in_place_fraction": 0.5,
+                                                  "task.commands.turn_in_place_min_rad_s": 0.6,
+                                                  "task.commands.standing_fraction": 0.0,
+                                                  "task.commands.lin_vel_x": [0.5, 1.0]}))
+    v = env.command.vel
+    turning = (v[:, :2] == 0).all(1)
+    yaw = v[turning, 2]
+    assert torch.all(yaw.abs() >= 0.6 - 1e-6) and torch.all(yaw.abs() <= 1.0 + 1e-6)
+    assert 0.3 < (yaw > 0).float().mean() < 0.7          # both directions
+    walking_yaw = v[~turning, 2]
+    assert (walking_yaw.abs() < 0.6).any()               # walking commands keep the full range

@@ -10,6 +10,7 @@ commands:
   resampling_time_s: 10.0
   standing_fraction: 0.02
   turn_in_place_fraction: 0.1   # in-place turning is learned last; give it its own share of commands
+  turn_in_place_min_rad_s: 0.5  # ...and make those turns real ones (uniform |yaw| would ask many for ~0)
 actions:
   kind: joint_position
 observations:

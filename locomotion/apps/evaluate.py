@@ -37,6 +37,28 @@ VELOCITY_GRID = [
 ]
 
 
+def _fmt(x: float) -> str:
+    t = f"{abs(x):.2f}".rstrip("0")
+    return t + "0" if t.endswith(".") else t
+
+
+def velocity_grid(train_cfg, lin_scale: float | None = None) -> list:
+    """VELOCITY_GRID with its speeds scaled into the trained command range: lin_scale (None: the largest
+    trained |vx| over the grid's 1 m/s, at most 1, so a small robot trained to 0.3 m/s is asked 0.15 and 0.3);
+    yaw rates likewise by the trained |yaw rate| over 1 rad/s. Go1's default recipe gets the grid as written."""
+    c = train_cfg.task.commands
+    if lin_scale is None:
+        lin_scale = min(1.0, max(abs(float(v)) for v in c.lin_vel_x))
+    yaw_scale = min(1.0, max(abs(float(v)) for v in c.ang_vel_z))
+    grid = []
+    for name, vx, vy, wz in VELOCITY_GRID:
+        vx, vy, wz = vx * lin_scale, vy * lin_scale, wz * yaw_scale
+        words = [w for w in name.split("_") if not w[0].isdigit()]
+        values = [v for v in (vx, vy, wz) if v != 0.0]
+        grid.append(("_".join(words + [_fmt(v) for v in values]), vx, vy, wz))
+    return grid
+
+
 def load_policy(checkpoint: str | Path, env, train_cfg):
     """The deterministic policy of a `train` (teacher) or `distill` (student) checkpoint. A recurrent
     student keeps its hidden state between calls; `policy.reset()` clears it."""
@@ -165,8 +187,9 @@ def evaluate_checkpoint(checkpoint, envs_per_command=32, episode_length_s=20.0, 
     probe_cfg.num_envs = 1
     policy = load_policy(checkpoint, LocomotionEnv(probe_cfg), train_cfg)
     if scenario == "velocity_grid":
+        scale = None if scenario_cfg is None else scenario_cfg.get("command_scale")
         result = evaluate_velocity_grid(policy, train_cfg, envs_per_command, episode_length_s, settle_s,
-                                        num_threads, seed)
+                                        num_threads, seed, commands=velocity_grid(train_cfg, scale))
         table = format_table(result)
     else:
         sc = OmegaConf.merge(OmegaConf.structured(EvaluateCfg(checkpoint=str(checkpoint))), scenario_cfg or {})

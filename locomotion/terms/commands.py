@@ -41,11 +41,20 @@ class VelocityCommand:
         small = torch.linalg.norm(self.vel[ids, :2], dim=1) < c.small_command_threshold
         small |= torch.rand(n, generator=g) < c.turn_in_place_fraction
         self.vel[ids[small], :2] = 0.0
+        if c.turn_in_place_min_rad_s > 0:
+            self.vel[ids[small], 2] = self._turn_rates(int(small.sum()))
         self.standing[ids] = torch.rand(n, generator=g) < c.standing_fraction
         self.vel[ids[self.standing[ids]]] = 0.0
         if self.has_base_height:
             self.base_height_m[ids] = _uniform(c.base_height, n, g)
         self.time_left_s[ids] = c.resampling_time_s
+
+    def _turn_rates(self, n: int) -> torch.Tensor:
+        """Yaw rates for in-place turns: |w| uniform in [min, largest |ang_vel_z|], either sign, within the range."""
+        lo, hi = (float(v) for v in self.cfg.ang_vel_z)
+        mag = _uniform([self.cfg.turn_in_place_min_rad_s, max(abs(lo), abs(hi))], n, self.gen)
+        sign = torch.where(torch.rand(n, generator=self.gen) < 0.5, -1.0, 1.0)
+        return torch.clamp(sign * mag, lo, hi)
 
     def update(self, dt: float, base_quat_w: torch.Tensor) -> None:
         """Count down, resample expired envs, and turn heading errors into yaw-rate commands."""

@@ -1,0 +1,52 @@
+"""Side-by-side table and learning curves of finished training runs (robots, action spaces, recipes).
+
+    .venv/bin/python benchmarks/compare_runs.py out.png LABEL=RUN_DIR [LABEL=RUN_DIR ...]
+
+Each RUN_DIR is a `train` run dir that `evaluate` has been run on (it reads eval_velocity_grid.json there).
+The PNG has return, tracking errors and episode length against env-steps; the Markdown table on stdout has
+the run's length and the evaluation summary, with mean |torque| averaged over the grid's commands.
+"""
+import json
+import math
+import sys
+from pathlib import Path
+
+from locomotion.learn.plots import plot_runs, read_metrics
+
+
+def row(label: str, run: Path) -> str:
+    m = read_metrics(run)
+    ev = json.loads((run / "eval_velocity_grid.json").read_text())
+    s, rows = ev["summary"], ev["rows"]
+    torque = sum(r["mean_abs_torque_Nm"] for r in rows) / len(rows)
+    fwd = next((r for r in rows if r["command"].startswith("forward")), None)  # the slower forward row
+    air = " ".join(f"{a:.2f}" for a in fwd["air_time_fraction"]) if fwd else "-"
+    cot = fwd["cost_of_transport"] if fwd else math.nan
+    return (f"| {label} | {int(m['iteration'][-1])} | {int(m['env_steps'][-1]):,} | {m['wall_time_s'][-1] / 60:.1f} "
+            f"| {m['mean_return'][-1]:.2f} | {s['lin_vel_error_m_s']:.3f} | {s['yaw_rate_error_rad_s']:.3f} "
+            f"| {100 * s['fall_rate']:.1f} % | {torque:.2f} | {cot:.2f} | {air} |")
+
+
+def main(argv) -> int:
+    if len(argv) < 2 or any("=" not in a for a in argv[1:]):
+        print(__doc__)
+        return 2
+    out, specs = argv[0], [a.split("=", 1) for a in argv[1:]]
+    runs = [(label, Path(d)) for label, d in specs]
+    for label, d in runs:
+        if not (d / "eval_velocity_grid.json").is_file():
+            print(f"error: {label}={d}: no eval_velocity_grid.json (run `evaluate checkpoint=...` first)",
+                  file=sys.stderr)
+            return 2
+    print("| run | iterations | env-steps | train min | final return | lin err (m/s) | yaw err (rad/s) | falls "
+          "| mean abs torque (N m) | CoT, slow forward | air-time fraction, slow forward |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for label, d in runs:
+        print(row(label, d))
+    plot_runs([str(d) for _, d in runs], out, labels=[label for label, _ in runs], x="env_steps")
+    print(out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
