@@ -88,3 +88,20 @@ def test_killed_training_resumes_from_its_last_checkpoint(tmp_path):
     iters = [int(l.split(",")[0]) for l in (resumed / "metrics.csv").read_text().splitlines()[1:]]
     assert iters == [it + 2, it + 3]
     assert torch.load(resumed / f"model_{it + 2}.pt", weights_only=False)["iter"] == it + 2
+
+
+def test_velocity_grid_fits_the_trained_command_range():
+    from omegaconf import OmegaConf
+    from locomotion.apps.evaluate import VELOCITY_GRID, velocity_grid
+
+    def cfg(vx, wz):
+        return OmegaConf.create({"task": {"commands": {"lin_vel_x": vx, "ang_vel_z": wz}}})
+
+    assert velocity_grid(cfg([-1.0, 1.0], [-1.0, 1.0])) == VELOCITY_GRID  # Go1's default: the grid as written
+    small = dict((name, (vx, vy, wz)) for name, vx, vy, wz in velocity_grid(cfg([-0.3, 0.3], [-1.0, 1.0])))
+    assert small["forward_0.3"] == (0.3, 0.0, 0.0) and small["left_0.15"] == (0.0, 0.15, 0.0)
+    assert small["turn_left_1.0"] == (0.0, 0.0, 1.0) and small["arc_0.15_0.5"] == (0.15, 0.0, 0.5)
+    assert max(abs(v[0]) for v in small.values()) <= 0.3  # never beyond what the policy was trained on
+    slow_turns = dict((n, v) for n, *v in velocity_grid(cfg([-1.0, 1.0], [-0.5, 0.5])))
+    assert slow_turns["turn_right_0.5"] == [0.0, 0.0, -0.5]
+    assert dict((n, v) for n, *v in velocity_grid(cfg([-1, 1], [-1, 1]), lin_scale=0.5))["forward_0.5"] == [0.5, 0, 0]
