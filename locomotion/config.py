@@ -63,7 +63,7 @@ class CommandCfg:
     resampling_time_s: float = 10.0
     standing_fraction: float = 0.02  # envs commanded to stand still
     turn_in_place_fraction: float = 0.0  # envs commanded a yaw rate with zero linear velocity
-    turn_in_place_min_rad_s: float = 0.0  # in-place turns get |yaw rate| >= this (within ang_vel_z)
+    turn_in_place_min_rad_s: float = 0.0  # in-place turns get |yaw rate| >= this (capped by ang_vel_z)
     small_command_threshold: float = 0.2  # |v_xy| below this is set to zero (m/s)
     base_height: Optional[List[float]] = None  # z_ref range (m), seed 000; None: no height command
 
@@ -295,10 +295,8 @@ def validate_env(cfg) -> None:
     for k in ("standing_fraction", "turn_in_place_fraction"):
         if not 0.0 <= c[k] <= 1.0:
             raise ConfigError(f"task.commands.{k}", f"must be in [0, 1], got {c[k]}")
-    max_yaw = max(abs(float(c.ang_vel_z[0])), abs(float(c.ang_vel_z[1])))
-    if not 0.0 <= c.turn_in_place_min_rad_s <= max_yaw:
-        raise ConfigError("task.commands.turn_in_place_min_rad_s",
-                          f"must be in [0, {max_yaw}] (the largest |ang_vel_z|), got {c.turn_in_place_min_rad_s}")
+    if c.turn_in_place_min_rad_s < 0:
+        raise ConfigError("task.commands.turn_in_place_min_rad_s", f"must be >= 0, got {c.turn_in_place_min_rad_s}")
     r = t.reset
     for k in ("joint_pos_noise_rad", "joint_vel_noise_rad_s", "base_lin_vel_noise_m_s",
               "base_ang_vel_noise_rad_s", "yaw_rad"):

@@ -26,7 +26,7 @@ BAD_OVERRIDES = [
     (["algo.ppo.num_mini_batches=0"], "algo.ppo.num_mini_batches"),
     (["task.episode_length_s=0"], "task.episode_length_s"),
     (["task.commands.standing_fraction=1.5"], "task.commands.standing_fraction"),
-    (["task.commands.turn_in_place_min_rad_s=2.0"], "task.commands.turn_in_place_min_rad_s"),
+    (["task.commands.turn_in_place_min_rad_s=-0.5"], "task.commands.turn_in_place_min_rad_s"),
     (["task.actions.clip=-1"], "task.actions.clip"),
     (["terrain=stairs", "terrain.horizontal_scale_m=0"], "terrain.horizontal_scale_m"),
     (["terrain=stairs", "terrain.params.pyramid_stairs.step_height_min_m=-0.1"],

@@ -134,3 +134,13 @@ def test_turn_in_place_min_rate_bounds_in_place_yaw(env_cfg):
     assert 0.3 < (yaw > 0).float().mean() < 0.7          # both directions
     walking_yaw = v[~turning, 2]
     assert (walking_yaw.abs() < 0.6).any()               # walking commands keep the full range
+
+
+def test_turn_in_place_min_rate_respects_a_one_sided_range(env_cfg):
+    env = LocomotionEnv(env_cfg(num_envs=200, **{"task.commands.turn_in_place_fraction": 1.0,
+                                                  "task.commands.turn_in_place_min_rad_s": 0.5,
+                                                  "task.commands.standing_fraction": 0.0,
+                                                  "task.commands.ang_vel_z": [0.1, 0.3]}))
+    yaw = env.command.vel[:, 2]
+    assert torch.all((yaw >= 0.1 - 1e-6) & (yaw <= 0.3 + 1e-6))  # the min is capped by the range
+    assert torch.all(yaw >= 0.3 - 1e-6)                          # ... at its largest magnitude

@@ -50,11 +50,14 @@ class VelocityCommand:
         self.time_left_s[ids] = c.resampling_time_s
 
     def _turn_rates(self, n: int) -> torch.Tensor:
-        """Yaw rates for in-place turns: |w| uniform in [min, largest |ang_vel_z|], either sign, within the range."""
+        """Yaw rates for in-place turns: |w| uniform in [min, largest |ang_vel_z|] (the min capped by it), with
+        a random sign where the range has both signs, then kept inside the range."""
         lo, hi = (float(v) for v in self.cfg.ang_vel_z)
-        mag = _uniform([self.cfg.turn_in_place_min_rad_s, max(abs(lo), abs(hi))], n, self.gen)
-        sign = torch.where(torch.rand(n, generator=self.gen) < 0.5, -1.0, 1.0)
-        return torch.clamp(sign * mag, lo, hi)
+        top = max(abs(lo), abs(hi))
+        mag = _uniform([min(self.cfg.turn_in_place_min_rad_s, top), top], n, self.gen)
+        w = torch.where(torch.rand(n, generator=self.gen) < 0.5, -mag, mag)
+        w = torch.where((w < lo) | (w > hi), -w, w)  # a one-sided range keeps its sign
+        return torch.clamp(w, lo, hi)
 
     def update(self, dt: float, base_quat_w: torch.Tensor) -> None:
         """Count down, resample expired envs, and turn heading errors into yaw-rate commands."""
