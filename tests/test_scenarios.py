@@ -82,3 +82,19 @@ def test_bad_scenario_settings_name_the_key(tmp_path, key, value):
     cfg[key] = value
     with pytest.raises(ConfigError, match=f"^{key}:"):
         validate_evaluate(cfg)
+
+
+def test_a_robot_that_reached_the_goal_is_not_counted_as_falling_afterwards():
+    env = stairs_env(2)
+    n = env.num_envs
+    at_goal = torch.tensor([True, False])
+
+    def topple(e, k):
+        if k == 20:  # a hard sideways kick to both robots, after robot 0 reached its goal
+            e.sim.qvel[:, e.info.base_qvel_adr + 1] += 6.0
+            e.sim.qvel[:, e.info.base_qvel_adr + 3] += 20.0
+
+    fell, t_goal, _, _ = scenarios._rollout(env, standing_policy, torch.zeros(n), 0.0, 3.0,
+                                            goal=lambda e: at_goal, on_step=topple)
+    assert t_goal[0] == pytest.approx(env.step_dt) and torch.isnan(t_goal[1])
+    assert fell.tolist() == [False, True]

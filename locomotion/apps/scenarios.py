@@ -65,7 +65,8 @@ def _make_env(train_cfg, n: int, terrain, duration_s: float, seed: int, threads:
 
 
 def _rollout(env, policy, yaw_target, speed_m_s, duration_s, settle_s=1.0, goal=None, on_step=None):
-    """Walk forward holding yaw_target; (fell, time_to_goal_s [nan: not reached], mean lin-vel error)."""
+    """Walk forward holding yaw_target; (fell, time_to_goal_s [nan: not reached], mean lin-vel error).
+    A robot that reached the goal is done: what happens to it afterwards is not counted."""
     n = env.num_envs
     fell = torch.zeros(n, dtype=torch.bool)
     t_goal = torch.full((n,), math.nan)
@@ -84,7 +85,7 @@ def _rollout(env, policy, yaw_target, speed_m_s, duration_s, settle_s=1.0, goal=
             if on_step is not None:
                 on_step(env, k)
             obs, _, _, extras = env.step(policy(obs))
-            fell |= extras["terminated"]
+            fell |= extras["terminated"] & torch.isnan(t_goal)  # after the goal, walking off the tile is no fall
             alive = ~fell
             if goal is not None:
                 hit = goal(env) & alive & torch.isnan(t_goal)
