@@ -57,7 +57,7 @@ class LocomotionEnv(VecEnv):
             ids = self.info.actuator_ids
             self.model.actuator_gainprm[ids, 0] = 1.0
             self.model.actuator_biasprm[ids, :3] = 0.0
-        self.sim = BatchSim(self.model, self.num_envs, int(cfg.sim.num_threads))
+        self.sim = BatchSim(self.model, self.num_envs, int(cfg.sim.num_threads), cfg.sim.skip_static_geoms)
         self.randomization = DomainRandomization(cfg.randomization, self)
         if not self.randomization.active:
             self.randomization = None

@@ -28,11 +28,25 @@ def _as_tensor(a: np.ndarray) -> torch.Tensor:
         return torch.from_numpy(a)
 
 
+AUTO_SKIP_STATIC_GEOMS = 100  # skip_static=None turns it on above this many geoms on the world body
+
+
 class BatchSim:
-    def __init__(self, model: mujoco.MjModel, num_envs: int, num_threads: int = 0):
+    def __init__(self, model: mujoco.MjModel, num_envs: int, num_threads: int = 0,
+                 skip_static: Optional[bool] = None):
+        """skip_static: keep one MjData per env and enable MuJoCo's sleeping, whose bookkeeping skips the
+        world's static geoms (the terrain's boxes) in kinematics; every moving tree is set never to sleep, so
+        the trajectories are bit-identical. It costs about 1.4 MB of memory per env. None: on when the world
+        body has more than AUTO_SKIP_STATIC_GEOMS geoms (the rough grid has ~2,900 boxes)."""
+        if skip_static is None:
+            skip_static = int(model.body_geomnum[0]) > AUTO_SKIP_STATIC_GEOMS
         self.model = model
         self.num_envs = num_envs
-        self.batch = mujoco.batch.Batch(model, num_envs, num_threads)
+        self.skip_static = bool(skip_static)
+        if skip_static:
+            model.opt.enableflags |= int(mujoco.mjtEnableBit.mjENBL_SLEEP)
+            model.tree_sleep_policy[:] = int(mujoco.mjtSleepPolicy.mjSLEEP_NEVER)
+        self.batch = mujoco.batch.Batch(model, num_envs, num_threads, persistent=skip_static)
         b = self.batch
         self.qpos = torch.from_numpy(b.bind("qpos"))  # (N, nq) live
         self.qvel = torch.from_numpy(b.bind("qvel"))  # (N, nv) live

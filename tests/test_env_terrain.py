@@ -69,3 +69,31 @@ def test_a_terrain_preset_sets_the_proportions_exactly():
     stairs = dict(OmegaConf.load(CONF_DIR / "terrain" / "stairs.yaml").proportions)
     assert dict(make_train_cfg(["checkpoint=x", "terrain=stairs"], config_name="replay").terrain.proportions) == stairs
     assert dict(make_train_cfg(["terrain=stairs"], config_name="terrain_export").terrain.proportions) == stairs
+
+
+def test_skipping_static_terrain_geoms_leaves_the_physics_bit_identical():
+    """sim.skip_static_geoms (one MjData per env + MuJoCo sleeping, so the terrain's boxes are skipped in
+    kinematics) must not change a trajectory: same actions, same qpos to the last bit, robots on stairs."""
+    g = torch.Generator().manual_seed(0)
+    actions = [0.5 * torch.randn(4, 12, generator=g) for _ in range(40)]
+    runs = {}
+    for skip in (False, True):
+        env = LocomotionEnv(make_env_cfg(terrain="stairs", num_envs=4, randomization="teacher",
+                                         **SMALL_GRID, **{"sim.skip_static_geoms": skip}))
+        assert env.sim.skip_static is skip and env.sim.batch.persistent is skip
+        qpos = []
+        for a in actions:  # random actions: robots stumble on the risers, fall and are reset
+            env.step(a)
+            qpos.append(env.sim.qpos.clone())
+        runs[skip] = torch.stack(qpos)
+    assert torch.equal(runs[False], runs[True])
+    assert runs[False][:, :, 2].max() > 0.05 + runs[False][0, :, 2].min()  # they moved
+
+
+def test_skip_static_geoms_is_on_by_default_only_for_a_world_full_of_boxes():
+    small = LocomotionEnv(make_env_cfg(terrain="stairs", num_envs=1, **SMALL_GRID))  # 8 tiles: 81 geoms
+    large = LocomotionEnv(make_env_cfg(terrain="stairs", num_envs=1, **{**SMALL_GRID, "terrain.num_rows": 10,
+                                                                        "terrain.num_cols": 4}))  # 401
+    plane = LocomotionEnv(make_env_cfg(num_envs=1, **{"sim.num_threads": 1}))
+    assert int(large.model.body_geomnum[0]) > 100 > int(small.model.body_geomnum[0])
+    assert large.sim.skip_static and not small.sim.skip_static and not plane.sim.skip_static

@@ -101,6 +101,16 @@ def test_air_time_bookkeeping():
     assert not at.first_contact.any()
 
 
+def test_feet_stumble_flags_a_foot_pushing_into_a_wall(env):
+    f = env.state.foot_force_w
+    f[:] = torch.tensor([0.0, 0.0, 30.0])  # standing: vertical forces only
+    f[1, 2] = torch.tensor([40.0, 0.0, 5.0])  # env 1: a foot against a riser (horizontal 8x vertical)
+    f[2, 0] = torch.tensor([20.0, 20.0, 10.0])  # env 2: 2.8x, a hard push-off on flat ground
+    f[3, :] = 0.0  # env 3: all feet in the air
+    assert R.feet_stumble(env).tolist() == [0.0, 1.0, 0.0, 0.0]
+    assert R.feet_stumble(env, ratio=2.0).tolist() == [0.0, 1.0, 1.0, 0.0]
+
+
 def test_collision_counts_thigh_and_shank_contacts(env):
     env.state.penalized_contact[:] = False
     env.state.penalized_contact[1, :2] = True

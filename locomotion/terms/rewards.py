@@ -119,6 +119,13 @@ def feet_clearance(env, target_m: float = 0.08, command_threshold: float = 0.1) 
     return r * (torch.linalg.norm(env.command.vel[:, :2], dim=1) > command_threshold)
 
 
+def feet_stumble(env, ratio: float = 5.0) -> torch.Tensor:
+    """1 where any foot's horizontal ground force exceeds ratio x its vertical force: the foot is pushing into
+    a riser or a block's side instead of standing on it (legged_gym's stumble term; a penalty weight)."""
+    f = env.state.foot_force_w
+    return torch.any(torch.linalg.norm(f[..., :2], dim=-1) > ratio * f[..., 2].abs(), dim=1).float()
+
+
 def collision(env) -> torch.Tensor:
     """Number of penalized bodies (thighs and shanks for Go1) touching anything."""
     return torch.sum(env.state.penalized_contact.float(), dim=1)
@@ -132,7 +139,7 @@ def termination(env) -> torch.Tensor:
 TERMS = {f.__name__: f for f in (
     tracking_lin_vel, tracking_ang_vel, lin_vel_z, ang_vel_xy, orientation, roll_pitch, base_height,
     base_height_to_ref, torques, dof_acc, dof_vel, action_rate, pose_similarity, dof_pos_limits,
-    stand_still, feet_air_time, feet_clearance, collision, termination)}
+    stand_still, feet_air_time, feet_clearance, feet_stumble, collision, termination)}
 
 
 class RewardManager:
