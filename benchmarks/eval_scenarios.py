@@ -27,6 +27,8 @@ def main():
     p.add_argument("--scenarios", nargs="+", default=list(scenarios.TERRAIN_SCENARIOS))
     p.add_argument("--out", default=None)
     p.add_argument("--step-heights", type=float, nargs="+", default=None, help="stairs risers (m)")
+    p.add_argument("--height-noise-scale", type=float, default=1.0, help="a student's height noise (0: clean)")
+    p.add_argument("--stairs-time-limit", type=float, default=None, help="s (default: EvaluateCfg's)")
     a = p.parse_args()
     torch.set_num_threads(2)
     train_cfg = run_config(a.checkpoint)
@@ -36,6 +38,9 @@ def main():
     cfg = OmegaConf.structured(EvaluateCfg(checkpoint=a.checkpoint, envs_per_command=a.envs, num_threads=a.threads))
     if a.step_heights:
         cfg.step_heights_m = a.step_heights
+    cfg.height_noise_scale = a.height_noise_scale
+    if a.stairs_time_limit:
+        cfg.stairs_time_limit_s = a.stairs_time_limit
     results = {}
     for name in a.scenarios:
         t = time.time()

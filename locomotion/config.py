@@ -456,6 +456,7 @@ class EvaluateCfg:
     # terrain scenarios (locomotion/apps/scenarios.py); envs_per_command robots per row
     speed_m_s: float = 0.5  # forward command, heading held
     stairs_time_limit_s: float = 10.0
+    height_noise_scale: float = 1.0  # a student's height noise: 1 as at the end of its training, 0 clean heights
     step_heights_m: List[float] = field(default_factory=lambda: [0.08, 0.12, 0.16])
     difficulties: List[float] = field(default_factory=lambda: [0.5, 1.0])  # fractal, blocks
     push_velocities_m_s: List[float] = field(default_factory=lambda: [0.5, 1.0, 1.5])
@@ -480,6 +481,8 @@ def validate_evaluate(cfg) -> None:
         raise ConfigError("settle_s", f"must be shorter than episode_length_s ({cfg.episode_length_s})")
     _check_positive("speed_m_s", cfg.speed_m_s, allow_zero=True)
     _check_positive("stairs_time_limit_s", cfg.stairs_time_limit_s)
+    if not 0.0 <= cfg.height_noise_scale <= 5.0:
+        raise ConfigError("height_noise_scale", f"must be in [0, 5], got {cfg.height_noise_scale}")
     if cfg.settle_s >= cfg.stairs_time_limit_s:
         raise ConfigError("settle_s", f"must be shorter than stairs_time_limit_s ({cfg.stairs_time_limit_s})")
     for key, lo, hi in (("step_heights_m", 0.0, 0.5), ("difficulties", 0.0, 1.0),

@@ -121,8 +121,19 @@ def test_distill_trains_resumes_evaluates_and_exports_a_recurrent_student(teache
     assert p.returncode == 0, p.stderr[-2000:]
     assert json.loads(out.read_text())["rows"][0]["row"] == "step_12cm"
 
-    # the exported student against torch over a 100-step rollout, hidden state carried by the caller
     from locomotion.apps.evaluate import load_policy, run_config
+
+    # evaluation keeps the student's height noise on unless height_noise_scale says otherwise
+    from locomotion.apps import scenarios
+    cfg = run_config(run / "model_1.pt")
+    for scale in (1.0, 0.0):
+        env = scenarios._make_env(cfg, 2, None, 1.0, seed=1, threads=1, height_noise_scale=scale)
+        obs = env.obs_manager.compute(env)
+        seen = obs["policy"][:, env.obs_manager.term_slices("policy")["height_scan_feet_noisy"]]
+        clean = obs["reconstruction"][:, env.obs_manager.term_slices("reconstruction")["height_scan_feet"]]
+        assert torch.equal(seen, clean) == (scale == 0.0)
+
+    # the exported student against torch over a 100-step rollout, hidden state carried by the caller
     from locomotion.env import LocomotionEnv
     cfg = run_config(run / "model_1.pt")
     cfg.num_envs, cfg.sim.num_threads = 1, 1

@@ -20,6 +20,7 @@ from omegaconf import OmegaConf
 from locomotion.apps._cli import run, to_container
 from locomotion.apps._cli import run_dir as job_run_dir
 from locomotion.config import DistillCfg, validate_distill
+from locomotion.sensors.height_noise import set_height_noise_scale
 
 ConfigStore.instance().store(name="distill_schema", node=DistillCfg)
 
@@ -69,13 +70,6 @@ def noise_scale(dcfg, iteration: int) -> float:
     n = int(dcfg.noise_curriculum_iterations)
     frac = 1.0 if n == 0 else min(1.0, iteration / n)
     return float(dcfg.noise_scale_start) + (1.0 - float(dcfg.noise_scale_start)) * frac
-
-
-def set_height_noise_scale(env, scale: float) -> None:
-    from locomotion.sensors.height_noise import HeightNoise
-    for s in env.sensors.values():
-        if isinstance(s, HeightNoise):
-            s.scale = scale
 
 
 def build(dcfg, teacher_cfg, log_dir=None):

@@ -19,6 +19,7 @@ from omegaconf import OmegaConf
 
 from locomotion.apps._cli import run
 from locomotion.config import EvaluateCfg, validate_evaluate
+from locomotion.sensors.height_noise import set_height_noise_scale
 
 ConfigStore.instance().store(name="evaluate_schema", node=EvaluateCfg)
 
@@ -94,7 +95,7 @@ def run_config(checkpoint: str | Path):
 
 
 def evaluate_velocity_grid(policy, train_cfg, envs_per_command=32, episode_length_s=20.0, settle_s=1.0,
-                           num_threads=0, seed=1, commands=VELOCITY_GRID):
+                           num_threads=0, seed=1, commands=VELOCITY_GRID, height_noise_scale=1.0):
     from locomotion.env import LocomotionEnv
     cfg = train_cfg.copy()
     m = envs_per_command
@@ -105,6 +106,7 @@ def evaluate_velocity_grid(policy, train_cfg, envs_per_command=32, episode_lengt
     cfg.task.commands.heading_command = False
     env = LocomotionEnv(cfg)
     env.set_observation_noise(False)
+    set_height_noise_scale(env, height_noise_scale)  # a student's scan noise (no-op for a teacher)
     cmd = torch.tensor([c[1:] for c in commands], dtype=torch.float32).repeat_interleave(m, 0)
     env.command.set(cmd)
     obs = env.get_observations()
@@ -188,8 +190,10 @@ def evaluate_checkpoint(checkpoint, envs_per_command=32, episode_length_s=20.0, 
     policy = load_policy(checkpoint, LocomotionEnv(probe_cfg), train_cfg)
     if scenario == "velocity_grid":
         scale = None if scenario_cfg is None else scenario_cfg.get("command_scale")
+        noise = 1.0 if scenario_cfg is None else scenario_cfg.get("height_noise_scale", 1.0)
         result = evaluate_velocity_grid(policy, train_cfg, envs_per_command, episode_length_s, settle_s,
-                                        num_threads, seed, commands=velocity_grid(train_cfg, scale))
+                                        num_threads, seed, commands=velocity_grid(train_cfg, scale),
+                                        height_noise_scale=noise)
         table = format_table(result)
     else:
         sc = OmegaConf.merge(OmegaConf.structured(EvaluateCfg(checkpoint=str(checkpoint))), scenario_cfg or {})

@@ -49,8 +49,10 @@ def _tile_cfg(train_cfg, kind: str, difficulty: float, params: dict | None = Non
         "max_memory_gb": float(t.max_memory_gb)})
 
 
-def _make_env(train_cfg, n: int, terrain, duration_s: float, seed: int, threads: int, friction=None):
+def _make_env(train_cfg, n: int, terrain, duration_s: float, seed: int, threads: int, friction=None,
+              height_noise_scale: float = 1.0):
     from locomotion.env import LocomotionEnv
+    from locomotion.sensors.height_noise import set_height_noise_scale
     cfg = train_cfg.copy()
     cfg.num_envs, cfg.seed, cfg.sim.num_threads = n, seed, threads
     cfg.task.episode_length_s = duration_s + 1.0  # no time-out inside the window
@@ -61,6 +63,7 @@ def _make_env(train_cfg, n: int, terrain, duration_s: float, seed: int, threads:
     cfg.terrain = OmegaConf.merge(OmegaConf.structured(TerrainSchema), terrain)
     env = LocomotionEnv(cfg)
     env.set_observation_noise(False)
+    set_height_noise_scale(env, height_noise_scale)  # a student's scan noise stays on unless asked otherwise
     return env
 
 
@@ -126,10 +129,10 @@ def on_ground_level(env, step_height_m: float) -> torch.Tensor:
     return ground_under_base_m(env) < 0.5 * step_height_m
 
 
-def _stairs(policy, train_cfg, m, up: bool, step_height_m: float, speed, limit_s, seed, threads):
+def _stairs(policy, train_cfg, m, up: bool, step_height_m: float, speed, limit_s, seed, threads, noise=1.0):
     h = float(step_height_m)
     terrain = _tile_cfg(train_cfg, "pyramid_stairs", 0.0, {"step_height_min_m": h, "step_height_max_m": h})
-    env = _make_env(train_cfg, m, terrain, limit_s, seed, threads)
+    env = _make_env(train_cfg, m, terrain, limit_s, seed, threads, height_noise_scale=noise)
     centre = torch.as_tensor(env.terrain.origins_w[0, 0, :2], dtype=torch.float32)
     top_m = float(env.terrain.height_range[1])
     side = torch.arange(m) % 4  # approach from all four sides
@@ -148,10 +151,11 @@ def _stairs(policy, train_cfg, m, up: bool, step_height_m: float, speed, limit_s
     return _row(f"step_{100 * h:.0f}cm", fell, t_goal, err, has, ~fell)
 
 
-def _survive(policy, train_cfg, m, kind, difficulty, speed, duration_s, seed, threads, friction=None, push=None):
+def _survive(policy, train_cfg, m, kind, difficulty, speed, duration_s, seed, threads, friction=None, push=None,
+             noise=1.0):
     terrain = None if kind is None else _tile_cfg(train_cfg, kind, difficulty, tiles=3)
     env = _make_env(train_cfg, m, terrain, duration_s, seed, threads,
-                    friction=None if friction is None else [friction, friction])
+                    friction=None if friction is None else [friction, friction], height_noise_scale=noise)
     g = torch.Generator().manual_seed(seed)
     yaw = (2 * torch.rand(m, generator=g) - 1) * math.pi
     centre = (torch.zeros(m, 2) if env.terrain is None
@@ -176,24 +180,26 @@ def _survive(policy, train_cfg, m, kind, difficulty, speed, duration_s, seed, th
 def evaluate_scenario(policy, train_cfg, scenario: str, cfg) -> dict:
     """Rows for one terrain scenario; cfg: the EvaluateCfg (row values, speed, time limits, envs per row)."""
     m, seed, th, v = int(cfg.envs_per_command), int(cfg.seed), int(cfg.num_threads), float(cfg.speed_m_s)
+    noise = float(cfg.height_noise_scale)
     rows = []
     if scenario in ("stairs_up", "stairs_down"):
         for h in cfg.step_heights_m:
             rows.append(_stairs(policy, train_cfg, m, scenario == "stairs_up", h, v,
-                                float(cfg.stairs_time_limit_s), seed, th))
+                                float(cfg.stairs_time_limit_s), seed, th, noise))
     elif scenario in ("fractal", "blocks"):
         kind = "fractal" if scenario == "fractal" else "discrete_blocks"
         for d in cfg.difficulties:
-            fell, err, has = _survive(policy, train_cfg, m, kind, d, v, cfg.episode_length_s, seed, th)
+            fell, err, has = _survive(policy, train_cfg, m, kind, d, v, cfg.episode_length_s, seed, th, noise=noise)
             rows.append(_row(f"difficulty_{d:g}", fell, None, err, has, ~fell))
     elif scenario == "push":
         for p in cfg.push_velocities_m_s:
-            fell, err, has = _survive(policy, train_cfg, m, None, 0.0, v, cfg.episode_length_s, seed, th, push=p)
+            fell, err, has = _survive(policy, train_cfg, m, None, 0.0, v, cfg.episode_length_s, seed, th, push=p,
+                                      noise=noise)
             rows.append(_row(f"push_{p:g}_m_s", fell, None, err, has, ~fell))
     elif scenario == "friction":
         for mu in cfg.frictions:
             fell, err, has = _survive(policy, train_cfg, m, "fractal", 1.0, v, cfg.episode_length_s, seed, th,
-                                      friction=mu)
+                                      friction=mu, noise=noise)
             rows.append(_row(f"friction_{mu:g}", fell, None, err, has, ~fell))
     else:
         raise ValueError(f"unknown scenario {scenario!r}; known: {', '.join(TERRAIN_SCENARIOS)}")

@@ -10,6 +10,13 @@ from __future__ import annotations
 import torch
 
 
+def set_height_noise_scale(env, scale: float) -> None:
+    """Every HeightNoise of an env (a student's noisy scan) at this scale."""
+    for s in env.sensors.values():
+        if isinstance(s, HeightNoise):
+            s.scale = float(scale)
+
+
 class HeightNoise:
     def __init__(self, num_envs: int, num_feet: int, gen: torch.Generator, gaussian_std_m: float = 0.02,
                  foot_offset_std_m: float = 0.03, outlier_prob: float = 0.02, outlier_m: float = 0.3,
