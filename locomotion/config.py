@@ -147,7 +147,7 @@ class SimCfg:
     solver_iterations: int = 10
     ls_iterations: int = 20
     # skip the terrain's static boxes in kinematics (one MjData per env + MuJoCo sleeping, physics unchanged,
-    # 1.2x env-steps/s on the rough grid); null: on when the world has > 100 geoms (locomotion/sim.py)
+    # 1.26x env-steps/s on the rough grid); null: on when the world has > 100 geoms (locomotion/sim.py)
     skip_static_geoms: Optional[bool] = None
 
 

@@ -36,7 +36,7 @@ class BatchSim:
                  skip_static: Optional[bool] = None):
         """skip_static: keep one MjData per env and enable MuJoCo's sleeping, whose bookkeeping skips the
         world's static geoms (the terrain's boxes) in kinematics; every moving tree is set never to sleep, so
-        the trajectories are bit-identical. It costs about 1.4 MB of memory per env. None: on when the world
+        the trajectories are bit-identical. It costs about 0.9 MB of memory per env. None: on when the world
         body has more than AUTO_SKIP_STATIC_GEOMS geoms (the rough grid has ~2,900 boxes)."""
         if skip_static is None:
             skip_static = int(model.body_geomnum[0]) > AUTO_SKIP_STATIC_GEOMS
