@@ -13,9 +13,8 @@ from pathlib import Path
 import torch
 
 from locomotion.apps import scenarios
-from locomotion.apps.evaluate import load_policy, run_config
+from locomotion.apps.evaluate import load_checkpoint
 from locomotion.config import EvaluateCfg
-from locomotion.env import LocomotionEnv
 from omegaconf import OmegaConf
 
 
@@ -31,10 +30,7 @@ def main():
     p.add_argument("--stairs-time-limit", type=float, default=None, help="s (default: EvaluateCfg's)")
     a = p.parse_args()
     torch.set_num_threads(2)
-    train_cfg = run_config(a.checkpoint)
-    probe = train_cfg.copy()
-    probe.num_envs = 1
-    policy = load_policy(a.checkpoint, LocomotionEnv(probe), train_cfg)
+    policy, train_cfg = load_checkpoint(a.checkpoint)
     cfg = OmegaConf.structured(EvaluateCfg(checkpoint=a.checkpoint, envs_per_command=a.envs, num_threads=a.threads))
     if a.step_heights:
         cfg.step_heights_m = a.step_heights

@@ -16,8 +16,7 @@ import torch
 
 from locomotion import math as lm
 from locomotion.apps import scenarios
-from locomotion.apps.evaluate import load_policy, run_config
-from locomotion.env import LocomotionEnv
+from locomotion.apps.evaluate import load_checkpoint
 
 
 def main():
@@ -30,10 +29,7 @@ def main():
     p.add_argument("--half-length-m", type=float, default=0.19, help="trunk front/rear from the base (Go1 0.188)")
     a = p.parse_args()
     torch.set_num_threads(2)
-    cfg = run_config(a.checkpoint)
-    probe = cfg.copy()
-    probe.num_envs = 1
-    policy = load_policy(a.checkpoint, LocomotionEnv(probe), cfg)
+    policy, cfg = load_checkpoint(a.checkpoint)
     m, seed = a.envs, 1
     env = scenarios._make_env(cfg, m, scenarios._tile_cfg(cfg, a.kind, a.difficulty, tiles=3), a.seconds, seed, 0)
     g = torch.Generator().manual_seed(seed)  # as scenarios._survive draws them

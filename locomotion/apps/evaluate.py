@@ -94,6 +94,15 @@ def run_config(checkpoint: str | Path):
     return OmegaConf.merge(OmegaConf.structured(TrainCfg), cfg)
 
 
+def load_checkpoint(checkpoint: str | Path):
+    """(policy, train_cfg) of a checkpoint: its training config, and its policy loaded on a one-env probe."""
+    from locomotion.env import LocomotionEnv
+    train_cfg = run_config(checkpoint)
+    probe_cfg = train_cfg.copy()
+    probe_cfg.num_envs = 1
+    return load_policy(checkpoint, LocomotionEnv(probe_cfg), train_cfg), train_cfg
+
+
 def evaluate_velocity_grid(policy, train_cfg, envs_per_command=32, episode_length_s=20.0, settle_s=1.0,
                            num_threads=0, seed=1, commands=VELOCITY_GRID, height_noise_scale=1.0):
     from locomotion.env import LocomotionEnv
@@ -183,11 +192,7 @@ def evaluate_checkpoint(checkpoint, envs_per_command=32, episode_length_s=20.0, 
     """scenario_cfg: an EvaluateCfg with the terrain scenarios' rows (default: the schema's defaults)."""
     from locomotion.apps import scenarios
     from locomotion.config import EvaluateCfg
-    train_cfg = run_config(checkpoint)
-    from locomotion.env import LocomotionEnv
-    probe_cfg = train_cfg.copy()
-    probe_cfg.num_envs = 1
-    policy = load_policy(checkpoint, LocomotionEnv(probe_cfg), train_cfg)
+    policy, train_cfg = load_checkpoint(checkpoint)
     if scenario == "velocity_grid":
         scale = None if scenario_cfg is None else scenario_cfg.get("command_scale")
         noise = 1.0 if scenario_cfg is None else scenario_cfg.get("height_noise_scale", 1.0)
