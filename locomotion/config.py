@@ -455,7 +455,9 @@ class EvaluateCfg:
     seed: int = 1
     # terrain scenarios (locomotion/apps/scenarios.py); envs_per_command robots per row
     speed_m_s: float = 0.5  # forward command, heading held
-    stairs_time_limit_s: float = 10.0
+    # stairs rollouts; null: 10 s to climb (the teacher issue's limit), episode_length_s (20 s) to descend (the
+    # issue sets no time for the descent; within 10 s it is a speed test: descents take 8.4-10 s at 0.5 m/s)
+    stairs_time_limit_s: Optional[float] = None
     height_noise_scale: float = 1.0  # a student's height noise: 1 as at the end of its training, 0 clean heights
     step_heights_m: List[float] = field(default_factory=lambda: [0.08, 0.12, 0.16])
     difficulties: List[float] = field(default_factory=lambda: [0.5, 1.0])  # fractal, blocks
@@ -463,6 +465,7 @@ class EvaluateCfg:
     frictions: List[float] = field(default_factory=lambda: [0.5, 0.75, 1.0, 1.25])
 
 
+STAIRS_UP_TIME_LIMIT_S = 10.0  # EvaluateCfg.stairs_time_limit_s=null: the climb's limit
 SCENARIOS = ("velocity_grid", "stairs_up", "stairs_down", "fractal", "blocks", "push", "friction")
 
 
@@ -480,11 +483,13 @@ def validate_evaluate(cfg) -> None:
     if cfg.settle_s >= cfg.episode_length_s:
         raise ConfigError("settle_s", f"must be shorter than episode_length_s ({cfg.episode_length_s})")
     _check_positive("speed_m_s", cfg.speed_m_s, allow_zero=True)
-    _check_positive("stairs_time_limit_s", cfg.stairs_time_limit_s)
+    if cfg.stairs_time_limit_s is not None:
+        _check_positive("stairs_time_limit_s", cfg.stairs_time_limit_s)
     if not 0.0 <= cfg.height_noise_scale <= 5.0:
         raise ConfigError("height_noise_scale", f"must be in [0, 5], got {cfg.height_noise_scale}")
-    if cfg.settle_s >= cfg.stairs_time_limit_s:
-        raise ConfigError("settle_s", f"must be shorter than stairs_time_limit_s ({cfg.stairs_time_limit_s})")
+    if cfg.settle_s >= (cfg.stairs_time_limit_s or STAIRS_UP_TIME_LIMIT_S):
+        raise ConfigError("settle_s", f"must be shorter than the stairs time limit "
+                                      f"({cfg.stairs_time_limit_s or STAIRS_UP_TIME_LIMIT_S} s)")
     for key, lo, hi in (("step_heights_m", 0.0, 0.5), ("difficulties", 0.0, 1.0),
                         ("push_velocities_m_s", 0.0, 10.0), ("frictions", 0.0, 5.0)):
         values = list(cfg[key])

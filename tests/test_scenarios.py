@@ -46,6 +46,15 @@ def test_place_stands_robots_on_the_ground_at_the_given_pose_and_goals_read_the_
                           atol=0.03)
 
 
+def test_the_default_stairs_limits_are_10_s_to_climb_and_the_episode_to_descend():
+    cfg = OmegaConf.structured(EvaluateCfg(checkpoint="x"))
+    assert cfg.stairs_time_limit_s is None
+    assert scenarios.stairs_time_limit_s(cfg, "stairs_up") == 10.0
+    assert scenarios.stairs_time_limit_s(cfg, "stairs_down") == cfg.episode_length_s == 20.0
+    cfg.episode_length_s = 30.0
+    assert scenarios.stairs_time_limit_s(cfg, "stairs_down") == 30.0
+
+
 def test_a_standing_policy_neither_climbs_nor_falls():
     cfg = OmegaConf.structured(EvaluateCfg(checkpoint="x", envs_per_command=4, num_threads=1, seed=0,
                                            stairs_time_limit_s=2.0, step_heights_m=[0.12]))
@@ -54,6 +63,7 @@ def test_a_standing_policy_neither_climbs_nor_falls():
         row = r["rows"][0]
         assert row["row"] == "step_12cm" and row["envs"] == 4
         assert row["success_rate"] == 0.0 and row["fall_rate"] == 0.0 and math.isnan(row["time_to_goal_s"])
+        assert r["time_limit_s"] == 2.0  # an explicit limit applies to both directions
         assert row["lin_vel_error_m_s"] == pytest.approx(0.5, abs=0.1)  # commanded 0.5 m/s, stood still
 
 

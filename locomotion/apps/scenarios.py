@@ -6,9 +6,9 @@ heading (what a joystick operator does), and reports the success rate, fall rate
 error and time to the goal. Training noise and domain randomization are off unless the row sets them.
 
   stairs_up    spawn 0.3 m outside a pyramid_stairs tile facing its centre; success: the base is over
-               the top platform within stairs_time_limit_s, without falling
+               the top platform within stairs_time_limit_s (default 10 s), without falling
   stairs_down  spawn on the top platform facing out; success: the base is back on the ground level
-               within stairs_time_limit_s, without falling
+               within stairs_time_limit_s (default episode_length_s, 20 s), without falling
   fractal      3 x 3 tiles of the fractal type at each difficulty; success: no fall in episode_length_s
   blocks       the same on discrete_blocks
   push         flat ground, walking; at push_at_s a lateral base-velocity kick of each magnitude;
@@ -23,7 +23,7 @@ import torch
 from omegaconf import OmegaConf
 
 from locomotion import math as lm
-from locomotion.config import RandomizationCfg, TerrainSchema
+from locomotion.config import STAIRS_UP_TIME_LIMIT_S, RandomizationCfg, TerrainSchema
 from locomotion.envcfg import CONF_DIR
 
 TERRAIN_SCENARIOS = ("stairs_up", "stairs_down", "fractal", "blocks", "push", "friction")
@@ -177,15 +177,22 @@ def _survive(policy, train_cfg, m, kind, difficulty, speed, duration_s, seed, th
     return fell, err, has
 
 
+def stairs_time_limit_s(cfg, scenario: str) -> float:
+    """The stairs rollout's limit: cfg.stairs_time_limit_s, or by default 10 s up and episode_length_s down."""
+    if cfg.stairs_time_limit_s is not None:
+        return float(cfg.stairs_time_limit_s)
+    return STAIRS_UP_TIME_LIMIT_S if scenario == "stairs_up" else float(cfg.episode_length_s)
+
+
 def evaluate_scenario(policy, train_cfg, scenario: str, cfg) -> dict:
     """Rows for one terrain scenario; cfg: the EvaluateCfg (row values, speed, time limits, envs per row)."""
     m, seed, th, v = int(cfg.envs_per_command), int(cfg.seed), int(cfg.num_threads), float(cfg.speed_m_s)
     noise = float(cfg.height_noise_scale)
     rows = []
     if scenario in ("stairs_up", "stairs_down"):
+        limit = stairs_time_limit_s(cfg, scenario)
         for h in cfg.step_heights_m:
-            rows.append(_stairs(policy, train_cfg, m, scenario == "stairs_up", h, v,
-                                float(cfg.stairs_time_limit_s), seed, th, noise))
+            rows.append(_stairs(policy, train_cfg, m, scenario == "stairs_up", h, v, limit, seed, th, noise))
     elif scenario in ("fractal", "blocks"):
         kind = "fractal" if scenario == "fractal" else "discrete_blocks"
         for d in cfg.difficulties:
@@ -205,11 +212,15 @@ def evaluate_scenario(policy, train_cfg, scenario: str, cfg) -> dict:
         raise ValueError(f"unknown scenario {scenario!r}; known: {', '.join(TERRAIN_SCENARIOS)}")
     summary = {"success_rate": sum(r["success_rate"] for r in rows) / len(rows),
                "fall_rate": sum(r["fall_rate"] for r in rows) / len(rows)}
-    return {"scenario": scenario, "rows": rows, "summary": summary}
+    out = {"scenario": scenario, "rows": rows, "summary": summary}
+    if scenario in ("stairs_up", "stairs_down"):
+        out["time_limit_s"] = stairs_time_limit_s(cfg, scenario)
+    return out
 
 
 def format_table(result) -> str:
-    lines = [f"scenario: {result['scenario']}",
+    limit = f" (within {result['time_limit_s']:g} s)" if "time_limit_s" in result else ""
+    lines = [f"scenario: {result['scenario']}{limit}",
              "| row | success | falls | lin err (m/s) | time to goal (s) | envs |", "|---|---|---|---|---|---|"]
     for r in result["rows"]:
         t = "-" if math.isnan(r["time_to_goal_s"]) else f"{r['time_to_goal_s']:.1f}"
