@@ -3,8 +3,8 @@
     .venv/bin/python benchmarks/student_table.py teacher=outputs/student/teacher \\
         student=outputs/student/main_s4 "no reconstruction=outputs/student/no_recon" ...
 
-Each LABEL=PREFIX names PREFIX_eval.json (stairs_up, stairs_down in 10 s, fractal) and, if present,
-PREFIX_down20.json (stairs_down in 20 s), written by the commands in docs/benchmarks.md section 13. The first
+Each LABEL=PREFIX names PREFIX_eval.json (stairs_up and stairs_down within 10 s, fractal) and, if present,
+PREFIX_down20.json (stairs_down within 20 s), written by the commands in docs/benchmarks.md section 13. The first
 label is the reference: every other column shows success (success / reference).
 """
 import json
@@ -14,11 +14,12 @@ from pathlib import Path
 
 def rows_of(prefix: str) -> dict:
     out = {}
-    for suffix, tag in (("_eval.json", ""), ("_down20.json", " (20 s)")):
+    for suffix, limit_s in (("_eval.json", 10), ("_down20.json", 20)):  # the limits those commands set
         f = Path(prefix + suffix)
         if not f.exists():
             continue
         for scen, res in json.loads(f.read_text())["results"].items():
+            tag = f" ({res.get('time_limit_s', limit_s):g} s)" if scen.startswith("stairs") else ""
             for r in res["rows"]:
                 out[(scen + tag, r["row"])] = (r["success_rate"], r["fall_rate"])
     return out
