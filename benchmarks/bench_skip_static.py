@@ -14,6 +14,7 @@ import time
 
 import torch
 
+from bench_env_throughput import time_env  # benchmarks/ is the script's directory
 from locomotion.env import LocomotionEnv
 from locomotion.envcfg import make_env_cfg
 
@@ -39,10 +40,7 @@ def main():
     env_rate, raw_rate = {False: [], True: []}, {False: [], True: []}
     for _ in range(a.repeats):
         for skip, e in envs.items():
-            t = time.perf_counter()
-            for k in range(a.steps):
-                e.step(acts[k % 8])
-            env_rate[skip].append(n * a.steps / (time.perf_counter() - t))
+            env_rate[skip].append(n * a.steps / time_env(e, a.steps, acts))
         for skip, e in envs.items():
             t = time.perf_counter()
             for _ in range(a.steps):
