@@ -227,10 +227,20 @@ def _check_positive(key: str, value, allow_zero: bool = False):
 
 
 def _check_names(key: str, names, known):
+    """Each term names a known function, and its params are arguments that function takes."""
+    import inspect
     for name, term in names.items():
         func = term.func or name
         if func not in known:
             raise ConfigError(f"{key}.{name}", f"unknown term {func!r}; known: {', '.join(sorted(known))}")
+        sig = inspect.signature(known[func])
+        if any(p.kind == p.VAR_KEYWORD for p in sig.parameters.values()):
+            continue
+        allowed = [p for p in list(sig.parameters)[1:]]  # after env
+        for k in term.params:
+            if k not in allowed:
+                raise ConfigError(f"{key}.{name}.params.{k}",
+                                  f"{func} takes no such parameter; it takes: {', '.join(allowed) or 'none'}")
 
 
 ROBOT_REQUIRED = ("mjcf", "base_body", "foot_bodies", "joint_names", "default_joint_pos", "kp", "kd",

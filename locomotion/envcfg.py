@@ -40,4 +40,5 @@ def make_train_cfg(overrides: list[str] | None = None, config_name: str = "train
     import locomotion.apps.distill  # noqa: F401
     import locomotion.apps.evaluate  # noqa: F401
     with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3", job_name="api"):
-        return compose(config_name=config_name, overrides=list(overrides or []))
+        return compose(config_name=config_name,
+                       overrides=locomotion.apps._cli.expand_term_overrides(list(overrides or [])))

@@ -27,6 +27,18 @@ def test_joblib_multirun_and_sweep_summary(tmp_path):
     assert (sweep / "summary.csv").is_file() and (sweep / "curves.png").stat().st_size > 1000
 
 
+def test_a_reward_term_the_preset_leaves_out_is_switched_on_and_swept_from_the_command_line(tmp_path):
+    import yaml
+    sweep = tmp_path / "terms"
+    _run([sys.executable, "-m", "locomotion.apps.train", "-m", *TINY, "+task.rewards.stand_still.weight=-0.5,-2",
+          "+task.rewards.feet_stumble.params.ratio=3", f"hydra.sweep.dir={sweep}", "sim.num_threads=1"])
+    for job, weight in (("0", -0.5), ("1", -2.0)):
+        rewards = yaml.safe_load((sweep / job / "config.yaml").read_text())["task"]["rewards"]
+        assert rewards["stand_still"]["weight"] == weight
+        assert rewards["feet_stumble"] == {"func": "", "weight": 0.0, "params": {"ratio": 3}}
+        assert rewards["tracking_lin_vel"]["weight"] == 1.0  # the preset's terms are all still there
+
+
 def test_optuna_sweep_of_2_trials(tmp_path):
     sweep = tmp_path / "optuna"
     p = _run([sys.executable, "-m", "locomotion.apps.train", "-m", *TINY, "+experiment=optuna_ppo",

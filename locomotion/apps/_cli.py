@@ -1,6 +1,7 @@
 """Shared CLI plumbing: compose and validate before any simulation, one-line errors, exit code 2."""
 from __future__ import annotations
 
+import re
 import sys
 from pathlib import Path
 from typing import Callable
@@ -16,6 +17,37 @@ USAGE_EXIT = 2
 
 cs = ConfigStore.instance()
 cs.store(name="train_schema", node=TrainCfg)
+
+
+# Term tables are Dict[str, <term dataclass>] nodes, and OmegaConf cannot add a key to one from an override:
+# `+task.rewards.stand_still.weight=-0.5` fails with "dict is not a subclass of RewardTermCfg", and a merge
+# (`task.rewards={stand_still: {}}`) is refused by the struct flag. A forced merge of the bare name works and
+# gives the term its defaults; then the user's override applies as a plain one, which the schema checks.
+_NEW_TERM = re.compile(r"^\+\+?((?:task\.)?(?:rewards|terminations|observations\.\w+\.terms))\.(\w+)(\.\w+)?(\..+)?=")
+
+
+def expand_term_overrides(overrides: list[str]) -> list[str]:
+    """`+task.rewards.NAME.FIELD=V` -> `++task.rewards={NAME:{}}`, `task.rewards.NAME.FIELD=V` (also for
+    terminations and observation terms; `+task.rewards.NAME={...}` is merged whole); keys below a field
+    (`.params.x`) keep a `++`, as params are free-form. A sweep (`=a,b`) stays a sweep. One merge per table,
+    before the field overrides: a sweeper keeps one override per key."""
+    new: dict[str, dict[str, str]] = {}  # table -> name -> "{}" or the user's dict
+    out, at = [], None
+    for o in overrides:
+        m = _NEW_TERM.match(o)
+        if not m:
+            out.append(o)
+            continue
+        at = len(out) if at is None else at
+        table, name, fld, deeper = m.groups()
+        value = o[m.end():]
+        if fld is None:  # +task.rewards.NAME={weight: -1, params: {...}}
+            new.setdefault(table, {})[name] = value
+            continue
+        new.setdefault(table, {}).setdefault(name, "{}")
+        out.append(f"{'++' if deeper else ''}{table}.{name}{fld}{deeper or ''}={value}")
+    merges = [f"++{table}={{{', '.join(f'{n}: {v}' for n, v in names.items())}}}" for table, names in new.items()]
+    return out if at is None else out[:at] + merges + out[at:]  # where the first one was: after any flags
 
 
 def one_line(exc: BaseException) -> str:
@@ -62,7 +94,8 @@ def precheck(config_name: str, argv: list[str], validate: Callable) -> None:
 
 
 def run(config_name: str, task: Callable[[DictConfig], None], validate: Callable) -> None:
-    argv = sys.argv[1:]
+    argv = expand_term_overrides(sys.argv[1:])
+    sys.argv[1:] = argv  # what Hydra composes (and records in .hydra/overrides.yaml)
     multirun = any(a in ("-m", "--multirun") for a in argv)
     info = any(a in ("--help", "-h", "--hydra-help", "--info", "--cfg", "-c") or a.startswith("--cfg") for a in argv)
     if not multirun and not info:
