@@ -9,13 +9,18 @@ defaults:
   - override /randomization: teacher
 terrain:
   proportions:   # rough.yaml's types, weighted towards stairs (the scenarios the teacher is judged on)
-    pyramid_stairs: 0.3
-    pyramid_stairs_inverted: 0.3
-    discrete_blocks: 0.15
+    pyramid_stairs: 0.25
+    pyramid_stairs_inverted: 0.25
+    discrete_blocks: 0.25
     fractal: 0.1
     pyramid_slope: 0.05
     pyramid_slope_inverted: 0.05
     random_uniform: 0.05
+task:
+  rewards:
+    # a foot pushing into a riser or a block's side (legged_gym's stumble); the teacher without it fell on
+    # blocks, its front legs caught on an edge (docs/benchmarks.md section 9)
+    feet_stumble: {weight: -1.0, params: {ratio: 5.0}}
 max_iterations: 100000
 max_time_min: 110.0
 save_interval: 100
