@@ -18,6 +18,8 @@ error and time to the goal. Training noise and domain randomization are off unle
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
+from typing import Any
 
 import torch
 from omegaconf import OmegaConf
@@ -129,10 +131,26 @@ def on_ground_level(env, step_height_m: float) -> torch.Tensor:
     return ground_under_base_m(env) < 0.5 * step_height_m
 
 
-def _stairs(policy, train_cfg, m, up: bool, step_height_m: float, speed, limit_s, seed, threads, noise=1.0):
-    h = float(step_height_m)
-    terrain = _tile_cfg(train_cfg, "pyramid_stairs", 0.0, {"step_height_min_m": h, "step_height_max_m": h})
-    env = _make_env(train_cfg, m, terrain, limit_s, seed, threads, height_noise_scale=noise)
+@dataclass
+class _Setup:
+    """What every row of a scenario shares: the policy, its training config and the EvaluateCfg's settings."""
+    policy: Any
+    train_cfg: Any
+    envs: int
+    speed_m_s: float
+    seed: int
+    threads: int
+    height_noise_scale: float
+
+    def make_env(self, terrain, duration_s: float, friction=None):
+        return _make_env(self.train_cfg, self.envs, terrain, duration_s, self.seed, self.threads, friction=friction,
+                         height_noise_scale=self.height_noise_scale)
+
+
+def _stairs(su: _Setup, up: bool, step_height_m: float, limit_s: float):
+    h, m, seed = float(step_height_m), su.envs, su.seed
+    terrain = _tile_cfg(su.train_cfg, "pyramid_stairs", 0.0, {"step_height_min_m": h, "step_height_max_m": h})
+    env = su.make_env(terrain, limit_s)
     centre = torch.as_tensor(env.terrain.origins_w[0, 0, :2], dtype=torch.float32)
     top_m = float(env.terrain.height_range[1])
     side = torch.arange(m) % 4  # approach from all four sides
@@ -147,15 +165,14 @@ def _stairs(policy, train_cfg, m, up: bool, step_height_m: float, speed, limit_s
         xy, yaw = centre + 0.2 * jitter * across, side * math.pi / 2
     env.place(torch.arange(m), xy, yaw.float())
     goal = (lambda e: on_top_platform(e, top_m, h)) if up else (lambda e: on_ground_level(e, h))
-    fell, t_goal, err, has = _rollout(env, policy, yaw.float(), speed, limit_s, goal=goal)
+    fell, t_goal, err, has = _rollout(env, su.policy, yaw.float(), su.speed_m_s, limit_s, goal=goal)
     return _row(f"step_{100 * h:.0f}cm", fell, t_goal, err, has, ~fell)
 
 
-def _survive(policy, train_cfg, m, kind, difficulty, speed, duration_s, seed, threads, friction=None, push=None,
-             noise=1.0):
-    terrain = None if kind is None else _tile_cfg(train_cfg, kind, difficulty, tiles=3)
-    env = _make_env(train_cfg, m, terrain, duration_s, seed, threads,
-                    friction=None if friction is None else [friction, friction], height_noise_scale=noise)
+def _survive(su: _Setup, kind, difficulty: float, duration_s: float, friction=None, push=None):
+    m, seed = su.envs, su.seed
+    terrain = None if kind is None else _tile_cfg(su.train_cfg, kind, difficulty, tiles=3)
+    env = su.make_env(terrain, duration_s, friction=None if friction is None else [friction, friction])
     g = torch.Generator().manual_seed(seed)
     yaw = (2 * torch.rand(m, generator=g) - 1) * math.pi
     centre = (torch.zeros(m, 2) if env.terrain is None
@@ -173,7 +190,7 @@ def _survive(policy, train_cfg, m, kind, difficulty, speed, duration_s, seed, th
                 kick = push * sign[:, None] * torch.stack([-torch.sin(y), torch.cos(y)], 1)
                 e.sim.qvel[:, v:v + 2] += kick.double()
 
-    fell, _, err, has = _rollout(env, policy, yaw, speed, duration_s, on_step=on_step)
+    fell, _, err, has = _rollout(env, su.policy, yaw, su.speed_m_s, duration_s, on_step=on_step)
     return fell, err, has
 
 
@@ -186,27 +203,26 @@ def stairs_time_limit_s(cfg, scenario: str) -> float:
 
 def evaluate_scenario(policy, train_cfg, scenario: str, cfg) -> dict:
     """Rows for one terrain scenario; cfg: the EvaluateCfg (row values, speed, time limits, envs per row)."""
-    m, seed, th, v = int(cfg.envs_per_command), int(cfg.seed), int(cfg.num_threads), float(cfg.speed_m_s)
-    noise = float(cfg.height_noise_scale)
+    su = _Setup(policy, train_cfg, int(cfg.envs_per_command), float(cfg.speed_m_s), int(cfg.seed),
+                int(cfg.num_threads), float(cfg.height_noise_scale))
+    t = float(cfg.episode_length_s)
     rows = []
     if scenario in ("stairs_up", "stairs_down"):
         limit = stairs_time_limit_s(cfg, scenario)
         for h in cfg.step_heights_m:
-            rows.append(_stairs(policy, train_cfg, m, scenario == "stairs_up", h, v, limit, seed, th, noise))
+            rows.append(_stairs(su, scenario == "stairs_up", h, limit))
     elif scenario in ("fractal", "blocks"):
         kind = "fractal" if scenario == "fractal" else "discrete_blocks"
         for d in cfg.difficulties:
-            fell, err, has = _survive(policy, train_cfg, m, kind, d, v, cfg.episode_length_s, seed, th, noise=noise)
+            fell, err, has = _survive(su, kind, d, t)
             rows.append(_row(f"difficulty_{d:g}", fell, None, err, has, ~fell))
     elif scenario == "push":
         for p in cfg.push_velocities_m_s:
-            fell, err, has = _survive(policy, train_cfg, m, None, 0.0, v, cfg.episode_length_s, seed, th, push=p,
-                                      noise=noise)
+            fell, err, has = _survive(su, None, 0.0, t, push=p)
             rows.append(_row(f"push_{p:g}_m_s", fell, None, err, has, ~fell))
     elif scenario == "friction":
         for mu in cfg.frictions:
-            fell, err, has = _survive(policy, train_cfg, m, "fractal", 1.0, v, cfg.episode_length_s, seed, th,
-                                      friction=mu, noise=noise)
+            fell, err, has = _survive(su, "fractal", 1.0, t, friction=mu)
             rows.append(_row(f"friction_{mu:g}", fell, None, err, has, ~fell))
     else:
         raise ValueError(f"unknown scenario {scenario!r}; known: {', '.join(TERRAIN_SCENARIOS)}")
