@@ -16,13 +16,17 @@ def read_metrics(run_dir: str | Path) -> dict:
     return cols
 
 
-def plot_runs(run_dirs, out_png: str | Path, labels=None, x: str = "wall_time_s") -> Path:
-    """Return, lin/yaw tracking error, episode length and terrain level against wall-clock time (or env_steps)."""
+RUN_PANELS = [("mean_return", "mean return"), ("Metrics/lin_vel_error_m_s", "lin-vel error (m/s)"),
+              ("Metrics/ang_vel_error_rad_s", "yaw-rate error (rad/s)"), ("mean_episode_length", "episode length")]
+
+
+def plot_runs(run_dirs, out_png: str | Path, labels=None, x: str = "wall_time_s", panels=RUN_PANELS,
+              log_y: tuple = ()) -> Path:
+    """One panel per (metrics column, title) against wall-clock minutes (or another column, e.g. env_steps);
+    by default return, lin/yaw tracking error and episode length. log_y: columns drawn on a log axis."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    panels = [("mean_return", "mean return"), ("Metrics/lin_vel_error_m_s", "lin-vel error (m/s)"),
-              ("Metrics/ang_vel_error_rad_s", "yaw-rate error (rad/s)"), ("mean_episode_length", "episode length")]
     fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 3.4))
     for i, run in enumerate(run_dirs):
         m = read_metrics(run)
@@ -34,6 +38,8 @@ def plot_runs(run_dirs, out_png: str | Path, labels=None, x: str = "wall_time_s"
             ax.set_title(title)
             ax.set_xlabel("wall-clock minutes" if x == "wall_time_s" else x)
             ax.grid(alpha=0.3)
+            if key in log_y:
+                ax.set_yscale("log")
     axes[0].legend(fontsize=7)
     fig.tight_layout()
     out = Path(out_png)
