@@ -39,6 +39,16 @@ def test_a_reward_term_the_preset_leaves_out_is_switched_on_and_swept_from_the_c
         assert rewards["tracking_lin_vel"]["weight"] == 1.0  # the preset's terms are all still there
 
 
+def test_new_observation_and_termination_terms_get_their_defaults_and_keep_the_preset():
+    from locomotion.envcfg import make_train_cfg
+    cfg = make_train_cfg(["+task.observations.policy.terms.base_height.scale=2",
+                          "+task.terminations.bad_orientation.params.max_roll_rad=0.5"])
+    terms = cfg.task.observations.policy.terms
+    assert terms.base_height.scale == 2.0 and terms.base_height.noise == 0.0 and terms.base_height.clip is None
+    assert list(terms)[:-1] == list(make_train_cfg([]).task.observations.policy.terms)  # appended, none lost
+    assert dict(cfg.task.terminations.bad_orientation.params) == {"max_roll_rad": 0.5, "max_pitch_rad": 1.0}
+
+
 def test_optuna_sweep_of_2_trials(tmp_path):
     sweep = tmp_path / "optuna"
     p = _run([sys.executable, "-m", "locomotion.apps.train", "-m", *TINY, "+experiment=optuna_ppo",
