@@ -63,7 +63,7 @@ def test_a_terrain_preset_sets_the_proportions_exactly():
         assert dict(make_train_cfg([f"terrain={preset}"]).terrain.proportions) == dict(want)
     teacher = dict(make_train_cfg(["+experiment=teacher_rough"]).terrain.proportions)  # reweights rough's types
     assert set(teacher) == set(OmegaConf.load(CONF_DIR / "terrain" / "rough.yaml").proportions)
-    assert teacher["pyramid_stairs"] == teacher["pyramid_stairs_inverted"] == 0.3
+    assert teacher == dict(OmegaConf.load(CONF_DIR / "experiment" / "teacher_rough.yaml").terrain.proportions)
     import locomotion.apps.replay  # noqa: F401  (the replay and terrain apps take a terrain preset too)
     import locomotion.apps.terrain  # noqa: F401
     stairs = dict(OmegaConf.load(CONF_DIR / "terrain" / "stairs.yaml").proportions)
