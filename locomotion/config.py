@@ -7,6 +7,7 @@ counts, term names) and raises ConfigError naming the key, before anything is bu
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass, field
 from typing import Any, Dict, List, Optional
 
@@ -226,6 +227,10 @@ def _check_positive(key: str, value, allow_zero: bool = False):
         raise ConfigError(key, f"must be {'>= 0' if allow_zero else '> 0'}, got {value}")
 
 
+# A key into a term table (Dict[str, <term dataclass>]): groups (table, term name, field, deeper keys)
+TERM_KEY = re.compile(r"((?:task\.)?(?:rewards|terminations|observations\.\w+\.terms))\.(\w+)(\.\w+)?(\..+)?")
+
+
 def _check_names(key: str, names, known):
     """Each term names a known function, and its params are arguments that function takes."""
     import inspect
@@ -236,7 +241,7 @@ def _check_names(key: str, names, known):
         sig = inspect.signature(known[func])
         if any(p.kind == p.VAR_KEYWORD for p in sig.parameters.values()):
             continue
-        allowed = [p for p in list(sig.parameters)[1:]]  # after env
+        allowed = list(sig.parameters)[1:]  # after env
         for k in term.params:
             if k not in allowed:
                 raise ConfigError(f"{key}.{name}.params.{k}",
@@ -497,9 +502,9 @@ def validate_evaluate(cfg) -> None:
         _check_positive("stairs_time_limit_s", cfg.stairs_time_limit_s)
     if not 0.0 <= cfg.height_noise_scale <= 5.0:
         raise ConfigError("height_noise_scale", f"must be in [0, 5], got {cfg.height_noise_scale}")
-    if cfg.settle_s >= (cfg.stairs_time_limit_s or STAIRS_UP_TIME_LIMIT_S):
-        raise ConfigError("settle_s", f"must be shorter than the stairs time limit "
-                                      f"({cfg.stairs_time_limit_s or STAIRS_UP_TIME_LIMIT_S} s)")
+    shortest_stairs_s = cfg.stairs_time_limit_s or STAIRS_UP_TIME_LIMIT_S
+    if cfg.settle_s >= shortest_stairs_s:
+        raise ConfigError("settle_s", f"must be shorter than the stairs time limit ({shortest_stairs_s} s)")
     for key, lo, hi in (("step_heights_m", 0.0, 0.5), ("difficulties", 0.0, 1.0),
                         ("push_velocities_m_s", 0.0, 10.0), ("frictions", 0.0, 5.0)):
         values = list(cfg[key])

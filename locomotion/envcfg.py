@@ -5,7 +5,7 @@ from pathlib import Path
 
 from omegaconf import OmegaConf
 
-from locomotion.config import EnvCfg
+from locomotion.config import TERM_KEY, EnvCfg
 
 CONF_DIR = Path(__file__).resolve().parent.parent / "conf"
 
@@ -28,6 +28,9 @@ def make_env_cfg(robot: str = "go1", task: str = "velocity", terrain: str | None
         parts["randomization"] = _load_group("randomization", randomization)
     cfg = OmegaConf.merge(cfg, parts)
     for key, value in overrides.items():
+        m = TERM_KEY.fullmatch(key)
+        if m:  # a term the preset may not have: merged in bare first (OmegaConf cannot create it from a dict)
+            OmegaConf.update(cfg, m[1], {m[2]: {}}, merge=True)
         OmegaConf.update(cfg, key, value, merge=True)
     return cfg
 

@@ -4,6 +4,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
 import torch
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -47,6 +48,14 @@ def test_new_observation_and_termination_terms_get_their_defaults_and_keep_the_p
     assert terms.base_height.scale == 2.0 and terms.base_height.noise == 0.0 and terms.base_height.clip is None
     assert list(terms)[:-1] == list(make_train_cfg([]).task.observations.policy.terms)  # appended, none lost
     assert dict(cfg.task.terminations.bad_orientation.params) == {"max_roll_rad": 0.5, "max_pitch_rad": 1.0}
+
+
+def test_make_env_cfg_switches_on_a_term_the_preset_leaves_out():
+    from locomotion.envcfg import make_env_cfg
+    cfg = make_env_cfg(**{"task.rewards.stand_still.weight": -0.5})
+    assert cfg.task.rewards.stand_still.weight == -0.5 and cfg.task.rewards.tracking_lin_vel.weight == 1.0
+    with pytest.raises(Exception, match="wieght"):
+        make_env_cfg(**{"task.rewards.stand_still.wieght": -0.5})
 
 
 def test_optuna_sweep_of_2_trials(tmp_path):

@@ -10,7 +10,7 @@ import hydra
 from hydra.core.config_store import ConfigStore
 from omegaconf import DictConfig, OmegaConf
 
-from locomotion.config import ConfigError, TrainCfg
+from locomotion.config import TERM_KEY, ConfigError, TrainCfg
 
 CONF_DIR = str(Path(__file__).resolve().parents[2] / "conf")
 USAGE_EXIT = 2
@@ -23,7 +23,7 @@ cs.store(name="train_schema", node=TrainCfg)
 # `+task.rewards.stand_still.weight=-0.5` fails with "dict is not a subclass of RewardTermCfg", and a merge
 # (`task.rewards={stand_still: {}}`) is refused by the struct flag. A forced merge of the bare name works and
 # gives the term its defaults; then the user's override applies as a plain one, which the schema checks.
-_NEW_TERM = re.compile(r"^\+\+?((?:task\.)?(?:rewards|terminations|observations\.\w+\.terms))\.(\w+)(\.\w+)?(\..+)?=")
+_NEW_TERM = re.compile(r"^\+\+?" + TERM_KEY.pattern + "=")
 
 
 def expand_term_overrides(overrides: list[str]) -> list[str]:
