@@ -148,3 +148,18 @@ def test_feet_clearance_pays_for_lifted_swing_feet_up_to_the_target(env):
     assert out[0] == 0.0 and out[1] == pytest.approx(0.5 / 4, abs=1e-5) and out[2] == pytest.approx(1.0)
     env.command.vel[:] = 0.0
     assert R.feet_clearance(env).abs().max() == 0.0  # nothing for standing still
+
+
+def test_termination_penalty_is_added_after_the_clip(env_cfg):
+    # every other term is a penalty here, so the clip zeroes the step; a fall must still cost its weight x dt
+    env = LocomotionEnv(env_cfg(num_envs=4, **{"task.clip_reward_at_zero": True,
+                                               "task.rewards.tracking_lin_vel.weight": 0.0,
+                                               "task.rewards.tracking_ang_vel.weight": 0.0,
+                                               "task.rewards.termination.weight": -100.0}))
+    env.step(torch.randn(4, 12))
+    env.terminated[:] = False
+    env.terminated[1] = True
+    rew = env.reward_manager.compute(env)
+    assert rew[0] == 0.0 and rew[2] == 0.0
+    assert rew[1] == pytest.approx(-100.0 * env.step_dt)
+    assert env.reward_manager.last_step["termination"][1] == pytest.approx(-100.0 * env.step_dt)

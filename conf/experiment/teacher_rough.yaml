@@ -8,10 +8,10 @@ defaults:
   - override /terrain: rough
   - override /randomization: teacher
 terrain:
-  proportions:   # rough.yaml's types, weighted towards stairs (the scenarios the teacher is judged on)
-    pyramid_stairs: 0.25
-    pyramid_stairs_inverted: 0.25
-    discrete_blocks: 0.25
+  proportions:   # rough.yaml's types, weighted towards blocks and stairs (the scenarios the teacher is judged on)
+    pyramid_stairs: 0.15
+    pyramid_stairs_inverted: 0.2
+    discrete_blocks: 0.4
     fractal: 0.1
     pyramid_slope: 0.05
     pyramid_slope_inverted: 0.05
@@ -21,6 +21,10 @@ task:
     # a foot pushing into a riser or a block's side (legged_gym's stumble); the teacher without it fell on
     # blocks, its front legs caught on an edge (docs/benchmarks.md section 9)
     feet_stumble: {weight: -1.0, params: {ratio: 5.0}}
+    # a fall costs 200 x dt = 4 (about 4 s of the best step reward), added after the clip at zero
+    termination: {weight: -200.0}
+  terminations:
+    out_of_terrain: {time_out: true}   # walking off the grid's edge is not a fall: not penalized, bootstrapped
 max_iterations: 100000
 max_time_min: 110.0
 save_interval: 100

@@ -132,7 +132,8 @@ def collision(env) -> torch.Tensor:
 
 
 def termination(env) -> torch.Tensor:
-    """1 for envs that terminated (not timed out) this step."""
+    """1 for envs that terminated (not timed out) this step. A penalty weight; the manager adds it after
+    clip_reward_at_zero, so a fall costs its weight x dt whatever the step's other terms."""
     return env.terminated.float()
 
 
@@ -153,12 +154,19 @@ class RewardManager:
 
     def compute(self, env) -> torch.Tensor:
         total = torch.zeros(env.num_envs)
+        after_clip = torch.zeros(env.num_envs)
         for name, func, weight, params in self.terms:
             r = torch.nan_to_num(func(env, **params).float()) * weight * self.dt
             self.last_step[name] = r
-            total += r
+            # legged_gym adds the termination penalty after the clip: clipped, a fall would cost nothing
+            # on a step whose other terms are negative anyway
+            if func is termination:
+                after_clip += r
+            else:
+                total += r
         if self.clip_at_zero:
             total = total.clamp(min=0.0)
+        total += after_clip
         for name in self.episode_sums:
             self.episode_sums[name] += self.last_step[name]
         return total
