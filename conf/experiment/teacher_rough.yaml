@@ -16,13 +16,15 @@ terrain:
     pyramid_slope: 0.05
     pyramid_slope_inverted: 0.05
     random_uniform: 0.05
+  params:
+    # blocks up to 25 cm (rough.yaml: 20): at 20 cm the top level was nearly solved, and robots past the top
+    # level go to a random one, so few trained at the frontier; 20 cm is now difficulty 0.75
+    discrete_blocks: {block_height_max_m: 0.25}
 task:
   rewards:
     # a foot pushing into a riser or a block's side (legged_gym's stumble); the teacher without it fell on
     # blocks, its front legs caught on an edge (docs/benchmarks.md section 9)
     feet_stumble: {weight: -1.0, params: {ratio: 5.0}}
-    # a fall costs 200 x dt = 4 (about 4 s of the best step reward), added after the clip at zero
-    termination: {weight: -200.0}
   terminations:
     out_of_terrain: {time_out: true}   # walking off the grid's edge is not a fall: not penalized, bootstrapped
 max_iterations: 100000
