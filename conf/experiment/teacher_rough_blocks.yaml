@@ -1,7 +1,7 @@
 # @package _global_
 # A variant of teacher_rough tried against falls on high blocks (docs/benchmarks.md section 9, sixth session):
 # 40 % blocks up to 25 cm (20 cm is difficulty 0.75 here), fewer stairs, walking off the grid a time-out.
-# Blocks up to 20 cm: 7.4 % falls (teacher_rough: 11.3 %), but 12 cm stairs up within 10 s: 80 % (100 %).
+# Blocks up to 20 cm: 6.4 % falls (teacher_rough: 13.7 %; five evaluation seeds), but 12 cm stairs up within 10 s: 80 % (100 %).
 #   train +experiment=teacher_rough_blocks
 defaults:
   - teacher_rough
