@@ -191,7 +191,8 @@ class TerrainConfig:
                 if name not in TERRAIN_TYPES:
                     bad(f"proportions.{name}", f"unknown terrain type; known types: {known}")
                 if not isinstance(p, (int, float)) or not math.isfinite(p) or p <= 0:
-                    bad(f"proportions.{name}", f"got {p!r}; proportions must be > 0")
+                    bad(f"proportions.{name}", f"got {p!r}; proportions must be > 0 (to leave a type out, delete"
+                        f" its key: ~terrain.proportions.{name} on the command line)")
         if not isinstance(self.params, dict):
             bad("params", "must be a mapping type -> {param: value}")
         for name, overrides in self.params.items():

@@ -52,7 +52,8 @@ def test_unknown_preset():
 
 @pytest.mark.parametrize("p", [0.0, -1.0])
 def test_proportions_positive(p):
-    bad(r"proportions\.flat", proportions={"flat": p, "fractal": 1.0})
+    msg = bad(r"proportions\.flat", proportions={"flat": p, "fractal": 1.0})
+    assert "~terrain.proportions.flat" in msg  # says how to drop a type instead
 
 
 def test_empty_proportions():
