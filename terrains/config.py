@@ -44,7 +44,8 @@ class TerrainConfig:
                         is also the resolution of the box-top lookup raster used
                         by ``TerrainGrid.height_at`` (exact, O(1) per point).
     spawn_patch_m:      side of the flat square spawn patch at each tile centre.
-    proportions:        terrain type name -> relative proportion (> 0).
+    proportions:        terrain type name -> relative proportion (>= 0; 0 leaves the type out, which is
+                        how a preset merged over another drops one of its types).
     params:             terrain type name -> dict of parameter overrides (see
                         ``terrains.types.TERRAIN_TYPES[name].defaults``).
     seed:               master seed; the grid is a pure function of the config.
@@ -190,9 +191,10 @@ class TerrainConfig:
             for name, p in self.proportions.items():
                 if name not in TERRAIN_TYPES:
                     bad(f"proportions.{name}", f"unknown terrain type; known types: {known}")
-                if not isinstance(p, (int, float)) or not math.isfinite(p) or p <= 0:
-                    bad(f"proportions.{name}", f"got {p!r}; proportions must be > 0 (to leave a type out, delete"
-                        f" its key: ~terrain.proportions.{name} on the command line)")
+                if not isinstance(p, (int, float)) or not math.isfinite(p) or p < 0:
+                    bad(f"proportions.{name}", f"got {p!r}; proportions must be >= 0 (0 leaves the type out)")
+            if sum(self.proportions.values()) <= 0:
+                bad("proportions", f"all zero; give at least one type a proportion > 0; known types: {known}")
         if not isinstance(self.params, dict):
             bad("params", "must be a mapping type -> {param: value}")
         for name, overrides in self.params.items():

@@ -21,8 +21,8 @@ from terrains.types import TERRAIN_TYPES, TileGeometry, resolve_params
 
 
 def allocate_columns(proportions: dict[str, float], num_cols: int) -> list[str]:
-    """Type name per column, proportional (largest-remainder), in dict order."""
-    names = list(proportions)
+    """Type name per column, proportional (largest-remainder), in dict order; a 0 proportion gets none."""
+    names = [n for n, p in proportions.items() if float(p) > 0]
     p = np.array([float(proportions[n]) for n in names])
     p = p / p.sum()
     exact = p * num_cols

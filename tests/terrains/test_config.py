@@ -50,14 +50,14 @@ def test_unknown_preset():
     bad(r"params\.fractal\.preset", params={"fractal": {"preset": "nope"}})
 
 
-@pytest.mark.parametrize("p", [0.0, -1.0])
-def test_proportions_positive(p):
-    msg = bad(r"proportions\.flat", proportions={"flat": p, "fractal": 1.0})
-    assert "~terrain.proportions.flat" in msg  # says how to drop a type instead
+@pytest.mark.parametrize("p", [-1.0, float("nan"), "0.5"])
+def test_proportions_non_negative_numbers(p):
+    bad(r"proportions\.flat", proportions={"flat": p, "fractal": 1.0})
 
 
-def test_empty_proportions():
+def test_empty_or_all_zero_proportions():
     bad("proportions", proportions={})
+    bad("proportions", proportions={"flat": 0.0, "fractal": 0})
 
 
 def test_kind():

@@ -69,6 +69,13 @@ def test_allocate_columns():
     cols = allocate_columns({"a": 0.5, "b": 0.3, "c": 0.2}, 10)
     assert cols.count("a") == 5 and cols.count("b") == 3 and cols.count("c") == 2
     assert len(allocate_columns({"a": 0.1, "b": 0.2, "c": 0.7}, 3)) == 3
+    # a zero proportion leaves its type out, even where the remainder has columns to hand out
+    assert allocate_columns({"a": 1, "b": 0, "c": 1}, 3) == ["a", "a", "c"]
+
+
+def test_zero_proportion_type_is_absent_from_the_grid():
+    g = TerrainGrid(small_cfg({"pyramid_slope": 1.0, "fractal": 0.0}, rows=2, cols=3))
+    assert set(g.tile_types) == {"pyramid_slope"}
 
 
 def test_random_difficulty_without_curriculum():
