@@ -8,19 +8,24 @@ defaults:
   - override /terrain: rough
   - override /randomization: teacher
 terrain:
-  proportions:   # rough.yaml's types, weighted towards stairs (the scenarios the teacher is judged on)
+  proportions:   # rough.yaml's types, weighted towards the scenarios the teacher is judged on (stairs, blocks)
     pyramid_stairs: 0.25
     pyramid_stairs_inverted: 0.25
-    discrete_blocks: 0.25
-    fractal: 0.1
+    discrete_blocks: 0.4
+    fractal: 0.05
     pyramid_slope: 0.05
-    pyramid_slope_inverted: 0.05
-    random_uniform: 0.05
+    pyramid_slope_inverted: 0.0   # 0: left out
+    random_uniform: 0.0
+  params:
+    # rough.yaml: 20 cm; at 20 cm robots that pass the top level go to a random one, so few train at the frontier
+    discrete_blocks: {block_height_max_m: 0.25}
 task:
   rewards:
     # a foot pushing into a riser or a block's side (legged_gym's stumble); the teacher without it fell on
     # blocks, its front legs caught on an edge (docs/benchmarks.md section 9)
     feet_stumble: {weight: -1.0, params: {ratio: 5.0}}
+  terminations:
+    out_of_terrain: {time_out: true}   # walking off the grid's edge is not a fall: not penalized, bootstrapped
 max_iterations: 100000
 max_time_min: 110.0
 save_interval: 100

@@ -12,7 +12,7 @@ commands:
   # and were demoted for "not walking" (measured: mean stairs level fell from 2 to 0.2 in 13 minutes).
   heading_command: true
 rewards:
-  feet_clearance: {weight: 0.3, params: {target_m: 0.08}}   # lift swing feet 8 cm over the ground below them
+  feet_clearance: {weight: 0.3, params: {target_m: 0.12}}   # lift swing feet 12 cm over the ground below them
 observations:
   policy:
     enable_noise: true
