@@ -1,4 +1,6 @@
 """The env on a terrain grid: spawn on tiles, height above local ground, curriculum moves, out-of-terrain."""
+from collections import Counter
+
 import torch
 
 from locomotion.env import LocomotionEnv
@@ -61,17 +63,17 @@ def test_a_terrain_preset_sets_the_proportions_exactly():
     for preset in ("rough", "stairs", "blocks", "fractal"):
         want = OmegaConf.load(CONF_DIR / "terrain" / f"{preset}.yaml").proportions
         assert dict(make_train_cfg([f"terrain={preset}"]).terrain.proportions) == dict(want)
-    teacher = dict(make_train_cfg(["+experiment=teacher_rough"]).terrain.proportions)  # reweights rough's types
+    cfg = make_train_cfg(["+experiment=teacher_rough"])
+    teacher = dict(cfg.terrain.proportions)  # reweights rough's types
     assert set(teacher) == set(OmegaConf.load(CONF_DIR / "terrain" / "rough.yaml").proportions)
     assert teacher == dict(OmegaConf.load(CONF_DIR / "experiment" / "teacher_rough.yaml").terrain.proportions)
-    cfg = make_train_cfg(["+experiment=teacher_rough"])
     assert cfg.terrain.params.discrete_blocks.block_height_max_m == 0.25
     assert cfg.terrain.params.discrete_blocks.num_blocks == 20  # the rest of rough.yaml's blocks params kept
     assert "feet_stumble" in cfg.task.rewards and cfg.task.terminations.out_of_terrain.time_out
     from terrains import allocate_columns  # the 0 entries leave slopes down and random uniform out of the grid
-    cols = allocate_columns(teacher, int(cfg.terrain.num_cols))
-    assert {t: cols.count(t) for t in set(cols)} == {"pyramid_stairs": 5, "pyramid_stairs_inverted": 5,
-                                                    "discrete_blocks": 8, "fractal": 1, "pyramid_slope": 1}
+    columns = Counter(allocate_columns(teacher, int(cfg.terrain.num_cols)))
+    assert columns == {"pyramid_stairs": 5, "pyramid_stairs_inverted": 5, "discrete_blocks": 8, "fractal": 1,
+                       "pyramid_slope": 1}
     import locomotion.apps.replay  # noqa: F401  (the replay and terrain apps take a terrain preset too)
     import locomotion.apps.terrain  # noqa: F401
     stairs = dict(OmegaConf.load(CONF_DIR / "terrain" / "stairs.yaml").proportions)
