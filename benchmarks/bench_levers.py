@@ -14,7 +14,7 @@ import time
 import torch
 
 from locomotion.env import LocomotionEnv
-from locomotion.envcfg import make_train_cfg
+from locomotion.schemas import make_train_cfg
 from locomotion.learn.runner import Runner, rsl_rl_cfg
 
 LEVERS = [

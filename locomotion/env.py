@@ -1,102 +1,100 @@
 """The batched locomotion env: rsl-rl's VecEnv over mujoco.batch.
 
 One step, as data flows (legged_gym's loop):
-  actions -> action term -> ctrl -> Batch.step(decimation) -> state view
-  -> commands update -> terminations -> rewards -> resets -> observations
+  actions -> action term (actuates, steps the physics) -> state view -> commands
+  -> terminations -> rewards -> resets -> observations
 Every term reads the same EnvState; nothing steps MuJoCo outside BatchSim.
 """
+
 from __future__ import annotations
 
-from typing import Callable, Optional
-
-import mujoco
 import numpy as np
 import torch
-from omegaconf import OmegaConf
 from rsl_rl.env import VecEnv
 from tensordict import TensorDict
 
 from locomotion import math as lm
-from locomotion.config import validate_env
+from locomotion.envcfg import EnvCfg, load_env_cfg, terrain_config
+from locomotion.ground import ground_height_m
 from locomotion.robot import build_scene
 from locomotion.sensors.contact import FootAirTime
 from locomotion.sim import BatchSim
 from locomotion.state import EnvState
-from locomotion.terms import actions, events, terminations
+from locomotion.terms import actions, events
 from locomotion.terms.commands import VelocityCommand
 from locomotion.terms.curriculum import TerrainCurriculum
-from locomotion.terms.randomization import DomainRandomization
-from locomotion.sensors.history import History
 from locomotion.terms.observations import ObservationManager
+from locomotion.terms.randomization import DomainRandomization, is_active
 from locomotion.terms.rewards import RewardManager
+from locomotion.terms.terminations import TerminationManager
+
+# what terms read that a faulted env's state must not poison (it is reset right after)
+_STATE_FIELDS_SANITIZED = ("base_pos_w", "base_quat_w", "base_lin_vel_w", "base_lin_vel_b", "base_ang_vel_b",
+                           "projected_gravity_b", "joint_pos", "joint_vel", "joint_acc", "joint_torque",
+                           "foot_pos_w", "foot_force_w")
 
 
 class LocomotionEnv(VecEnv):
     def __init__(self, cfg, device: str = "cpu"):
-        """cfg: an EnvCfg-shaped config (OmegaConf or dataclass). Validated before anything is built."""
-        validate_env(cfg)
-        self.cfg = cfg
+        """cfg: an EnvCfg (already validated: the apps' load functions) or an EnvCfg-shaped DictConfig,
+        which is validated here, before anything is built."""
+        self.cfg: EnvCfg = load_env_cfg(cfg)
+        cfg = self.cfg
         self.device = torch.device(device)
-        self.num_envs = int(cfg.num_envs)
-        self.gen = torch.Generator().manual_seed(int(cfg.seed))
+        self.num_envs = cfg.num_envs
+        self.gen = torch.Generator().manual_seed(cfg.seed)
         self.terrain, self.curriculum, ground = None, None, None  # None: a plane at z = 0
         if cfg.terrain.kind == "grid":
-            from terrains import TerrainConfig, TerrainGrid
-            self.terrain = TerrainGrid(TerrainConfig.from_dict(OmegaConf.to_container(cfg.terrain, resolve=True)))
+            from terrains import TerrainGrid
+            self.terrain = TerrainGrid(terrain_config(cfg.terrain))
             self.curriculum = TerrainCurriculum(self.terrain, cfg.curriculum, self.num_envs, self.gen)
             ground = lambda spec: self.terrain.add_to_spec(spec, friction=[1.0, 0.005, 0.0001])
 
         self.model, self.info = build_scene(cfg.robot, cfg.sim, add_ground=ground)
-        self.decimation = int(cfg.sim.decimation)
-        self.step_dt = self.decimation * float(cfg.sim.timestep_s)  # policy period (s)
+        self.decimation = cfg.sim.decimation
+        self.step_dt = self.decimation * cfg.sim.timestep_s  # policy period (s)
         t = cfg.task
-        self.action_term = actions.ACTIONS[t.actions.kind](t.actions, self.info, self.num_envs, cfg.robot.action_scale,
-                                                           model=self.model, robot_cfg=cfg.robot, step_dt=self.step_dt)
+        self.action_term = actions.ACTIONS[t.actions.kind](t.actions, info=self.info, num_envs=self.num_envs,
+                                                           robot_cfg=cfg.robot, model=self.model,
+                                                           step_dt=self.step_dt)
         self.num_actions = self.action_term.dim
-        if self.action_term.torque_mode:  # the actuators become motors: force = ctrl
-            ids = self.info.actuator_ids
-            self.model.actuator_gainprm[ids, 0] = 1.0
-            self.model.actuator_biasprm[ids, :3] = 0.0
-        self.sim = BatchSim(self.model, self.num_envs, int(cfg.sim.num_threads), cfg.sim.skip_static_geoms)
-        self.randomization = DomainRandomization(cfg.randomization, self)
-        if not self.randomization.active:
-            self.randomization = None
-        self.max_episode_length = int(np.ceil(cfg.task.episode_length_s / self.step_dt))
+        self.action_term.prepare_model(self.model)
+        self.sim = BatchSim(self.model, self.num_envs, cfg.sim.num_threads, cfg.sim.skip_static_geoms)
+        self.randomization = DomainRandomization(cfg.randomization, self) if is_active(cfg.randomization) else None
+        self._latency_steps = (self.randomization.latency_steps if self.randomization is not None
+                               and cfg.randomization.action_latency_steps is not None else None)
+        self.max_episode_length = int(np.ceil(t.episode_length_s / self.step_dt))
         self.episode_length_buf = torch.zeros(self.num_envs, dtype=torch.long)
         self.joint_limits = torch.as_tensor(self.info.joint_limits, dtype=torch.float32)
 
         self.command = VelocityCommand(t.commands, self.num_envs, self.gen)
-        self.air_time = FootAirTime(self.num_envs, self.info.num_legs)
+        self.air_time = FootAirTime(self.num_envs, self.info.num_legs)  # the feet's contact sensor state
         self.obs_manager = ObservationManager(t.observations, self.gen)
-        self.reward_manager = RewardManager(t.rewards, self.num_envs, self.step_dt, t.clip_reward_at_zero)
-        self.termination_terms = [(name, terminations.TERMS[c.func or name], bool(c.time_out), dict(c.params))
-                                  for name, c in t.terminations.items()]
-        self.spawn_origins_w = events.spawn_grid(self.num_envs, float(t.reset.spawn_spacing_m))
+        self.reward_manager = RewardManager(t.rewards, self, t.clip_reward_at_zero)
+        self.termination_manager = TerminationManager(t.terminations, self)
+        self.spawn_origins_w = events.spawn_grid(self.num_envs, t.reset.spawn_spacing_m)
         self.terminated = torch.zeros(self.num_envs, dtype=torch.bool)
         self.fault_counts = {}  # cause -> total count since start
-        self.return_final_obs = False
-        self._max_speed = float(t.max_joint_vel_rad_s)
-        self._episode_length_s = float(t.episode_length_s)
-        self.sensors = {}  # lazily built scanners, keyed by their parameters
-        self.recorder, self.recorder_steps_left = None, 0
+        self.return_final_obs = False  # the gymnasium face: report the last obs of ended episodes
+        self.post_step_hooks = []  # f(env) after every step (a training-time video recorder)
 
         self._started = False
         self.reset_all()
         self._started = True
 
     def reset_all(self) -> None:
-        """Restart every env: fresh state, history and observations (construction, gymnasium's reset)."""
-        self._reset_envs(torch.arange(self.num_envs))
+        """Restart every env: fresh state, histories and observations (construction, gymnasium's reset)."""
+        ids = torch.arange(self.num_envs)
+        self._reset_envs(ids)
         self.state = EnvState.read(self.sim, self.info, None, self.step_dt)
-        self.history = History(self)
+        self.obs_manager.update(self, ids)
         self._obs = self.obs_manager.compute(self)
 
     def place(self, ids: torch.Tensor, pos_xy_w: torch.Tensor, yaw_rad: torch.Tensor) -> None:
         """Restart envs ids standing on the ground at pos_xy_w (n, 2), facing yaw_rad (evaluation scenarios)."""
         self._reset_envs(ids)
-        b, v = self.info.base_qpos_adr, self.info.base_qvel_adr
-        ground = torch.zeros(len(ids)) if self.terrain is None else torch.from_numpy(
-            self.terrain.height_at(pos_xy_w[:, 0].numpy(), pos_xy_w[:, 1].numpy())).float()
+        b = self.info.base_qpos_adr
+        ground = ground_height_m(self.terrain, pos_xy_w)
         self.spawn_origins_w[ids] = torch.cat([pos_xy_w, ground[:, None]], 1)
         qpos, qvel = self.sim.qpos[ids].clone(), torch.zeros_like(self.sim.qvel[ids])
         qpos[:, b:b + 2] = pos_xy_w.double()
@@ -105,17 +103,13 @@ class LocomotionEnv(VecEnv):
         qpos[:, self.info.qpos_adr] = torch.as_tensor(self.info.default_joint_pos).double()
         self.sim.reset(ids.numpy(), qpos, qvel)
         self.state = EnvState.read(self.sim, self.info, None, self.step_dt)
-        self.history.push(self, ids)
+        self.obs_manager.update(self, ids)
         self._obs = self.obs_manager.compute(self)
 
     # ------------------------------------------------------------------ helpers for terms
     def base_height_m(self) -> torch.Tensor:
         """Base height above the ground directly under it (m)."""
-        z = self.state.base_pos_w[:, 2]
-        if self.terrain is None:
-            return z
-        xy = self.state.base_pos_w[:, :2].numpy()
-        return z - torch.from_numpy(self.terrain.height_at(xy[:, 0], xy[:, 1])).float()
+        return self.state.base_pos_w[:, 2] - ground_height_m(self.terrain, self.state.base_pos_w[:, :2])
 
     # ------------------------------------------------------------------ VecEnv
     def get_observations(self) -> TensorDict:
@@ -123,73 +117,33 @@ class LocomotionEnv(VecEnv):
 
     def step(self, action: torch.Tensor):
         self.action_term.process(action.to("cpu"))
-        rz = self.randomization
-        if self.action_term.physics_rate:  # torques recomputed from the state before every substep
-            faults = None
-            qa, va, ids = self.info.qpos_adr, self.info.qvel_adr, self.info.actuator_ids
-            for _ in range(self.decimation):
-                tau = self.action_term.substep(self.sim.qpos[:, qa], self.sim.qvel[:, va], self.sim.qfrc_bias[:, va])
-                self.sim.ctrl[:, ids] = tau.to(self.sim.ctrl.dtype)
-                f = self.sim.step(1)
-                faults = f if faults is None else {k: faults[k] | f[k] for k in f}
-        elif rz is not None and rz.cfg.action_latency_steps is not None:
-            old = self.sim.ctrl.clone()
-            self.action_term.apply(self.sim.ctrl)
-            faults = self.sim.step_with_latency(self.decimation, rz.latency_steps, old, self.sim.ctrl.clone())
-        else:
-            self.action_term.apply(self.sim.ctrl)
-            faults = self.sim.step(self.decimation)
-        if rz is not None:
-            rz.push(self.step_dt)
-
+        faults = self.action_term.actuate(self.sim, self.decimation, self._latency_steps)
+        if self.randomization is not None:
+            self.randomization.push(self.step_dt)
         self.episode_length_buf += 1
         self.state = EnvState.read(self.sim, self.info, self.state.joint_vel, self.step_dt)
         fault = self._detect_faults(faults)
         self.air_time.update(self.state.foot_contact, self.step_dt)
         self.command.update(self.step_dt, self.state.base_quat_w)
 
-        terminated = torch.zeros(self.num_envs, dtype=torch.bool)
-        time_outs = torch.zeros(self.num_envs, dtype=torch.bool)
-        hits = []
-        for name, func, is_time_out, params in self.termination_terms:
-            hit = func(self, **params)
-            hits.append(hit)
-            if is_time_out:
-                time_outs |= hit
-            else:
-                terminated |= hit
-        # a faulted env is restarted as a truncation: nothing the policy did, nothing to learn from
-        terminated &= ~fault
-        time_outs |= fault
+        terminated, time_outs = self.termination_manager.compute(self, fault)
         self.terminated = terminated
         reward = self.reward_manager.compute(self)
         reward[fault] = 0.0
 
         dones = terminated | time_outs
         ids = torch.nonzero(dones).flatten()
-        final_obs = None
-        if self.return_final_obs and len(ids):  # the gymnasium face reports the last obs of ended episodes
-            final_obs = self.obs_manager.compute(self)
+        final_obs = self.obs_manager.compute(self) if self.return_final_obs and len(ids) else None
         log = self._reset_envs(ids)
-        if len(ids):  # fraction of the ending episodes that each term ended
-            ended = torch.stack(hits)[:, ids].float().mean(1).tolist()
-            for (name, *_), frac in zip(self.termination_terms, ended):
-                log[f"Episode_Termination/{name}"] = frac
-        err = self.command.vel - torch.cat([self.state.base_lin_vel_b[:, :2], self.state.base_ang_vel_b[:, 2:]], 1)
-        log["Metrics/lin_vel_error_m_s"] = torch.linalg.norm(err[:, :2], dim=1).mean().item()
-        log["Metrics/ang_vel_error_rad_s"] = err[:, 2].abs().mean().item()
-        for cause, n in self.fault_counts.items():
-            log[f"Faults/{cause}"] = float(n)
+        log.update(self.termination_manager.log(ids))
+        log.update(self.command.metrics(self.state.base_lin_vel_b, self.state.base_ang_vel_b))
+        log.update({f"Faults/{cause}": float(n) for cause, n in self.fault_counts.items()})
         if len(ids):
             self.state = EnvState.read(self.sim, self.info, None, self.step_dt)  # joint_acc 0: no previous step
-        self.history.push(self, ids)
+        self.obs_manager.update(self, ids)
         self._obs = self.obs_manager.compute(self)
-        if self.recorder is not None:  # a training-time video (Runner.video_every)
-            self.recorder.log_step()
-            self.recorder_steps_left -= 1
-            if self.recorder_steps_left <= 0:
-                self.recorder.close()
-                self.recorder = None
+        for hook in list(self.post_step_hooks):
+            hook(self)
         extras = {"time_outs": time_outs.to(self.device), "log": log, "terminated": terminated}
         if final_obs is not None:
             extras["final_obs"] = final_obs
@@ -197,22 +151,19 @@ class LocomotionEnv(VecEnv):
 
     # ------------------------------------------------------------------ internals
     def _detect_faults(self, faults: dict) -> torch.Tensor:
+        """(N,) any fault this step; counts them by cause and makes the faulted envs' state harmless."""
         qpos, qvel = self.sim.qpos, self.sim.qvel
         speed = qvel.abs().amax(1)  # NaN propagates through amax
         faults["non_finite"] = ~(torch.isfinite(qpos.sum(1)) & torch.isfinite(speed))
-        faults["runaway_velocity"] = speed > self._max_speed
+        faults["runaway_velocity"] = speed > self.cfg.task.max_joint_vel_rad_s
         masks = torch.stack(list(faults.values()))
         any_fault = masks.any(0)
         if any_fault.any():
             for cause, n in zip(faults, masks.sum(1).tolist()):
                 if n:
                     self.fault_counts[cause] = self.fault_counts.get(cause, 0) + n
-            # sanitize what terms will read this step; the env is reset right after
-            for name in ("base_pos_w", "base_quat_w", "base_lin_vel_w", "base_lin_vel_b", "base_ang_vel_b",
-                         "projected_gravity_b", "joint_pos", "joint_vel", "joint_acc", "joint_torque",
-                         "foot_pos_w", "foot_force_w"):
-                t = getattr(self.state, name)
-                t[any_fault] = 0.0
+            for name in _STATE_FIELDS_SANITIZED:
+                getattr(self.state, name)[any_fault] = 0.0
             self.state.base_quat_w[any_fault, 0] = 1.0
         return any_fault
 
@@ -220,11 +171,11 @@ class LocomotionEnv(VecEnv):
         log = {}
         if len(ids) == 0:
             return log
-        log.update(self.reward_manager.reset(ids, self._episode_length_s))
+        log.update(self.reward_manager.reset(ids, self.cfg.task.episode_length_s))
         if self.curriculum is not None:
             if self._started:
                 walked = torch.linalg.norm(self.state.base_pos_w[ids, :2] - self.spawn_origins_w[ids, :2], dim=1)
-                asked = torch.linalg.norm(self.command.vel[ids, :2], dim=1) * self._episode_length_s
+                asked = torch.linalg.norm(self.command.vel[ids, :2], dim=1) * self.cfg.task.episode_length_s
                 self.curriculum.update(ids, walked, asked)
             self.spawn_origins_w[ids] = self.curriculum.origin(ids)
             for t, lvl in self.curriculum.mean_level_by_type().items():
@@ -233,15 +184,9 @@ class LocomotionEnv(VecEnv):
             self.randomization.reset(ids)
         qpos, qvel = events.reset_robot(self, ids)
         self.sim.reset(ids.numpy(), qpos, qvel)
-        self.sim.ctrl[ids] = 0.0
-        if not self.action_term.torque_mode:  # position actuators hold the homing pose until the first action
-            self.sim.ctrl[ids[:, None], torch.as_tensor(self.info.actuator_ids)] = torch.as_tensor(
-                self.info.default_joint_pos).to(self.sim.ctrl.dtype)
-        self.action_term.reset(ids)
+        self.action_term.reset(ids, self.sim.ctrl)
         self.air_time.reset(ids)
-        for sensor in self.sensors.values():  # per-episode sensor state (height-map offsets)
-            if hasattr(sensor, "reset"):
-                sensor.reset(ids)
+        self.obs_manager.reset(ids)
         self.command.resample(ids)
         self.episode_length_buf[ids] = 0
         return log
@@ -261,6 +206,10 @@ class LocomotionEnv(VecEnv):
 
     def set_observation_noise(self, enabled: bool) -> None:
         self.obs_manager.noise_enabled = enabled
+
+    def set_height_noise_scale(self, scale: float) -> None:
+        """A student's noisy height scan at this scale (1: as trained, 0: clean); a no-op without one."""
+        self.obs_manager.set_height_noise_scale(scale)
 
     def close(self) -> None:
         pass

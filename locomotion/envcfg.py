@@ -1,13 +1,141 @@
-"""Compose an env config without Hydra's CLI (tests, benchmarks, notebooks)."""
+"""The env's schema: EnvCfg composes the schemas that live beside their code, and `validate_env` adds
+only the rules that span two of them. `load_env_cfg` validates once and returns the typed dataclass the
+env and its terms read; `make_env_cfg` composes one from conf/ groups without Hydra's CLI."""
+
 from __future__ import annotations
 
+import dataclasses
+import re
+from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
-from omegaconf import OmegaConf
+from omegaconf import DictConfig, OmegaConf
 
-from locomotion.config import TERM_KEY, EnvCfg
+from locomotion import robot as robot_mod
+from locomotion import sim as sim_mod
+from locomotion.errors import ConfigError, check_positive, check_range
+from locomotion.robot import RobotCfg
+from locomotion.sim import SimCfg
+from locomotion.terms import actions, commands, curriculum, events, observations, randomization, rewards
+from locomotion.terms import terminations
+from locomotion.terms.actions import ActionCfg
+from locomotion.terms.commands import CommandCfg
+from locomotion.terms.curriculum import CurriculumCfg
+from locomotion.terms.events import ResetCfg
+from locomotion.terms.observations import ObsGroupCfg
+from locomotion.terms.randomization import RandomizationCfg
+from locomotion.terms.rewards import RewardTermCfg
+from locomotion.terms.terminations import TerminationTermCfg
+from terrains.config import TerrainConfig
 
 CONF_DIR = Path(__file__).resolve().parent.parent / "conf"
+
+# A key into a term table (dict[str, <term dataclass>]): groups (table, term name, field, deeper keys)
+TERM_KEY = re.compile(r"((?:task\.)?(?:rewards|terminations|observations\.\w+\.terms))\.(\w+)(\.\w+)?(\..+)?")
+
+
+@dataclass
+class TaskCfg:
+    name: str = "velocity"
+    episode_length_s: float = 20.0
+    commands: CommandCfg = field(default_factory=CommandCfg)
+    actions: ActionCfg = field(default_factory=ActionCfg)
+    observations: dict[str, ObsGroupCfg] = field(default_factory=dict)
+    rewards: dict[str, RewardTermCfg] = field(default_factory=dict)
+    terminations: dict[str, TerminationTermCfg] = field(default_factory=dict)
+    reset: ResetCfg = field(default_factory=ResetCfg)
+    clip_reward_at_zero: bool = False  # seed 004 / legged_gym's only_positive_rewards
+    max_joint_vel_rad_s: float = 100.0  # faster than this is a simulation fault, not motion
+
+
+@dataclass
+class TerrainSchema(TerrainConfig):
+    """The terrain package's TerrainConfig as the Hydra schema, every key checked, but with empty mappings:
+    Hydra merges dicts key by key, so the package's default type mixture would join every preset's types."""
+
+    proportions: dict[str, float] = field(default_factory=dict)
+    params: dict[str, dict[str, Any]] = field(default_factory=dict)
+
+
+def _plane() -> TerrainSchema:
+    return TerrainSchema(kind="plane")
+
+
+@dataclass
+class EnvCfg:
+    num_envs: int = 1024
+    randomization: RandomizationCfg = field(default_factory=RandomizationCfg)
+    curriculum: CurriculumCfg = field(default_factory=CurriculumCfg)
+    robot: RobotCfg = field(default_factory=RobotCfg)
+    task: TaskCfg = field(default_factory=TaskCfg)
+    terrain: TerrainSchema = field(default_factory=_plane)
+    sim: SimCfg = field(default_factory=SimCfg)
+    seed: int = 0
+
+
+def terrain_config(terrain) -> TerrainConfig:
+    """The terrain package's config from our schema (a dataclass or a DictConfig)."""
+    if OmegaConf.is_config(terrain):
+        return TerrainConfig.from_dict(OmegaConf.to_container(terrain, resolve=True))
+    return TerrainConfig.from_dict(dataclasses.asdict(terrain))
+
+
+def validate_terrain(terrain) -> None:
+    """The terrain package's own checks, re-raised as a ConfigError keyed under `terrain.`."""
+    if terrain.kind not in ("plane", "grid"):
+        raise ConfigError("terrain.kind", f"unknown kind {terrain.kind!r}; known: plane, grid")
+    try:
+        terrain_config(terrain).validate()
+    except ValueError as e:  # "terrain config: <key>: <what>"
+        key, _, what = str(e).removeprefix("terrain config: ").partition(": ")
+        raise ConfigError(f"terrain.{key}", what or key) from None
+
+
+def validate_env(cfg) -> None:
+    """Checks a composed EnvCfg-shaped config (robot=custom's mapping merged in first); raises ConfigError
+    on the first bad key. Each part checks itself; the rules here span two parts."""
+    check_positive("num_envs", cfg.num_envs)
+    robot_mod.resolve_robot(cfg)
+    sim_mod.validate(cfg.sim)
+    t = cfg.task
+    check_positive("task.episode_length_s", t.episode_length_s)
+    commands.validate(t.commands)
+    events.validate(t.reset)
+    actions.validate(t.actions)
+    observations.validate(t.observations)
+    rewards.validate(t.rewards)
+    terminations.validate(t.terminations)
+    robot_mod.validate(cfg.robot)
+    validate_terrain(cfg.terrain)
+    randomization.validate(cfg.randomization)
+    curriculum.validate(cfg.curriculum)
+    # across parts: what the action term drives decides what can be randomized
+    term, rz = actions.ACTIONS[t.actions.kind], cfg.randomization
+    check_range("randomization.action_latency_steps", rz.action_latency_steps, 0, cfg.sim.decimation)
+    if term.physics_rate and rz.action_latency_steps is not None:
+        raise ConfigError("randomization.action_latency_steps",
+                          f"not supported with task.actions.kind={t.actions.kind} (it computes torques every substep)")
+    if term.torque_mode and (rz.kp_scale is not None or rz.kd_scale is not None):
+        raise ConfigError("randomization.kp_scale", f"task.actions.kind={t.actions.kind} drives the motors "
+                                                    "directly; there are no joint PD gains to randomize")
+
+
+def to_typed(cfg: DictConfig):
+    """The structured config as its dataclass (EnvCfg, TrainCfg, ...), with plain dicts and lists inside."""
+    return OmegaConf.to_object(cfg)
+
+
+def load_env_cfg(cfg) -> EnvCfg:
+    """Validate an EnvCfg-shaped DictConfig once and return it typed (an EnvCfg passes through)."""
+    if isinstance(cfg, EnvCfg):
+        return cfg
+    if not OmegaConf.is_config(cfg):
+        raise TypeError(f"expected an EnvCfg or a DictConfig, got {type(cfg).__name__}")
+    if OmegaConf.get_type(cfg) is dict:  # an untyped config (a loaded YAML): check it against the schema
+        cfg = OmegaConf.merge(OmegaConf.structured(EnvCfg), cfg)
+    validate_env(cfg)
+    return to_typed(cfg)
 
 
 def _load_group(group: str, name: str):
@@ -33,15 +161,3 @@ def make_env_cfg(robot: str = "go1", task: str = "velocity", terrain: str | None
             OmegaConf.update(cfg, m[1], {m[2]: {}}, merge=True)
         OmegaConf.update(cfg, key, value, merge=True)
     return cfg
-
-
-def make_train_cfg(overrides: list[str] | None = None, config_name: str = "train"):
-    """The composed training config, exactly as `train <overrides>` would see it."""
-    from hydra import compose, initialize_config_dir
-
-    import locomotion.apps._cli  # noqa: F401  (registers the schemas)
-    import locomotion.apps.distill  # noqa: F401
-    import locomotion.apps.evaluate  # noqa: F401
-    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3", job_name="api"):
-        return compose(config_name=config_name,
-                       overrides=locomotion.apps._cli.expand_term_overrides(list(overrides or [])))

@@ -37,3 +37,9 @@ def quat_from_yaw(yaw: torch.Tensor) -> torch.Tensor:
 
 def wrap_to_pi(angle: torch.Tensor) -> torch.Tensor:
     return torch.remainder(angle + torch.pi, 2 * torch.pi) - torch.pi
+
+
+def uniform(lo_hi, shape, gen: torch.Generator) -> torch.Tensor:
+    """Samples uniform in [lo, hi] (lo_hi a pair) of the given shape (an int or a tuple), from gen."""
+    lo, hi = float(lo_hi[0]), float(lo_hi[1])
+    return lo + (hi - lo) * torch.rand(shape, generator=gen)

@@ -8,16 +8,84 @@ the robot config, then compiles once. `RobotInfo` holds the resolved indices
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Dict, List, Optional, Sequence
 
 import mujoco
 import numpy as np
+from omegaconf import MISSING, DictConfig, OmegaConf
 
-from locomotion.config import ConfigError
+from locomotion.errors import ConfigError, check_positive, check_range
 
 ROBOTS_DIR = Path(__file__).resolve().parent.parent / "robots"
+
+
+@dataclass
+class RobotCfg:
+    name: str = MISSING
+    mjcf: str = MISSING  # path, relative to the robots/ package unless absolute
+    base_body: str = MISSING
+    foot_bodies: List[str] = MISSING  # leg order; the number of legs is len(foot_bodies)
+    thigh_bodies: List[str] = field(default_factory=list)
+    calf_bodies: List[str] = field(default_factory=list)
+    joint_names: List[str] = MISSING  # action and observation order
+    default_joint_pos: Dict[str, float] = MISSING  # joint-name regex -> rad ("homing" pose)
+    kp: Dict[str, float] = MISSING  # joint-name regex -> N m / rad
+    kd: Dict[str, float] = MISSING  # joint-name regex -> N m s / rad
+    action_scale: float = 0.25
+    nominal_base_height_m: float = MISSING
+    init_base_height_m: float = MISSING
+    termination_contact_bodies: List[str] = field(default_factory=list)
+    penalized_contact_bodies: List[str] = field(default_factory=list)
+    foot_radius_m: float = 0.02
+    foot_box_m: Optional[Dict[str, List[float]]] = None  # task-space foot box {x, y, z: [min, max]} in the leg frame
+    mapping: Optional[str] = None  # robot=custom: a YAML with the keys above for a user MJCF/URDF (docs/robots.md)
+    effort_limit_nm: Optional[float] = None  # for joints the model gives no actuator (URDF): their torque limit
+
+
+ROBOT_REQUIRED = ("mjcf", "base_body", "foot_bodies", "joint_names", "default_joint_pos", "kp", "kd",
+                  "nominal_base_height_m", "init_base_height_m")
+
+
+def resolve_robot(cfg: DictConfig) -> None:
+    """robot.mapping (robot=custom): merge the user's YAML into cfg.robot, key by key against RobotCfg, and
+    name every required key that is still missing in one error."""
+    r = cfg.robot
+    if OmegaConf.is_config(r) and OmegaConf.is_missing(r, "mapping"):
+        raise ConfigError("robot.mapping", f"robot {r.name!r} needs robot.mapping=<yaml> naming its base, feet, "
+                                           "joints, homing pose and gains (docs/robots.md)")
+    if r.mapping:
+        path = Path(r.mapping)
+        if not path.is_file():
+            raise ConfigError("robot.mapping", f"file not found: {path}")
+        try:
+            user = OmegaConf.load(path)
+            merged = OmegaConf.merge(OmegaConf.structured(RobotCfg), r, user)
+        except Exception as e:
+            raise ConfigError("robot.mapping", f"{path}: {str(e).splitlines()[0]}") from None
+        cfg.robot = merged
+        r = cfg.robot
+    missing = [k for k in ROBOT_REQUIRED if OmegaConf.is_missing(r, k)] if OmegaConf.is_config(r) else []
+    if missing:
+        where = f" (add them to {r.mapping})" if r.mapping else " (set them, or robot.mapping=<yaml>)"
+        raise ConfigError(f"robot.{missing[0]}", f"robot {r.name!r} is missing {', '.join(missing)}{where}")
+
+
+def validate(rb: RobotCfg, key: str = "robot") -> None:
+    """The values; the names are checked against the model when it is built (build_scene)."""
+    check_positive(f"{key}.action_scale", rb.action_scale)
+    check_positive(f"{key}.nominal_base_height_m", rb.nominal_base_height_m)
+    if len(rb.foot_bodies) == 0:
+        raise ConfigError(f"{key}.foot_bodies", "needs at least one foot")
+    for k in ("kp", "kd"):
+        for pat, v in getattr(rb, k).items():
+            check_positive(f"{key}.{k}.{pat}", v, allow_zero=(k == "kd"))
+    if rb.foot_box_m is not None:
+        for ax in ("x", "y", "z"):
+            if ax not in rb.foot_box_m:
+                raise ConfigError(f"{key}.foot_box_m", f"needs x, y and z ranges; missing {ax!r}")
+            check_range(f"{key}.foot_box_m.{ax}", rb.foot_box_m[ax])
 
 
 def resolve_mjcf(path: str) -> Path:
@@ -118,7 +186,7 @@ def _complete_description(spec: mujoco.MjSpec, robot_cfg) -> None:
             g.contype, g.conaffinity = 1, 0
 
 
-def build_scene(robot_cfg, sim_cfg, add_ground: Optional[Callable[[mujoco.MjSpec], None]] = None):
+def build_scene(robot_cfg: RobotCfg, sim_cfg, add_ground: Optional[Callable[[mujoco.MjSpec], None]] = None):
     """Compile robot + ground; returns (model, RobotInfo). Raises ConfigError on bad names."""
     path = resolve_mjcf(robot_cfg.mjcf)
     try:

@@ -7,12 +7,40 @@ copying; outputs (sensordata, xpos, actuator_force) are refreshed after each cal
 from __future__ import annotations
 
 import warnings
+from dataclasses import dataclass
 from typing import Dict, Optional
 
 import mujoco
 import mujoco.batch
 import numpy as np
 import torch
+
+from locomotion.errors import check_positive
+
+
+@dataclass
+class SimCfg:
+    timestep_s: float = 0.005  # physics at 200 Hz
+    decimation: int = 4  # policy at 50 Hz
+    num_threads: int = 0  # 0: all cores
+    solver_iterations: int = 10
+    ls_iterations: int = 20
+    # skip the terrain's static boxes in kinematics (one MjData per env + MuJoCo sleeping, physics unchanged,
+    # 1.26x env-steps/s on the rough grid); null: on when the world has > 100 geoms (BatchSim below)
+    skip_static_geoms: Optional[bool] = None
+
+
+def validate(s: SimCfg, key: str = "sim") -> None:
+    check_positive(f"{key}.timestep_s", s.timestep_s)
+    check_positive(f"{key}.decimation", s.decimation)
+    check_positive(f"{key}.num_threads", s.num_threads, allow_zero=True)
+    check_positive(f"{key}.solver_iterations", s.solver_iterations)
+    check_positive(f"{key}.ls_iterations", s.ls_iterations)
+
+
+def merge_faults(a: Optional[Dict[str, torch.Tensor]], b: Dict[str, torch.Tensor]) -> Dict[str, torch.Tensor]:
+    """Per-cause fault masks of two physics calls, or-ed (a None: b)."""
+    return b if a is None else {k: a[k] | b[k] for k in b}
 
 _WARNINGS = {
     "bad_qacc": mujoco.mjtWarning.mjWARN_BADQACC,
@@ -102,12 +130,10 @@ class BatchSim:
         for lat in sorted(set(latency.tolist())):
             ids = torch.nonzero(latency == lat).flatten()
             if lat > 0:
-                f = self.step(int(lat), ids.numpy())
-                faults = f if faults is None else {k: faults[k] | f[k] for k in f}
+                faults = merge_faults(faults, self.step(int(lat), ids.numpy()))
             self.ctrl[ids] = new_ctrl[ids]
             if nstep - lat > 0:
-                f = self.step(int(nstep - lat), ids.numpy())
-                faults = f if faults is None else {k: faults[k] | f[k] for k in f}
+                faults = merge_faults(faults, self.step(int(nstep - lat), ids.numpy()))
         return faults
 
     def reset(self, ids: np.ndarray, qpos: torch.Tensor, qvel: torch.Tensor) -> None:

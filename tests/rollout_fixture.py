@@ -31,7 +31,7 @@ def _digest(t: torch.Tensor) -> str:
 def record(case: str) -> dict:
     """Per-step arrays (reward, done, time-out, qpos) and per-step digests of every observation group."""
     from locomotion.env import LocomotionEnv
-    from locomotion.envcfg import make_train_cfg
+    from locomotion.schemas import make_train_cfg
 
     cfg = make_train_cfg(CASES[case])
     env = LocomotionEnv(cfg)

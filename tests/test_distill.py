@@ -77,7 +77,7 @@ def _distill(run_dir, teacher, *extra, timeout=300):
 
 def test_a_teacher_group_that_differs_from_the_teachers_inputs_is_refused(teacher, tmp_path):
     from locomotion.config import ConfigError, validate_distill
-    from locomotion.envcfg import make_train_cfg
+    from locomotion.schemas import make_train_cfg
     cfg = make_train_cfg([f"teacher={teacher}"], config_name="distill")
     validate_distill(cfg)  # the shipped config matches the shipped teacher
     bad = cfg.copy()

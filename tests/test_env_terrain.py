@@ -59,7 +59,8 @@ def test_bad_terrain_parameter_names_the_key():
 def test_a_terrain_preset_sets_the_proportions_exactly():
     """Hydra merges dicts key by key: a default mapping in the schema would add its types to every preset."""
     from omegaconf import OmegaConf
-    from locomotion.envcfg import CONF_DIR, make_train_cfg
+    from locomotion.envcfg import CONF_DIR
+from locomotion.schemas import make_train_cfg
     for preset in ("rough", "stairs", "blocks", "fractal"):
         want = OmegaConf.load(CONF_DIR / "terrain" / f"{preset}.yaml").proportions
         assert dict(make_train_cfg([f"terrain={preset}"]).terrain.proportions) == dict(want)

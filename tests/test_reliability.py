@@ -8,7 +8,8 @@ import torch
 from hypothesis import given, settings, strategies as st
 
 from locomotion.env import LocomotionEnv
-from locomotion.envcfg import make_env_cfg, make_train_cfg
+from locomotion.envcfg import make_env_cfg
+from locomotion.schemas import make_train_cfg
 
 
 def _tiny_train(tmp_path, name, overrides, inject=None, iterations=3):

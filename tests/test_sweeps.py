@@ -41,7 +41,7 @@ def test_a_reward_term_the_preset_leaves_out_is_switched_on_and_swept_from_the_c
 
 
 def test_new_observation_and_termination_terms_get_their_defaults_and_keep_the_preset():
-    from locomotion.envcfg import make_train_cfg
+    from locomotion.schemas import make_train_cfg
     cfg = make_train_cfg(["+task.observations.policy.terms.base_height.scale=2",
                           "+task.terminations.bad_orientation.params.max_roll_rad=0.5"])
     terms = cfg.task.observations.policy.terms

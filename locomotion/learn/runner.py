@@ -1,6 +1,7 @@
-"""rsl-rl's OnPolicyRunner with what long CPU runs need: atomic checkpoints that carry RNG
-state and the resolved config, exact resume, one progress line per iteration, and a
-metrics.csv beside the TensorBoard logs."""
+"""rsl-rl's OnPolicyRunner with what long CPU runs need: atomic checkpoints that carry the RNG
+state, the env's curriculum and the resolved config; a resumed run continues the iteration count,
+optimizer, normalizers, RNG streams and curriculum (not the simulator's state: its envs restart);
+one progress line per iteration, and a metrics.csv beside the TensorBoard logs."""
 from __future__ import annotations
 
 import contextlib
@@ -15,36 +16,7 @@ import numpy as np
 import torch
 from rsl_rl.runners import OnPolicyRunner
 
-
-def rsl_rl_cfg(cfg) -> dict:
-    """The plain dict rsl-rl wants, from our TrainCfg."""
-    a = cfg.algo
-    model = lambda dims: {"class_name": "MLPModel", "hidden_dims": list(dims), "activation": a.activation,
-                          "obs_normalization": bool(a.obs_normalization)}
-    actor = model(a.actor_hidden_dims)
-    actor["distribution_cfg"] = {"class_name": "GaussianDistribution", "init_std": float(a.init_noise_std),
-                                 "std_type": "scalar"}
-    return {
-        "num_steps_per_env": int(a.num_steps_per_env),
-        "save_interval": int(cfg.save_interval),
-        "obs_groups": {"actor": ["policy"], "critic": ["critic"]},
-        "algorithm": {"class_name": "PPO", **dict(a.ppo)},
-        "actor": actor,
-        "critic": model(a.critic_hidden_dims),
-        "run_name": cfg.run_name,
-        "check_for_nan": True,
-    }
-
-
-def atomic_torch_save(obj, path: str | Path) -> None:
-    """Write to a temporary file in the same directory, fsync, then rename over the target."""
-    path = Path(path)
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    with open(tmp, "wb") as f:
-        torch.save(obj, f)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
+from locomotion.learn.checkpoints import atomic_save
 
 
 def rng_state(env) -> dict:
@@ -145,16 +117,27 @@ class Runner(OnPolicyRunner):
     def _maybe_start_video(self, iteration: int) -> None:
         """Every video_every iterations, record env 0 during the next rollout(s) (env.step feeds the recorder)."""
         every = int(getattr(self, "video_every", 0) or 0)
-        if not every or iteration % every or self.logger.log_dir is None or getattr(self.env, "recorder", None):
+        if not every or iteration % every or self.logger.log_dir is None or getattr(self, "_recording", False):
             return
         from locomotion.learn.replay import VideoRecorder
         path = Path(self.logger.log_dir) / "videos" / f"it_{iteration:05d}.mp4"
         try:
-            self.env.recorder = VideoRecorder(self.env, path)
-            self.env.recorder_steps_left = int(round(self.video_length_s / self.env.step_dt))
+            recorder = VideoRecorder(self.env, path)
         except Exception as e:  # no offscreen OpenGL: training goes on without videos
             print(f"video disabled: {str(e).splitlines()[0]}", flush=True)
             self.video_every = 0
+            return
+        self._recording = True
+        steps_left = [int(round(self.video_length_s / self.env.step_dt))]
+
+        def record(env) -> None:
+            recorder.log_step()
+            steps_left[0] -= 1
+            if steps_left[0] <= 0:
+                recorder.close()
+                env.post_step_hooks.remove(record)
+                self._recording = False
+        self.env.post_step_hooks.append(record)
 
     def _mean_extras(self) -> dict:
         acc = {}
@@ -192,7 +175,7 @@ class Runner(OnPolicyRunner):
         saved["iter"] = self.current_learning_iteration
         saved["infos"] = {**self.extra_infos, **(infos or {}), "rng": rng_state(self.env), "config": self.resolved_cfg,
                           "env_state": self.env.state_dict() if hasattr(self.env, "state_dict") else None}
-        atomic_torch_save(saved, path)
+        atomic_save(saved, path)
 
     def load(self, path: str, load_cfg: dict | None = None, strict: bool = True, map_location=None) -> dict:
         """Load a checkpoint; the next learn() continues with the iteration after the saved one."""

@@ -9,9 +9,10 @@
                   foot-position residuals, through inverse kinematics (seed 004 Table 4.1)
 
 Every term has `dim`, `default` (the homing pose, for joint observations), `action`/`last_action`,
-`process(a)` once per policy step, `apply(ctrl)`, `reset(ids)`. Terms with `torque_mode` drive the
-actuators as motors (gain 1, no bias); terms with `physics_rate` also get `substep(qpos_j, qvel_j)`
-before every physics substep and return the torques for it.
+`process(a)` once per policy step, `actuate(sim, decimation, latency_steps)` (writes the actuators and
+steps the physics; returns the sim's fault masks) and `reset(ids, ctrl)`. Terms with `torque_mode` drive
+the actuators as motors (gain 1, no bias: `prepare_model`); terms with `physics_rate` recompute their
+torques from the state before every physics substep (`substep`).
 
 The leg frame of leg l: origin at the leg's second joint at zero angles (the thigh joint of a quadruped,
 the femur joint of the hexapod), axes of the base.
@@ -19,22 +20,67 @@ the femur joint of the hexapod), axes of the base.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import torch
 
-from locomotion.robot import RobotInfo
+from locomotion.errors import check_choice, check_positive
+from locomotion.robot import RobotCfg, RobotInfo
+from locomotion.sim import BatchSim, merge_faults
 
 
-class JointPositionAction:
+@dataclass
+class ActionCfg:
+    kind: str = "joint_position"  # joint_position, torque, task_space, task_space_ik, cpg (ACTIONS below)
+    scale: float | None = None  # joint_position: rad per unit action; None: the robot's action_scale
+    clip: float = 100.0
+    cartesian_kp: float = 500.0  # task_space: N/m (seed 001)
+    cartesian_kd: float = 10.0  # task_space: N s/m
+    cartesian_gravity_compensation: bool = False  # task_space: add MuJoCo's bias torques (seed 001: no)
+    ik_iterations: int = 6  # task_space_ik, cpg: damped least-squares steps per policy step
+    base_frequency_hz: float = 2.0  # cpg
+    max_frequency_offset_hz: float = 1.0  # cpg: |a_f| = 1 shifts a leg's frequency by this much
+    swing_height_m: float = 0.06  # cpg: foot lift at mid-swing
+    residual_scale_m: float = 0.05  # cpg: foot residual per unit action
+
+
+def validate(a: ActionCfg, key: str = "task.actions") -> None:
+    check_choice(f"{key}.kind", a.kind, list(ACTIONS), "action")
+    check_positive(f"{key}.clip", a.clip)
+
+
+class ActionTerm:
+    """What every action term shares: the reset of its envs' actuators and buffers."""
+
+    torque_mode = False
+    physics_rate = False
+    info: RobotInfo
+    actuator_ids: torch.Tensor
+
+    def reset(self, ids: torch.Tensor, ctrl: torch.Tensor | None = None) -> None:
+        """Clear envs ids' actions; with ctrl, their actuators hold the homing pose until the first action
+        (motors: zero torque)."""
+        if ctrl is not None:
+            ctrl[ids] = 0.0
+            if not self.torque_mode:
+                ctrl[ids[:, None], self.actuator_ids] = torch.as_tensor(self.info.default_joint_pos).to(ctrl.dtype)
+        self._reset(ids)
+
+    def _reset(self, ids: torch.Tensor) -> None:
+        raise NotImplementedError
+
+
+class JointPositionAction(ActionTerm):
     """Residual joint positions around the homing pose (seed 000 section 3.1):
     target = q_homing + scale * clip(a); tracked by MuJoCo's position actuators at the physics rate."""
 
     torque_mode = False
     physics_rate = False
 
-    def __init__(self, cfg, info: RobotInfo, num_envs: int, robot_action_scale: float, **_):
-        self.scale = float(cfg.scale if cfg.scale is not None else robot_action_scale)
+    def __init__(self, cfg: ActionCfg, *, info: RobotInfo, num_envs: int, robot_cfg: RobotCfg, **_):
+        self.scale = float(cfg.scale if cfg.scale is not None else robot_cfg.action_scale)
         self.clip = float(cfg.clip)
+        self.info = info
         self.default = torch.as_tensor(info.default_joint_pos, dtype=torch.float32)
         self.actuator_ids = torch.as_tensor(info.actuator_ids)
         self.dim = info.num_joints
@@ -50,7 +96,20 @@ class JointPositionAction:
     def apply(self, ctrl: torch.Tensor) -> None:
         ctrl[:, self.actuator_ids] = self.target.to(ctrl.dtype)
 
-    def reset(self, ids: torch.Tensor) -> None:
+    def actuate(self, sim: BatchSim, decimation: int, latency_steps: torch.Tensor | None = None) -> dict:
+        """Targets to the actuators, then `decimation` physics substeps (MuJoCo runs the PD); with
+        latency_steps (N,), env i keeps its old targets for its first latency_steps[i] substeps."""
+        if latency_steps is None:
+            self.apply(sim.ctrl)
+            return sim.step(decimation)
+        old = sim.ctrl.clone()
+        self.apply(sim.ctrl)
+        return sim.step_with_latency(decimation, latency_steps, old, sim.ctrl.clone())
+
+    def prepare_model(self, model) -> None:
+        """Position actuators as the robot describes them: nothing to change."""
+
+    def _reset(self, ids: torch.Tensor) -> None:
         self.action[ids] = 0.0
         self.last_action[ids] = 0.0
         self.target[ids] = self.default
@@ -61,8 +120,8 @@ class TorqueAction(JointPositionAction):
 
     torque_mode = True
 
-    def __init__(self, cfg, info: RobotInfo, num_envs: int, robot_action_scale: float, **kw):
-        super().__init__(cfg, info, num_envs, robot_action_scale)
+    def __init__(self, cfg: ActionCfg, *, info: RobotInfo, num_envs: int, robot_cfg: RobotCfg, **_):
+        super().__init__(cfg, info=info, num_envs=num_envs, robot_cfg=robot_cfg)
         self.clip = 1.0
         self.limit_nm = torch.as_tensor(info.effort_limits, dtype=torch.float32)
         self.target = torch.zeros(num_envs, self.dim)  # N m
@@ -72,17 +131,23 @@ class TorqueAction(JointPositionAction):
         self.action = torch.clamp(action.detach().float(), -1.0, 1.0)
         self.target = self.limit_nm * self.action
 
-    def reset(self, ids: torch.Tensor) -> None:
-        super().reset(ids)
+    def prepare_model(self, model) -> None:
+        """The actuators become motors: force = ctrl."""
+        ids = self.info.actuator_ids
+        model.actuator_gainprm[ids, 0] = 1.0
+        model.actuator_biasprm[ids, :3] = 0.0
+
+    def _reset(self, ids: torch.Tensor) -> None:
+        super()._reset(ids)
         self.target[ids] = 0.0
 
 
-def foot_boxes(robot_cfg, kin, default_q: torch.Tensor):
+def foot_boxes(robot_cfg: RobotCfg, kin, default_q: torch.Tensor):
     """(L, 3) lower and upper corners (m) of each leg's foot box in its leg frame: robot.foot_box_m if set
     (seed 001 gives A1's), else centred on the homing foot position in x/y, with half-widths 0.5 and 0.125
     leg lengths and z from -0.825 to -0.375 leg lengths (seed 001's A1 box scaled by its 0.4 m leg)."""
     L = kin.num_legs
-    if getattr(robot_cfg, "foot_box_m", None):
+    if robot_cfg.foot_box_m:
         b = robot_cfg.foot_box_m
         lo = torch.tensor([b["x"][0], b["y"][0], b["z"][0]]).expand(L, 3)
         hi = torch.tensor([b["x"][1], b["y"][1], b["z"][1]]).expand(L, 3)
@@ -95,23 +160,23 @@ def foot_boxes(robot_cfg, kin, default_q: torch.Tensor):
     return lo, hi
 
 
-class TaskSpaceAction:
+class TaskSpaceAction(TorqueAction):
     """Foot positions: a in [-1, 1]^(3 L) scaled into each leg's box, tracked by Cartesian PD at the physics
     rate with per-substep Jacobians (seed 001: Kp = 500, Kd = 10)."""
 
     torque_mode = True
     physics_rate = True
 
-    def __init__(self, cfg, info: RobotInfo, num_envs: int, robot_action_scale: float, model=None,
-                 robot_cfg=None, **_):
+    def __init__(self, cfg: ActionCfg, *, info: RobotInfo, num_envs: int, robot_cfg: RobotCfg, model, **_):
         from locomotion.kinematics import LegKinematics
         self.kin = LegKinematics(model, info)
+        self.info = info
         self.clip = 1.0
         self.default = torch.as_tensor(info.default_joint_pos, dtype=torch.float32)
         self.actuator_ids = torch.as_tensor(info.actuator_ids)
         self.limit_nm = torch.as_tensor(info.effort_limits, dtype=torch.float32)
         self.kp, self.kd = float(cfg.cartesian_kp), float(cfg.cartesian_kd)
-        self.gravity_compensation = bool(getattr(cfg, "cartesian_gravity_compensation", False))
+        self.gravity_compensation = cfg.cartesian_gravity_compensation
         self.box_lo, self.box_hi = foot_boxes(robot_cfg, self.kin, self.default)
         L = self.kin.num_legs
         self.dim = 3 * L
@@ -143,10 +208,17 @@ class TaskSpaceAction:
             self.tau += bias.float()
         return torch.maximum(torch.minimum(self.tau, self.limit_nm), -self.limit_nm)
 
-    def apply(self, ctrl: torch.Tensor) -> None:
-        pass  # physics_rate: the env writes substep()'s torques before every substep
+    def actuate(self, sim: BatchSim, decimation: int, latency_steps: torch.Tensor | None = None) -> dict:
+        """Torques recomputed from the state before every substep (latency is refused at validation)."""
+        faults = None
+        qa, va, ids = self.info.qpos_adr, self.info.qvel_adr, self.info.actuator_ids
+        for _ in range(decimation):
+            tau = self.substep(sim.qpos[:, qa], sim.qvel[:, va], sim.qfrc_bias[:, va])
+            sim.ctrl[:, ids] = tau.to(sim.ctrl.dtype)
+            faults = merge_faults(faults, sim.step(1))
+        return faults
 
-    def reset(self, ids: torch.Tensor) -> None:
+    def _reset(self, ids: torch.Tensor) -> None:
         self.action[ids] = 0.0
         self.last_action[ids] = 0.0
         self.target_b[ids] = self.home_b
@@ -159,9 +231,8 @@ class TaskSpaceIKAction(TaskSpaceAction):
     torque_mode = False
     physics_rate = False
 
-    def __init__(self, cfg, info: RobotInfo, num_envs: int, robot_action_scale: float, model=None,
-                 robot_cfg=None, **_):
-        super().__init__(cfg, info, num_envs, robot_action_scale, model=model, robot_cfg=robot_cfg)
+    def __init__(self, cfg: ActionCfg, *, info: RobotInfo, num_envs: int, robot_cfg: RobotCfg, model, **_):
+        super().__init__(cfg, info=info, num_envs=num_envs, robot_cfg=robot_cfg, model=model)
         self.iterations = int(cfg.ik_iterations)
         self.limits = torch.as_tensor(info.joint_limits, dtype=torch.float32).clamp(-10, 10)
         self.q_target = self.default.expand(num_envs, -1).clone()
@@ -173,8 +244,11 @@ class TaskSpaceIKAction(TaskSpaceAction):
     def apply(self, ctrl: torch.Tensor) -> None:
         ctrl[:, self.actuator_ids] = self.q_target.to(ctrl.dtype)
 
-    def reset(self, ids: torch.Tensor) -> None:
-        super().reset(ids)
+    actuate = JointPositionAction.actuate
+    prepare_model = JointPositionAction.prepare_model
+
+    def _reset(self, ids: torch.Tensor) -> None:
+        super()._reset(ids)
         self.q_target[ids] = self.default
 
 
@@ -184,9 +258,9 @@ class CPGAction(TaskSpaceIKAction):
     a cycle the foot follows a swing arc of swing_height_m above its homing position, during the second it
     stays down. a = [L frequency offsets, 3 L foot residuals * residual_scale_m]; the sum goes through IK."""
 
-    def __init__(self, cfg, info: RobotInfo, num_envs: int, robot_action_scale: float, model=None,
-                 robot_cfg=None, step_dt: float = 0.02, **_):
-        super().__init__(cfg, info, num_envs, robot_action_scale, model=model, robot_cfg=robot_cfg)
+    def __init__(self, cfg: ActionCfg, *, info: RobotInfo, num_envs: int, robot_cfg: RobotCfg, model,
+                 step_dt: float):
+        super().__init__(cfg, info=info, num_envs=num_envs, robot_cfg=robot_cfg, model=model)
         L = self.kin.num_legs
         self.dim = 4 * L
         self.action = torch.zeros(num_envs, self.dim)
@@ -210,8 +284,8 @@ class CPGAction(TaskSpaceIKAction):
         self.target_b = target
         self.q_target = self.kin.inverse(target, self.q_target, self.iterations, limits=self.limits)
 
-    def reset(self, ids: torch.Tensor) -> None:
-        super().reset(ids)
+    def _reset(self, ids: torch.Tensor) -> None:
+        super()._reset(ids)
         self.phase[ids] = self.phase0
 
 

@@ -1,24 +1,49 @@
 """Velocity commands (vx, vy in the base frame, yaw rate) and an optional base-height reference."""
 from __future__ import annotations
 
+import math
+from dataclasses import dataclass, field
+
 import torch
 
 from locomotion import math as lm
+from locomotion.errors import ConfigError, check_fraction, check_positive, check_range
+from locomotion.math import uniform as _uniform
 
 
-def _uniform(lo_hi, n: int, gen: torch.Generator) -> torch.Tensor:
-    lo, hi = float(lo_hi[0]), float(lo_hi[1])
-    return lo + (hi - lo) * torch.rand(n, generator=gen)
+@dataclass
+class CommandCfg:
+    lin_vel_x: list[float] = field(default_factory=lambda: [-1.0, 1.0])  # m/s, base frame
+    lin_vel_y: list[float] = field(default_factory=lambda: [-1.0, 1.0])  # m/s
+    ang_vel_z: list[float] = field(default_factory=lambda: [-1.0, 1.0])  # rad/s
+    heading: list[float] = field(default_factory=lambda: [-math.pi, math.pi])  # rad
+    heading_command: bool = True  # yaw rate from a heading error instead of sampled directly
+    heading_stiffness: float = 0.5
+    resampling_time_s: float = 10.0
+    standing_fraction: float = 0.02  # envs commanded to stand still
+    turn_in_place_fraction: float = 0.0  # envs commanded a yaw rate with zero linear velocity
+    turn_in_place_min_rad_s: float = 0.0  # in-place turns get |yaw rate| >= this (capped by ang_vel_z)
+    small_command_threshold: float = 0.2  # |v_xy| below this is set to zero (m/s)
+    base_height: list[float] | None = None  # z_ref range (m), seed 000; None: no height command
+
+
+def validate(c: CommandCfg, key: str = "task.commands") -> None:
+    for k in ("lin_vel_x", "lin_vel_y", "ang_vel_z"):
+        check_range(f"{key}.{k}", getattr(c, k))
+    check_range(f"{key}.heading", c.heading, -math.pi - 1e-6, math.pi + 1e-6)
+    check_range(f"{key}.base_height", c.base_height, 0.0)
+    check_positive(f"{key}.resampling_time_s", c.resampling_time_s)
+    for k in ("standing_fraction", "turn_in_place_fraction"):
+        check_fraction(f"{key}.{k}", getattr(c, k))
+    if c.turn_in_place_min_rad_s < 0:
+        raise ConfigError(f"{key}.turn_in_place_min_rad_s", f"must be >= 0, got {c.turn_in_place_min_rad_s}")
 
 
 class VelocityCommand:
     """Resampled every resampling_time_s; in heading mode the yaw rate steers to a sampled heading."""
 
-    def __init__(self, cfg, num_envs: int, gen: torch.Generator):
-        from types import SimpleNamespace
-        from omegaconf import OmegaConf
-        # a plain namespace: OmegaConf attribute access is slow in the per-step path
-        self.cfg = SimpleNamespace(**OmegaConf.to_container(cfg, resolve=True)) if OmegaConf.is_config(cfg) else cfg
+    def __init__(self, cfg: CommandCfg, num_envs: int, gen: torch.Generator):
+        self.cfg = cfg
         self.gen = gen
         self.vel = torch.zeros(num_envs, 3)  # vx, vy (m/s, base frame), yaw rate (rad/s)
         self.heading_rad = torch.zeros(num_envs)
@@ -76,3 +101,9 @@ class VelocityCommand:
             self.base_height_m[:] = base_height_m
         self.time_left_s[:] = float("inf")
         self.standing[:] = torch.linalg.norm(vel, dim=-1) == 0
+
+    def metrics(self, base_lin_vel_b: torch.Tensor, base_ang_vel_b: torch.Tensor) -> dict:
+        """This step's mean tracking errors over all envs, for the training log."""
+        err = self.vel - torch.cat([base_lin_vel_b[:, :2], base_ang_vel_b[:, 2:]], 1)
+        return {"Metrics/lin_vel_error_m_s": torch.linalg.norm(err[:, :2], dim=1).mean().item(),
+                "Metrics/ang_vel_error_rad_s": err[:, 2].abs().mean().item()}

@@ -8,16 +8,40 @@ in the mix. With random_tile_at_reset, every reset draws a fresh random tile ins
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import torch
+
+from locomotion.errors import check_positive
+
+
+@dataclass
+class CurriculumCfg:
+    """Env-side terrain settings (the terrain itself is `terrain`)."""
+
+    max_init_level: int = 4  # envs start on a random level in [0, max_init_level]
+    move_up_fraction: float = 0.5  # of a tile walked: up a level
+    move_down_fraction: float = 0.5  # of the commanded distance not reached: down a level
+    random_tile_at_reset: bool = False  # seed 001: a fresh random tile every episode, no curriculum
+    spawn_jitter_m: float = 0.3  # uniform xy offset around the tile origin, inside its flat patch
+    out_of_terrain_margin_m: float = 1.0  # the out_of_terrain termination fires this close to the edge
+
+
+def validate(cu: CurriculumCfg, key: str = "curriculum") -> None:
+    check_positive(f"{key}.max_init_level", cu.max_init_level, allow_zero=True)
+    check_positive(f"{key}.move_up_fraction", cu.move_up_fraction)
+    check_positive(f"{key}.move_down_fraction", cu.move_down_fraction, allow_zero=True)
+    check_positive(f"{key}.spawn_jitter_m", cu.spawn_jitter_m, allow_zero=True)
+    check_positive(f"{key}.out_of_terrain_margin_m", cu.out_of_terrain_margin_m, allow_zero=True)
 
 
 class TerrainCurriculum:
-    def __init__(self, grid, cfg, num_envs: int, gen: torch.Generator):
+    def __init__(self, grid, cfg: CurriculumCfg, num_envs: int, gen: torch.Generator):
         self.grid, self.cfg, self.gen = grid, cfg, gen
         self.num_rows, self.num_cols = grid.num_rows, grid.num_cols
         self.origins_w = torch.as_tensor(grid.origins_w, dtype=torch.float32)  # (R, C, 3)
         self.types = list(grid.tile_types)
-        top = min(int(cfg.max_init_level), self.num_rows - 1)
+        top = min(cfg.max_init_level, self.num_rows - 1)
         self.level = torch.randint(0, top + 1, (num_envs,), generator=gen)
         self.col = torch.arange(num_envs) % self.num_cols
         self.enabled = bool(grid.cfg.curriculum)
@@ -25,7 +49,7 @@ class TerrainCurriculum:
     def origin(self, ids: torch.Tensor) -> torch.Tensor:
         """(n, 3) spawn points: the tile's origin plus a small jitter inside its flat patch."""
         o = self.origins_w[self.level[ids], self.col[ids]].clone()
-        j = float(self.cfg.spawn_jitter_m)
+        j = self.cfg.spawn_jitter_m
         o[:, :2] += j * (2 * torch.rand(len(ids), 2, generator=self.gen) - 1)
         return o
 

@@ -1,16 +1,34 @@
-"""Event terms: what happens to an env at reset (and, later, randomization and pushes)."""
+"""Event terms: where and how an env restarts (randomization and pushes: randomization.py)."""
+
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass, field
 
 import torch
 
 from locomotion import math as lm
+from locomotion.errors import check_positive, check_range
+from locomotion.math import uniform as _uniform
 
 
-def _uniform(lo_hi, shape, gen: torch.Generator) -> torch.Tensor:
-    lo, hi = float(lo_hi[0]), float(lo_hi[1])
-    return lo + (hi - lo) * torch.rand(shape, generator=gen)
+@dataclass
+class ResetCfg:
+    joint_pos_noise_rad: list[float] = field(default_factory=lambda: [-0.1, 0.1])  # added to the homing pose
+    joint_vel_noise_rad_s: list[float] = field(default_factory=lambda: [-0.5, 0.5])
+    base_lin_vel_noise_m_s: list[float] = field(default_factory=lambda: [-0.5, 0.5])
+    base_ang_vel_noise_rad_s: list[float] = field(default_factory=lambda: [-0.5, 0.5])
+    yaw_rad: list[float] = field(default_factory=lambda: [-math.pi, math.pi])
+    spawn_spacing_m: float = 2.0  # on a plane, envs are laid out on a grid of this pitch
+
+
+def validate(r: ResetCfg, key: str = "task.reset") -> None:
+    for k in ("joint_pos_noise_rad", "joint_vel_noise_rad_s", "base_lin_vel_noise_m_s",
+              "base_ang_vel_noise_rad_s", "yaw_rad"):
+        check_range(f"{key}.{k}", getattr(r, k))
+    check_positive(f"{key}.spawn_spacing_m", r.spawn_spacing_m)
+
+
 
 
 def spawn_grid(num_envs: int, spacing_m: float) -> torch.Tensor:

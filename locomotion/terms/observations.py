@@ -1,9 +1,46 @@
-"""Observation terms: func(env, **params) -> (N, k) float32. Groups concatenate them (see ObservationManager)."""
+"""Observation terms: f(env, **params) -> (N, k) float32, or classes for the stateful ones (histories,
+height scans). Groups concatenate them (see ObservationManager)."""
+
 from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
 
 import torch
 
 from locomotion import math as lm
+from locomotion.errors import ConfigError, check_positive
+from locomotion.sensors.height_noise import HeightNoise
+from locomotion.sensors.height_scan import DEFAULT_RINGS, GridScanner, StarScanner
+from locomotion.terms import registry
+from locomotion.terms.randomization import PARAM_NAMES
+
+
+@dataclass
+class ObsTermCfg:
+    func: str = ""  # empty: the term's name; a TERMS name or module.path:name (terms/registry.py)
+    scale: float = 1.0
+    noise: float = 0.0  # uniform noise amplitude, in the term's unit, applied before scaling
+    clip: float | None = None
+    params: dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass
+class ObsGroupCfg:
+    enable_noise: bool = True
+    terms: dict[str, ObsTermCfg] = field(default_factory=dict)
+
+
+def validate(groups: dict[str, ObsGroupCfg], key: str = "task.observations", required=("policy",)) -> None:
+    for g in required:
+        if g not in groups:
+            raise ConfigError(key, f"needs a {g!r} group; has {', '.join(groups) or 'none'}")
+    for group, g in groups.items():
+        if not g.terms:
+            raise ConfigError(f"{key}.{group}.terms", "is empty")
+        registry.check_terms(f"{key}.{group}.terms", g.terms, TERMS)
+        for name, term in g.terms.items():
+            check_positive(f"{key}.{group}.terms.{name}.noise", term.noise, allow_zero=True)
 
 
 def base_lin_vel(env) -> torch.Tensor:
@@ -72,43 +109,48 @@ def foot_air_time(env) -> torch.Tensor:
     return env.air_time.air_time_s
 
 
-def height_scan_feet(env, rings=None) -> torch.Tensor:
-    """Star pattern around each foot (4 x 52 for a quadruped), ground minus foot height (m)."""
-    from locomotion.sensors.height_scan import DEFAULT_RINGS, StarScanner
-    key = ("star", tuple(map(tuple, rings)) if rings else None)
-    scanner = env.sensors.get(key)
-    if scanner is None:
-        scanner = env.sensors[key] = StarScanner(rings or DEFAULT_RINGS)
-    cached = env.sensors.get(("scan",) + key)
-    if cached is not None and cached[0] is env.state:  # this step's scan, already taken by another term
-        return cached[1]
-    h = scanner.scan(env.terrain, env.state.foot_pos_w, env.state.base_quat_w)
-    env.sensors[("scan",) + key] = (env.state, h)
-    return h
+class height_scan_feet:  # noqa: N801  (a term's name is its config key)
+    """Star pattern around each foot (4 x 52 for a quadruped), ground minus foot height (m). One instance
+    serves every group that names it with the same params, and scans once per step."""
+
+    def __init__(self, env, rings=None):
+        self.scanner = StarScanner(rings or DEFAULT_RINGS)
+        self._last = (None, None)  # (the EnvState scanned, its heights)
+
+    def __call__(self, env) -> torch.Tensor:
+        state, heights = self._last
+        if state is not env.state:
+            heights = self.scanner.scan(env.terrain, env.state.foot_pos_w, env.state.base_quat_w)
+            self._last = (env.state, heights)
+        return heights
 
 
-def height_scan_feet_noisy(env, rings=None, gaussian_std_m: float = 0.02, foot_offset_std_m: float = 0.03,
-                           outlier_prob: float = 0.02, outlier_m: float = 0.3, missing_prob: float = 0.05,
-                           fill_m: float = 0.0) -> torch.Tensor:
-    """The star scan through a real elevation map's noise (sensors/height_noise.py): what the student sees."""
-    from locomotion.sensors.height_noise import HeightNoise
-    clean = height_scan_feet(env, rings)
-    key = ("height_noise", gaussian_std_m, foot_offset_std_m, outlier_prob, outlier_m, missing_prob, fill_m)
-    noise = env.sensors.get(key)
-    if noise is None:
-        noise = env.sensors[key] = HeightNoise(env.num_envs, env.info.num_legs, env.gen, gaussian_std_m,
-                                               foot_offset_std_m, outlier_prob, outlier_m, missing_prob, fill_m)
-    return noise.apply(clean)
+class height_scan_feet_noisy:  # noqa: N801
+    """The star scan through a real elevation map's noise (sensors/height_noise.py): what the student sees.
+    Its per-foot offsets are redrawn when an episode starts."""
+
+    def __init__(self, env, rings=None, gaussian_std_m: float = 0.02, foot_offset_std_m: float = 0.03,
+                 outlier_prob: float = 0.02, outlier_m: float = 0.3, missing_prob: float = 0.05,
+                 fill_m: float = 0.0):
+        self.clean = env.obs_manager.instance(height_scan_feet, {} if rings is None else {"rings": rings})
+        self.noise = HeightNoise(env.num_envs, env.info.num_legs, env.gen, gaussian_std_m, foot_offset_std_m,
+                                 outlier_prob, outlier_m, missing_prob, fill_m)
+
+    def __call__(self, env) -> torch.Tensor:
+        return self.noise.apply(self.clean(env))
+
+    def reset(self, ids: torch.Tensor) -> None:
+        self.noise.reset(ids)
 
 
-def height_scan_base(env, size_x_m: float = 1.6, size_y_m: float = 1.0, nx: int = 17, ny: int = 11) -> torch.Tensor:
+class height_scan_base:  # noqa: N801
     """Grid under the base (legged_gym's 17 x 11 over 1.6 x 1.0 m), ground minus base height (m)."""
-    from locomotion.sensors.height_scan import GridScanner
-    key = ("grid", size_x_m, size_y_m, nx, ny)
-    scanner = env.sensors.get(key)
-    if scanner is None:
-        scanner = env.sensors[key] = GridScanner(size_x_m, size_y_m, nx, ny)
-    return scanner.scan(env.terrain, env.state.base_pos_w, env.state.base_quat_w)
+
+    def __init__(self, env, size_x_m: float = 1.6, size_y_m: float = 1.0, nx: int = 17, ny: int = 11):
+        self.scanner = GridScanner(size_x_m, size_y_m, nx, ny)
+
+    def __call__(self, env) -> torch.Tensor:
+        return self.scanner.scan(env.terrain, env.state.base_pos_w, env.state.base_quat_w)
 
 
 def foot_normals(env) -> torch.Tensor:
@@ -124,22 +166,58 @@ def leg_contact(env) -> torch.Tensor:
     return env.state.penalized_contact.float()
 
 
-def joint_pos_rel_history(env, length: int = 3) -> torch.Tensor:
+class _History:
+    """The last `length` values of one per-step quantity, newest first (seed 004 Table 4.1: 3 x 12 joint
+    positions, 2 x 12 velocities and actions). An env that starts an episode has a history of its first
+    state; `update` runs once per step, after the resets."""
+
+    MAX_LEN = 5
+
+    def __init__(self, env, length: int = 3):
+        if not 1 <= length <= self.MAX_LEN:
+            raise ValueError(f"history length must be in [1, {self.MAX_LEN}], got {length}")
+        self.length = length
+        self.buffer = self.current(env).unsqueeze(1).repeat(1, self.MAX_LEN, 1)
+
+    def current(self, env) -> torch.Tensor:
+        raise NotImplementedError
+
+    def update(self, env, reset_ids: torch.Tensor) -> None:
+        cur = self.current(env)
+        self.buffer[:] = torch.cat([cur.unsqueeze(1), self.buffer[:, :-1]], dim=1)
+        if len(reset_ids):
+            self.buffer[reset_ids] = cur[reset_ids].unsqueeze(1)
+
+    def __call__(self, env) -> torch.Tensor:
+        """(N, length * D): steps t, t-1, ..., newest first."""
+        return self.buffer[:, : self.length].flatten(1)
+
+
+class joint_pos_rel_history(_History):  # noqa: N801
     """The last `length` joint-position residuals (seed 004: 3 x 12), newest first."""
-    return env.history.get("joint_pos_rel", length)
+
+    def current(self, env) -> torch.Tensor:
+        return env.state.joint_pos - env.action_term.default
 
 
-def joint_vel_history(env, length: int = 2) -> torch.Tensor:
-    return env.history.get("joint_vel", length)
+class joint_vel_history(_History):  # noqa: N801
+    def __init__(self, env, length: int = 2):
+        super().__init__(env, length)
+
+    def current(self, env) -> torch.Tensor:
+        return env.state.joint_vel
 
 
-def action_history(env, length: int = 2) -> torch.Tensor:
-    return env.history.get("action", length)
+class action_history(_History):  # noqa: N801
+    def __init__(self, env, length: int = 2):
+        super().__init__(env, length)
+
+    def current(self, env) -> torch.Tensor:
+        return env.action_term.action
 
 
 def randomized_params(env) -> torch.Tensor:
     """The physical parameters domain randomization drew for each env (privileged), nominal when off."""
-    from locomotion.terms.randomization import PARAM_NAMES
     if env.randomization is None:
         out = torch.zeros(env.num_envs, len(PARAM_NAMES))
         out[:, [1, 6, 7]] = 1.0
@@ -159,29 +237,57 @@ TERMS = {f.__name__: f for f in (
 class ObservationManager:
     """Builds each group as clip(concat_k(term_k) + noise) * scale, float32 and finite.
 
-    Noise amplitudes, clip bounds and scales are per-column vectors, so a group costs one
-    random draw however many terms it has."""
+    Noise amplitudes, clip bounds and scales are per-column vectors, so a group costs one random draw
+    however many terms it has. Class terms are built on the first compute (their shapes need a state),
+    one instance per (term, params) shared by every group that names it, and reset by the manager."""
 
-    def __init__(self, groups_cfg, gen: torch.Generator):
+    def __init__(self, groups_cfg: dict[str, ObsGroupCfg], gen: torch.Generator):
         self.gen = gen
         self.groups_cfg = groups_cfg
         self.groups = {}  # name -> (terms, noise, lo, hi, scale); the vectors are built on first compute
+        self.instances = {}  # (term, params) -> the class term's one instance
         self.noise_enabled = True
+        self._env = None
 
-    def _build(self, env):
+    def instance(self, func, params: dict):
+        """The shared instance of class term func with params (built on first request)."""
+        key = (func, repr(sorted(params.items())))
+        if key not in self.instances:
+            self.instances[key] = func(self._env, **params)
+        return self.instances[key]
+
+    def _build(self, env) -> None:
+        self._env = env
         for gname, g in self.groups_cfg.items():
             terms, noise, lo, hi, scale = [], [], [], [], []
             for tname, t in g.terms.items():
-                func, params = TERMS[t.func or tname], dict(t.params)
+                func = registry.resolve(TERMS, t.func or tname, f"task.observations.{gname}.terms.{tname}")
+                params = dict(t.params)
+                if isinstance(func, type):
+                    func, params = self.instance(func, params), {}
                 k = func(env, **params).shape[-1]
                 terms.append((tname, func, params, k))
-                noise += [float(t.noise) if g.enable_noise else 0.0] * k
-                c = float("inf") if t.clip is None else float(t.clip)
+                noise += [t.noise if g.enable_noise else 0.0] * k
+                c = float("inf") if t.clip is None else t.clip
                 lo += [-c] * k
                 hi += [c] * k
-                scale += [float(t.scale)] * k
+                scale += [t.scale] * k
             vec = lambda x: torch.tensor(x, dtype=torch.float32)
             self.groups[gname] = (terms, vec(noise), vec(lo), vec(hi), vec(scale))
+
+    def update(self, env, reset_ids: torch.Tensor) -> None:
+        """Once per step, after the resets and before compute: class terms with state advance (histories)."""
+        if not self.groups:
+            self._build(env)
+        for term in self.instances.values():
+            if hasattr(term, "update"):
+                term.update(env, reset_ids)
+
+    def reset(self, ids: torch.Tensor) -> None:
+        """Per-episode state of the class terms (the height noise's offsets) for envs ids."""
+        for term in self.instances.values():
+            if hasattr(term, "reset"):
+                term.reset(ids)
 
     def compute(self, env) -> dict:
         if not self.groups:
@@ -202,3 +308,9 @@ class ObservationManager:
             out[name] = slice(i, i + k)
             i += k
         return out
+
+    def set_height_noise_scale(self, scale: float) -> None:
+        """Every noisy height scan at this scale (the student's noise curriculum; 0: clean heights)."""
+        for term in self.instances.values():
+            if isinstance(term, height_scan_feet_noisy):
+                term.noise.scale = float(scale)

@@ -8,20 +8,53 @@ kp scale, kd scale.
 """
 from __future__ import annotations
 
-import numpy as np
+from dataclasses import dataclass
+
 import torch
+
+from locomotion.errors import check_positive, check_range
+from locomotion.math import uniform as _uniform
 
 PARAM_NAMES = ("friction", "motor_strength", "added_base_mass_kg", "com_offset_x_m", "com_offset_y_m",
                "com_offset_z_m", "kp_scale", "kd_scale")
 
 
-def _uniform(lo_hi, n: int, gen: torch.Generator) -> torch.Tensor:
-    lo, hi = float(lo_hi[0]), float(lo_hi[1])
-    return lo + (hi - lo) * torch.rand(n, generator=gen)
+@dataclass
+class RandomizationCfg:
+    """Ranges [min, max] redrawn per env at reset; null turns an entry off (conf/randomization/)."""
+
+    name: str = "none"
+    friction: list[float] | None = None  # contact friction coefficient (seed 001 Table 2: [0.8, 1.0])
+    motor_strength: list[float] | None = None  # scale of every actuator's torque limit
+    added_base_mass_kg: list[float] | None = None  # seed 001: [-0.94, 0.94]
+    com_offset_m: list[float] | None = None  # base centre-of-mass shift, each axis
+    kp_scale: list[float] | None = None
+    kd_scale: list[float] | None = None
+    action_latency_steps: list[int] | None = None  # delay of new targets, in physics substeps
+    push_interval_s: float | None = None
+    push_velocity_m_s: float = 1.0
+
+
+def validate(rz: RandomizationCfg, key: str = "randomization") -> None:
+    """Each range on its own; the latency's bound (the decimation) is checked with the env."""
+    for k in ("friction", "motor_strength", "kp_scale", "kd_scale"):
+        check_range(f"{key}.{k}", getattr(rz, k), 0.0)
+    check_range(f"{key}.added_base_mass_kg", rz.added_base_mass_kg)
+    check_range(f"{key}.com_offset_m", rz.com_offset_m)
+    check_range(f"{key}.action_latency_steps", rz.action_latency_steps, 0)
+    if rz.push_interval_s is not None:
+        check_positive(f"{key}.push_interval_s", rz.push_interval_s)
+
+
+def is_active(rz: RandomizationCfg) -> bool:
+    """Any entry on."""
+    return any(getattr(rz, k) is not None for k in ("friction", "motor_strength", "added_base_mass_kg",
+                                                     "com_offset_m", "kp_scale", "kd_scale",
+                                                     "action_latency_steps", "push_interval_s"))
 
 
 class DomainRandomization:
-    def __init__(self, cfg, env):
+    def __init__(self, cfg: RandomizationCfg, env):
         self.cfg, self.env = cfg, env
         n, m, info = env.num_envs, env.model, env.info
         self.params = torch.zeros(n, len(PARAM_NAMES))
@@ -93,7 +126,7 @@ class DomainRandomization:
             lo, hi = int(c.action_latency_steps[0]), int(c.action_latency_steps[1])
             self.latency_steps[ids] = torch.randint(lo, hi + 1, (n,), generator=g)
         if c.push_interval_s is not None:
-            self.push_timer_s[ids] = float(c.push_interval_s)
+            self.push_timer_s[ids] = c.push_interval_s
 
     def push(self, dt: float) -> None:
         """Every push_interval_s, add a random horizontal velocity (m/s) to the base."""
@@ -104,6 +137,6 @@ class DomainRandomization:
         if len(due) == 0:
             return
         v = self.env.info.base_qvel_adr
-        kick = float(self.cfg.push_velocity_m_s) * (2 * torch.rand(len(due), 2, generator=self.env.gen) - 1)
+        kick = self.cfg.push_velocity_m_s * (2 * torch.rand(len(due), 2, generator=self.env.gen) - 1)
         self.env.sim.qvel[due, v:v + 2] += kick.double()
-        self.push_timer_s[due] = float(self.cfg.push_interval_s)
+        self.push_timer_s[due] = self.cfg.push_interval_s

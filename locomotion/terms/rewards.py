@@ -5,9 +5,30 @@ positive quantities; their weights in conf/task/*.yaml are negative.
 """
 from __future__ import annotations
 
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
 import torch
 
 from locomotion import math as lm
+from locomotion.errors import ConfigError
+from locomotion.ground import ground_height_m
+from locomotion.terms import registry
+
+
+@dataclass
+class RewardTermCfg:
+    func: str = ""  # empty: the term's name; a TERMS name or module.path:name (terms/registry.py)
+    weight: float = 0.0
+    params: dict[str, Any] = field(default_factory=dict)
+
+
+def validate(rewards: dict[str, RewardTermCfg], key: str = "task.rewards") -> None:
+    registry.check_terms(key, rewards, TERMS)
+    for name, term in rewards.items():
+        if not math.isfinite(term.weight):
+            raise ConfigError(f"{key}.{name}.weight", f"must be finite, got {term.weight}")
 
 
 # --- tracking ---------------------------------------------------------------------------
@@ -108,12 +129,8 @@ def feet_clearance(env, target_m: float = 0.08, command_threshold: float = 0.1) 
     """Mean over swinging feet of min(foot height above the ground under it / target_m, 1), while commanded
     to move: pays for lifting the feet over a step edge instead of scuffing (rough-terrain teacher)."""
     foot = env.state.foot_pos_w
-    if env.terrain is None:
-        ground = torch.zeros(foot.shape[:2])
-    else:
-        xy = foot[..., :2].numpy()
-        ground = torch.from_numpy(env.terrain.height_at(xy[..., 0], xy[..., 1])).float()
-    clearance = (foot[..., 2] - float(env.cfg.robot.foot_radius_m) - ground).clamp(min=0.0) / target_m
+    ground = ground_height_m(env.terrain, foot[..., :2])
+    clearance = (foot[..., 2] - env.cfg.robot.foot_radius_m - ground).clamp(min=0.0) / target_m
     swing = (~env.state.foot_contact).float()
     r = (clearance.clamp(max=1.0) * swing).mean(dim=1)
     return r * (torch.linalg.norm(env.command.vel[:, :2], dim=1) > command_threshold)
@@ -144,23 +161,29 @@ TERMS = {f.__name__: f for f in (
 
 
 class RewardManager:
-    def __init__(self, rewards_cfg, num_envs: int, dt: float, clip_at_zero: bool):
-        self.dt = dt
+    """sum_k weight_k * term_k * dt, with per-term episode sums for the log."""
+
+    def __init__(self, rewards_cfg: dict[str, RewardTermCfg], env, clip_at_zero: bool):
+        self.dt = env.step_dt
         self.clip_at_zero = clip_at_zero
-        self.terms = [(name, TERMS[t.func or name], float(t.weight), dict(t.params))
-                      for name, t in rewards_cfg.items() if t.weight != 0.0]
-        self.episode_sums = {name: torch.zeros(num_envs) for name, *_ in self.terms}
+        self.terms = []
+        for name, t in rewards_cfg.items():
+            if t.weight != 0.0:
+                func = registry.resolve(TERMS, t.func or name, f"task.rewards.{name}")
+                call, params = registry.build(env, func, t.params)
+                self.terms.append((name, call, float(t.weight), params, func is termination))
+        self.episode_sums = {name: torch.zeros(env.num_envs) for name, *_ in self.terms}
         self.last_step = {}  # name -> (N,) weighted contribution this step (for logging/replay)
 
     def compute(self, env) -> torch.Tensor:
         total = torch.zeros(env.num_envs)
         after_clip = torch.zeros(env.num_envs)
-        for name, func, weight, params in self.terms:
+        for name, func, weight, params, is_termination in self.terms:
             r = torch.nan_to_num(func(env, **params).float()) * weight * self.dt
             self.last_step[name] = r
             # legged_gym adds the termination penalty after the clip: clipped, a fall would cost nothing
             # on a step whose other terms are negative anyway
-            if func is termination:
+            if is_termination:
                 after_clip += r
             else:
                 total += r
@@ -178,4 +201,7 @@ class RewardManager:
             if len(ids):
                 log[f"Episode_Reward/{name}"] = (s[ids].mean() / episode_length_s).item()
             s[ids] = 0.0
+        for _, func, *_ in self.terms:
+            if hasattr(func, "reset"):
+                func.reset(ids)
         return log

@@ -1,11 +1,27 @@
-"""Termination terms: func(env, **params) -> (N,) bool."""
+"""Termination terms: f(env, **params) -> (N,) bool, and the manager that splits them into terminations
+and time-outs."""
+
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass, field
+from typing import Any
 
 import torch
 
 from locomotion import math as lm
+from locomotion.terms import registry
+
+
+@dataclass
+class TerminationTermCfg:
+    func: str = ""  # empty: the term's name; a TERMS name or module.path:name (terms/registry.py)
+    time_out: bool = False  # a time-out: PPO bootstraps instead of treating it as terminal
+    params: dict[str, Any] = field(default_factory=dict)
+
+
+def validate(terminations: dict[str, TerminationTermCfg], key: str = "task.terminations") -> None:
+    registry.check_terms(key, terminations, TERMS)
 
 
 def time_out(env) -> torch.Tensor:
@@ -32,7 +48,7 @@ def out_of_terrain(env) -> torch.Tensor:
     """Base within curriculum.out_of_terrain_margin_m of the terrain grid's edge (never on a plane)."""
     if env.terrain is None:
         return torch.zeros(env.num_envs, dtype=torch.bool)
-    m = float(env.cfg.curriculum.out_of_terrain_margin_m)
+    m = env.cfg.curriculum.out_of_terrain_margin_m
     x0, y0 = env.terrain.x0, env.terrain.y0
     sx, sy = (float(v) for v in env.terrain.size_m)
     xy = env.state.base_pos_w[:, :2]
@@ -40,3 +56,38 @@ def out_of_terrain(env) -> torch.Tensor:
 
 
 TERMS = {f.__name__: f for f in (time_out, bad_orientation, base_too_low, illegal_contact, out_of_terrain)}
+
+
+class TerminationManager:
+    """Evaluates every termination term once per step; a faulted env ends as a time-out (nothing the
+    policy did, nothing to learn from). Keeps this step's hits for the per-term log."""
+
+    def __init__(self, terminations_cfg: dict[str, TerminationTermCfg], env):
+        self.terms = []
+        for name, c in terminations_cfg.items():
+            func = registry.resolve(TERMS, c.func or name, f"task.terminations.{name}")
+            call, params = registry.build(env, func, c.params)
+            self.terms.append((name, call, c.time_out, params))
+        self.hits = torch.zeros(len(self.terms), env.num_envs, dtype=torch.bool)
+
+    def compute(self, env, fault: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """(terminated, time_outs), each (N,) bool."""
+        terminated = torch.zeros(env.num_envs, dtype=torch.bool)
+        time_outs = torch.zeros(env.num_envs, dtype=torch.bool)
+        hits = []
+        for _, func, is_time_out, params in self.terms:
+            hit = func(env, **params)
+            hits.append(hit)
+            if is_time_out:
+                time_outs |= hit
+            else:
+                terminated |= hit
+        self.hits = torch.stack(hits) if hits else self.hits
+        return terminated & ~fault, time_outs | fault
+
+    def log(self, ids: torch.Tensor) -> dict:
+        """Fraction of the ending episodes (ids) that each term ended."""
+        if not len(ids):
+            return {}
+        ended = self.hits[:, ids].float().mean(1).tolist()
+        return {f"Episode_Termination/{name}": frac for (name, *_), frac in zip(self.terms, ended)}

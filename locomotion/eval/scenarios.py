@@ -17,6 +17,8 @@ error and time to the goal. Training noise and domain randomization are off unle
 """
 from __future__ import annotations
 
+import copy
+import dataclasses
 import math
 from dataclasses import dataclass
 from typing import Any
@@ -25,8 +27,13 @@ import torch
 from omegaconf import OmegaConf
 
 from locomotion import math as lm
-from locomotion.config import STAIRS_UP_TIME_LIMIT_S, RandomizationCfg, TerrainSchema
-from locomotion.envcfg import CONF_DIR
+from locomotion.env import LocomotionEnv
+from locomotion.envcfg import CONF_DIR, TerrainSchema
+from locomotion.eval.config import STAIRS_UP_TIME_LIMIT_S, EvaluateCfg
+from locomotion.ground import ground_height_m
+from locomotion.learn.policy import reset_policy
+from locomotion.learn.ppo import TrainCfg
+from locomotion.terms.randomization import RandomizationCfg
 
 TERRAIN_SCENARIOS = ("stairs_up", "stairs_down", "fractal", "blocks", "push", "friction")
 HEADING_GAIN = 1.0  # commanded yaw rate (rad/s) per rad of heading error
@@ -34,38 +41,36 @@ STAIRS_SPAWN_OUTSIDE_M = 0.3  # stairs_up spawns this far outside the tile edge
 PUSH_AT_S = 3.0
 
 
-def _tile_cfg(train_cfg, kind: str, difficulty: float, params: dict | None = None, tiles: int = 1):
+def terrain_preset(name: str) -> TerrainSchema:
+    """conf/terrain/<name>.yaml as the typed schema."""
+    node = OmegaConf.merge(OmegaConf.structured(TerrainSchema), OmegaConf.load(CONF_DIR / "terrain" / f"{name}.yaml"))
+    return OmegaConf.to_object(node)
+
+
+def _tile_cfg(train_cfg: TrainCfg, kind: str, difficulty: float, params: dict | None = None,
+              tiles: int = 1) -> TerrainSchema:
     """A tiles x tiles grid of one terrain type at one difficulty, with the training terrain's tile geometry
     (conf/terrain/rough.yaml's when the run trained on a plane)."""
     t = train_cfg.terrain
     if t.kind != "grid" or kind not in t.params:
-        t = OmegaConf.load(CONF_DIR / "terrain" / "rough.yaml")
-    p = dict(OmegaConf.to_container(t.params, resolve=True).get(kind) or {})
-    p.update(params or {})
-    return OmegaConf.create({
-        "kind": "grid", "num_rows": tiles, "num_cols": tiles, "tile_size_m": float(t.tile_size_m),
-        "border_m": 4.0, "horizontal_scale_m": float(t.horizontal_scale_m),
-        "box_resolution_m": float(t.box_resolution_m), "spawn_patch_m": float(t.spawn_patch_m),
-        "proportions": {kind: 1.0}, "params": {kind: p}, "seed": 7, "curriculum": False,
-        "difficulty_range": [float(difficulty), float(difficulty)], "hfield_base_m": float(t.hfield_base_m),
-        "max_memory_gb": float(t.max_memory_gb)})
+        t = terrain_preset("rough")
+    p = {**(t.params.get(kind) or {}), **(params or {})}
+    return dataclasses.replace(
+        t, kind="grid", num_rows=tiles, num_cols=tiles, border_m=4.0, proportions={kind: 1.0},
+        params={kind: p}, seed=7, curriculum=False, difficulty_range=[float(difficulty), float(difficulty)])
 
 
-def _make_env(train_cfg, n: int, terrain, duration_s: float, seed: int, threads: int, friction=None,
-              height_noise_scale: float = 1.0):
-    from locomotion.env import LocomotionEnv
-    from locomotion.sensors.height_noise import set_height_noise_scale
-    cfg = train_cfg.copy()
+def _make_env(train_cfg: TrainCfg, n: int, terrain: TerrainSchema | None, *, duration_s: float, seed: int,
+              threads: int, friction=None, height_noise_scale: float = 1.0) -> LocomotionEnv:
+    cfg = copy.deepcopy(train_cfg)
     cfg.num_envs, cfg.seed, cfg.sim.num_threads = n, seed, threads
     cfg.task.episode_length_s = duration_s + 1.0  # no time-out inside the window
     cfg.task.commands.heading_command = False
-    cfg.randomization = OmegaConf.structured(RandomizationCfg(name="eval", friction=friction))
-    if terrain is None:
-        terrain = OmegaConf.load(CONF_DIR / "terrain" / "flat.yaml")
-    cfg.terrain = OmegaConf.merge(OmegaConf.structured(TerrainSchema), terrain)
+    cfg.randomization = RandomizationCfg(name="eval", friction=friction)
+    cfg.terrain = terrain_preset("flat") if terrain is None else terrain
     env = LocomotionEnv(cfg)
     env.set_observation_noise(False)
-    set_height_noise_scale(env, height_noise_scale)  # a student's scan noise stays on unless asked otherwise
+    env.set_height_noise_scale(height_noise_scale)  # a student's scan noise stays on unless asked otherwise
     return env
 
 
@@ -76,12 +81,11 @@ def _rollout(env, policy, yaw_target, speed_m_s, duration_s, settle_s=1.0, goal=
     fell = torch.zeros(n, dtype=torch.bool)
     t_goal = torch.full((n,), math.nan)
     err_sum, err_count = torch.zeros(n), torch.zeros(n)
-    lo, hi = (float(v) for v in env.cfg.task.commands.ang_vel_z)
+    lo, hi = env.cfg.task.commands.ang_vel_z
     cmd = torch.zeros(n, 3)
     cmd[:, 0] = speed_m_s
     obs = env.get_observations()
-    if hasattr(policy, "reset"):  # a recurrent student starts with a clear memory
-        policy.reset()
+    reset_policy(policy)
     with torch.inference_mode():
         for k in range(int(round(duration_s / env.step_dt))):
             yaw = lm.yaw_from_quat(env.state.base_quat_w)
@@ -117,8 +121,7 @@ def _row(name, fell, t_goal, err, has_err, success) -> dict:
 
 
 def ground_under_base_m(env) -> torch.Tensor:
-    b = env.state.base_pos_w[:, :2].numpy()
-    return torch.from_numpy(env.terrain.height_at(b[:, 0], b[:, 1])).float()
+    return ground_height_m(env.terrain, env.state.base_pos_w[:, :2])
 
 
 def on_top_platform(env, top_m: float, step_height_m: float) -> torch.Tensor:
@@ -143,8 +146,8 @@ class _Setup:
     height_noise_scale: float
 
     def make_env(self, terrain, duration_s: float, friction=None):
-        return _make_env(self.train_cfg, self.envs, terrain, duration_s, self.seed, self.threads, friction=friction,
-                         height_noise_scale=self.height_noise_scale)
+        return _make_env(self.train_cfg, self.envs, terrain, duration_s=duration_s, seed=self.seed,
+                         threads=self.threads, friction=friction, height_noise_scale=self.height_noise_scale)
 
 
 def _stairs(su: _Setup, up: bool, step_height_m: float, limit_s: float):
@@ -201,11 +204,11 @@ def stairs_time_limit_s(cfg, scenario: str) -> float:
     return STAIRS_UP_TIME_LIMIT_S if scenario == "stairs_up" else float(cfg.episode_length_s)
 
 
-def evaluate_scenario(policy, train_cfg, scenario: str, cfg) -> dict:
+def evaluate_scenario(policy, train_cfg: TrainCfg, scenario: str, cfg: EvaluateCfg) -> dict:
     """Rows for one terrain scenario; cfg: the EvaluateCfg (row values, speed, time limits, envs per row)."""
-    su = _Setup(policy, train_cfg, int(cfg.envs_per_command), float(cfg.speed_m_s), int(cfg.seed),
-                int(cfg.num_threads), float(cfg.height_noise_scale))
-    t = float(cfg.episode_length_s)
+    su = _Setup(policy, train_cfg, cfg.envs_per_command, cfg.speed_m_s, cfg.seed, cfg.num_threads,
+                cfg.height_noise_scale)
+    t = cfg.episode_length_s
     rows = []
     if scenario in ("stairs_up", "stairs_down"):
         limit = stairs_time_limit_s(cfg, scenario)

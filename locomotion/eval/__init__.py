@@ -1,0 +1,36 @@
+"""Evaluation: a checkpoint on the velocity grid (velocity_grid.py) or a terrain scenario (scenarios.py),
+as a table and a JSON file. `evaluate` (apps/evaluate.py) is this package's command line."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+from pathlib import Path
+
+from locomotion.eval import scenarios
+from locomotion.eval import velocity_grid as vg
+from locomotion.eval.config import EvaluateCfg
+from locomotion.learn.policy import load_checkpoint
+
+
+def evaluate_checkpoint(checkpoint, cfg: EvaluateCfg | None = None, **settings) -> dict:
+    """Evaluate one checkpoint; cfg (default: the schema's defaults) with `settings` replacing its fields,
+    e.g. evaluate_checkpoint(path, envs_per_command=8, scenario="stairs_up"). Prints the table and writes
+    the JSON (output_json, default <run dir>/eval_<scenario>.json)."""
+    cfg = dataclasses.replace(cfg or EvaluateCfg(checkpoint=str(checkpoint)), checkpoint=str(checkpoint), **settings)
+    policy, train_cfg = load_checkpoint(checkpoint)
+    if cfg.scenario == "velocity_grid":
+        result = vg.evaluate_velocity_grid(
+            policy, train_cfg, envs_per_command=cfg.envs_per_command, episode_length_s=cfg.episode_length_s,
+            settle_s=cfg.settle_s, num_threads=cfg.num_threads, seed=cfg.seed,
+            commands=vg.velocity_grid(train_cfg, cfg.command_scale), height_noise_scale=cfg.height_noise_scale)
+        table = vg.format_table(result)
+    else:
+        result = scenarios.evaluate_scenario(policy, train_cfg, cfg.scenario, cfg)
+        table = scenarios.format_table(result)
+    result["checkpoint"] = str(checkpoint)
+    print(table, flush=True)
+    out = Path(cfg.output_json or Path(checkpoint).parent / f"eval_{cfg.scenario}.json")
+    out.write_text(json.dumps(result, indent=2))
+    print(f"wrote {out}", flush=True)
+    return result

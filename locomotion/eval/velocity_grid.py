@@ -1,0 +1,152 @@
+"""The velocity grid: a checkpoint on a fixed grid of commands, training noise off, 20 s episodes; a table
+of tracking errors, fall rate, |torque|, cost of transport and per-foot air-time fraction."""
+
+from __future__ import annotations
+
+import copy
+import math
+
+import numpy as np
+import torch
+
+from locomotion.env import LocomotionEnv
+from locomotion.learn.policy import reset_policy
+from locomotion.learn.ppo import TrainCfg
+
+# (name, vx m/s, vy m/s, yaw rate rad/s)
+VELOCITY_GRID = [
+    ("stand", 0.0, 0.0, 0.0),
+    ("forward_0.5", 0.5, 0.0, 0.0),
+    ("forward_1.0", 1.0, 0.0, 0.0),
+    ("backward_0.5", -0.5, 0.0, 0.0),
+    ("backward_1.0", -1.0, 0.0, 0.0),
+    ("left_0.5", 0.0, 0.5, 0.0),
+    ("right_0.5", 0.0, -0.5, 0.0),
+    ("turn_left_1.0", 0.0, 0.0, 1.0),
+    ("turn_right_1.0", 0.0, 0.0, -1.0),
+    ("arc_0.5_0.5", 0.5, 0.0, 0.5),
+]
+
+
+def _fmt(x: float) -> str:
+    t = f"{abs(x):.2f}".rstrip("0")
+    return t + "0" if t.endswith(".") else t
+
+
+def velocity_grid(train_cfg: TrainCfg, lin_scale: float | None = None) -> list:
+    """VELOCITY_GRID with its speeds scaled into the trained command range: lin_scale (None: the largest
+    trained |vx| over the grid's 1 m/s, at most 1, so a small robot trained to 0.3 m/s is asked 0.15 and 0.3);
+    yaw rates likewise by the trained |yaw rate| over 1 rad/s. Go1's default recipe gets the grid as written."""
+    c = train_cfg.task.commands
+    if lin_scale is None:
+        lin_scale = min(1.0, max(abs(float(v)) for v in c.lin_vel_x))
+    yaw_scale = min(1.0, max(abs(float(v)) for v in c.ang_vel_z))
+    grid = []
+    for name, vx, vy, wz in VELOCITY_GRID:
+        vx, vy, wz = vx * lin_scale, vy * lin_scale, wz * yaw_scale
+        words = [w for w in name.split("_") if not w[0].isdigit()]
+        values = [v for v in (vx, vy, wz) if v != 0.0]
+        grid.append(("_".join(words + [_fmt(v) for v in values]), vx, vy, wz))
+    return grid
+
+
+def evaluate_velocity_grid(policy, train_cfg: TrainCfg, *, envs_per_command: int = 32,
+                           episode_length_s: float = 20.0, settle_s: float = 1.0, num_threads: int = 0,
+                           seed: int = 1, commands=VELOCITY_GRID, height_noise_scale: float = 1.0) -> dict:
+    """Tracking errors, falls, torque, cost of transport and air time per command, robots that fell excluded
+    from the metrics; training noise off, a student's height noise at height_noise_scale."""
+    cfg = copy.deepcopy(train_cfg)
+    m = envs_per_command
+    cfg.num_envs = m * len(commands)
+    cfg.seed = seed
+    cfg.sim.num_threads = num_threads
+    cfg.task.episode_length_s = episode_length_s + 1.0  # no time-out inside the window
+    cfg.task.commands.heading_command = False
+    env = LocomotionEnv(cfg)
+    env.set_observation_noise(False)
+    env.set_height_noise_scale(height_noise_scale)  # a student's scan noise (no-op for a teacher)
+    cmd = torch.tensor([c[1:] for c in commands], dtype=torch.float32).repeat_interleave(m, 0)
+    env.command.set(cmd)
+    obs = env.get_observations()
+    reset_policy(policy)
+    steps, settle = int(round(episode_length_s / env.step_dt)), int(round(settle_s / env.step_dt))
+    n = env.num_envs
+    fell = torch.zeros(n, dtype=torch.bool)
+    lin_err, yaw_err, speed, power, torque = (torch.zeros(n) for _ in range(5))
+    air = torch.zeros(n, env.info.num_legs)
+    count = 0
+    with torch.inference_mode():
+        for t in range(steps):
+            obs, _, done, extras = env.step(policy(obs))
+            fell |= done & ~extras["time_outs"]
+            env.command.set(cmd)  # resets resample commands; keep the grid fixed
+            if t < settle:
+                continue
+            s = env.state
+            ok = ~fell  # an env that falls later is masked out again at the end
+            lin_err += torch.linalg.norm(s.base_lin_vel_b[:, :2] - cmd[:, :2], dim=1) * ok
+            yaw_err += (s.base_ang_vel_b[:, 2] - cmd[:, 2]).abs() * ok
+            speed += torch.linalg.norm(s.base_lin_vel_b[:, :2], dim=1) * ok
+            power += (s.joint_torque * s.joint_vel).abs().sum(1) * ok
+            torque += s.joint_torque.abs().mean(1) * ok
+            air += (~s.foot_contact).float() * ok[:, None]
+            count += 1
+    rows = []
+    weight = env.info.total_mass_kg * 9.81
+    survived = ~fell  # metrics: only envs that never fell, numerator and denominator alike
+    for acc in (lin_err, yaw_err, speed, power, torque):
+        acc *= survived
+    air *= survived[:, None]
+    for i, (name, vx, vy, wz) in enumerate(commands):
+        sl = slice(i * m, (i + 1) * m)
+        ok = ~fell[sl]
+        k = int(ok.sum()) * count  # metrics average over the envs that never fell
+        nan = float("nan")
+        v = speed[sl].sum().item() / k if k else nan
+        rows.append({
+            "command": name, "vx": vx, "vy": vy, "yaw_rate": wz,
+            "lin_vel_error_m_s": lin_err[sl].sum().item() / k if k else nan,
+            "yaw_rate_error_rad_s": yaw_err[sl].sum().item() / k if k else nan,
+            "fall_rate": fell[sl].float().mean().item(),
+            "mean_abs_torque_Nm": torque[sl].sum().item() / k if k else nan,
+            "cost_of_transport": (power[sl].sum().item() / k) / (weight * v) if k and v > 0.05 else nan,
+            "air_time_fraction": (air[sl].sum(0) / k).tolist() if k else [nan] * env.info.num_legs,
+        })
+    moving = [r for r in rows if abs(r["vx"]) <= 1.0 and (r["vx"], r["vy"]) != (0.0, 0.0)]
+    summary = {  # NaN if every env of some command fell: then the fall rate is the story
+        "lin_vel_error_m_s": float(np.mean([r["lin_vel_error_m_s"] for r in moving])),
+        "yaw_rate_error_rad_s": float(np.mean([r["yaw_rate_error_rad_s"] for r in rows])),
+        "fall_rate": float(fell.float().mean().item()),
+        "envs": n, "episode_length_s": episode_length_s,
+    }
+    return {"rows": rows, "summary": summary}
+
+
+def format_table(result) -> str:
+    head = "| command | lin err (m/s) | yaw err (rad/s) | falls | mean abs torque (N m) | CoT | air-time fraction per foot |"
+    lines = [head, "|---|---|---|---|---|---|---|"]
+    for r in result["rows"]:
+        air = " ".join(f"{a:.2f}" for a in r["air_time_fraction"])
+        cot = "-" if math.isnan(r["cost_of_transport"]) else f"{r['cost_of_transport']:.2f}"
+        lines.append(f"| {r['command']} | {r['lin_vel_error_m_s']:.3f} | {r['yaw_rate_error_rad_s']:.3f} | "
+                     f"{100 * r['fall_rate']:.1f} % | {r['mean_abs_torque_Nm']:.2f} | {cot} | {air} |")
+    s = result["summary"]
+    lines.append(f"| **summary** | {s['lin_vel_error_m_s']:.3f} | {s['yaw_rate_error_rad_s']:.3f} | "
+                 f"{100 * s['fall_rate']:.1f} % | | | |")
+    return "\n".join(lines)
+
+
+
+
+def format_table(result) -> str:
+    head = "| command | lin err (m/s) | yaw err (rad/s) | falls | mean abs torque (N m) | CoT | air-time fraction per foot |"
+    lines = [head, "|---|---|---|---|---|---|---|"]
+    for r in result["rows"]:
+        air = " ".join(f"{a:.2f}" for a in r["air_time_fraction"])
+        cot = "-" if math.isnan(r["cost_of_transport"]) else f"{r['cost_of_transport']:.2f}"
+        lines.append(f"| {r['command']} | {r['lin_vel_error_m_s']:.3f} | {r['yaw_rate_error_rad_s']:.3f} | "
+                     f"{100 * r['fall_rate']:.1f} % | {r['mean_abs_torque_Nm']:.2f} | {cot} | {air} |")
+    s = result["summary"]
+    lines.append(f"| **summary** | {s['lin_vel_error_m_s']:.3f} | {s['yaw_rate_error_rad_s']:.3f} | "
+                 f"{100 * s['fall_rate']:.1f} % | | | |")
+    return "\n".join(lines)

@@ -1,0 +1,228 @@
+"""`distill`'s schema and loop: a DAgger student from a trained teacher (rsl-rl Distillation with the
+belief student of learn/student.py).
+
+The env is the teacher's (robot, terrain, task, randomization from its checkpoint) with the observation
+groups of conf/distill.yaml; the `teacher` group is checked against the teacher's own inputs before
+anything is built. The run dir holds config.yaml, metrics.csv (behaviour and reconstruction losses),
+checkpoints and exported/student.{pt,onnx}.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import torch
+from omegaconf import MISSING, DictConfig, OmegaConf
+
+from locomotion.envcfg import to_typed
+from locomotion.errors import ConfigError, check_choice, check_fraction, check_positive
+from locomotion.learn import checkpoints
+from locomotion.learn.ppo import TrainCfg, checkpoint_train_cfg, rsl_rl_cfg
+from locomotion.terms import observations
+from locomotion.terms.observations import ObsGroupCfg
+
+
+@dataclass
+class StudentCfg:
+    """The student network (locomotion/learn/student.py)."""
+
+    recurrent: bool = True  # GRU/LSTM belief encoder; false: the MLP ablation
+    rnn_type: str = "gru"
+    rnn_hidden_dim: int = 256
+    rnn_num_layers: int = 1
+    hidden_dims: list[int] = field(default_factory=lambda: [256, 128])  # action head
+    decoder_hidden_dims: list[int] = field(default_factory=lambda: [256])  # reconstruction head
+    activation: str = "elu"
+    obs_normalization: bool = True
+    init_noise_std: float = 0.1  # the student's exploration noise while it collects data
+
+
+@dataclass
+class DistillAlgoCfg:
+    num_steps_per_env: int = 24
+    num_learning_epochs: int = 5
+    gradient_length: int = 8  # BPTT window (steps); must divide num_steps_per_env * num_learning_epochs
+    learning_rate: float = 1.0e-3
+    max_grad_norm: float = 1.0
+    loss_type: str = "mse"
+    privileged_loss_coef: float = 0.5  # seed 004 eq. 5.1
+    heights_loss_coef: float = 0.5
+    beta: float = 0.0  # DAgger mixing: probability of executing the teacher's action (0: off)
+    beta_decay: float = 0.95  # beta *= beta_decay after every update
+    use_mixed_precision: bool = False
+
+
+@dataclass
+class DistillCfg:
+    teacher: str = MISSING  # a train run's checkpoint; robot, terrain, task and randomization come from its run
+    observations: dict[str, ObsGroupCfg] = field(default_factory=dict)  # policy (the student), teacher, reconstruction
+    heights_term: str = "height_scan_feet"  # the reconstruction group's term that holds the clean heights
+    student: StudentCfg = field(default_factory=StudentCfg)
+    algo: DistillAlgoCfg = field(default_factory=DistillAlgoCfg)
+    noise_scale_start: float = 0.0  # height-noise curriculum: scale from this ...
+    noise_curriculum_iterations: int = 100  # ... to 1 over this many iterations (0: full noise at once)
+    num_envs: int = 1024
+    seed: int = 0
+    max_iterations: int = 100000
+    max_time_min: float | None = 45.0
+    save_interval: int = 50
+    resume: str | None = None
+    torch_threads: int = 2
+    num_threads: int = 0  # physics threads (0: all cores)
+    run_name: str = ""
+    export: bool = True
+
+
+STUDENT_GROUPS = ("policy", "teacher", "reconstruction")  # policy: the student's own inputs
+
+
+def _layout(group) -> list:
+    """What fixes a group's columns: term names, functions, params, scales and clips (not noise)."""
+    g = OmegaConf.to_container(group, resolve=True) if OmegaConf.is_config(group) else dict(group)
+    return [(name, t.get("func") or name, t.get("params") or {}, float(t.get("scale", 1.0)), t.get("clip"))
+            for name, t in g["terms"].items()]
+
+
+def check_teacher_layout(student_teacher_group, teacher_policy_group) -> None:
+    """The `teacher` group must feed the teacher exactly the columns it was trained on."""
+    mine, theirs = _layout(student_teacher_group), _layout(teacher_policy_group)
+    if mine == theirs:
+        return
+    for i, (a, b) in enumerate(zip(mine, theirs)):
+        if a != b:
+            raise ConfigError(f"observations.teacher.terms.{a[0]}",
+                              f"term {i} differs from the teacher's policy observation {b[0]!r} "
+                              f"(func, params, scale, clip {b[1:]} vs {a[1:]})")
+    longer, n = ("student config", len(mine)) if len(mine) > len(theirs) else ("teacher", len(theirs))
+    raise ConfigError("observations.teacher.terms",
+                      f"{len(mine)} terms, the teacher's policy group has {len(theirs)} "
+                      f"(first unmatched in the {longer}: term {min(len(mine), len(theirs))} of {n})")
+
+
+def validate_distill(cfg) -> None:
+    teacher = checkpoints.stored_config(cfg.teacher, "teacher")
+    if not teacher or "task" not in teacher:
+        raise ConfigError("teacher", f"{cfg.teacher} carries no training config (not a `train` checkpoint?)")
+    observations.validate(cfg.observations, "observations", required=STUDENT_GROUPS)
+    if cfg.heights_term not in cfg.observations.reconstruction.terms:
+        raise ConfigError("heights_term", f"{cfg.heights_term!r} is not a term of observations.reconstruction")
+    check_teacher_layout(cfg.observations.teacher, teacher["task"]["observations"]["policy"])
+    check_positive("num_envs", cfg.num_envs)
+    check_positive("max_iterations", cfg.max_iterations)
+    if cfg.max_time_min is not None:
+        check_positive("max_time_min", cfg.max_time_min)
+    check_positive("save_interval", cfg.save_interval)
+    check_positive("noise_curriculum_iterations", cfg.noise_curriculum_iterations, allow_zero=True)
+    check_fraction("noise_scale_start", cfg.noise_scale_start)
+    a = cfg.algo
+    for k in ("num_steps_per_env", "num_learning_epochs", "gradient_length", "learning_rate"):
+        check_positive(f"algo.{k}", a[k])
+    if (a.num_steps_per_env * a.num_learning_epochs) % a.gradient_length:
+        raise ConfigError("algo.gradient_length", f"{a.gradient_length} must divide num_steps_per_env x "
+                                                  f"num_learning_epochs = {a.num_steps_per_env * a.num_learning_epochs}")
+    for k in ("privileged_loss_coef", "heights_loss_coef"):
+        check_positive(f"algo.{k}", a[k], allow_zero=True)
+    check_fraction("algo.beta", a.beta)
+    check_choice("algo.loss_type", a.loss_type, ("mse", "huber"))
+    check_choice("student.rnn_type", cfg.student.rnn_type, ("gru", "lstm"))
+    check_positive("student.init_noise_std", cfg.student.init_noise_std)
+    if cfg.resume is not None:
+        checkpoints.read_checkpoint(cfg.resume, "resume")
+
+
+def student_env_cfg(dcfg: DistillCfg, teacher_cfg: TrainCfg) -> TrainCfg:
+    """The teacher's env config with the student's observation groups, envs and seed."""
+    import copy
+    cfg = copy.deepcopy(teacher_cfg)
+    cfg.num_envs, cfg.seed, cfg.sim.num_threads = dcfg.num_envs, dcfg.seed, dcfg.num_threads
+    cfg.task.observations = copy.deepcopy(dcfg.observations)  # replaces the teacher's groups (same schema)
+    return cfg
+
+
+def rsl_rl_distill_cfg(dcfg: DistillCfg, teacher_cfg: TrainCfg, env) -> dict:
+    st, a = dcfg.student, dcfg.algo
+    sl = env.obs_manager.term_slices("reconstruction")[dcfg.heights_term]
+    student = {
+        "class_name": "locomotion.learn.student:" + ("BeliefStudent" if st.recurrent else "BeliefStudentMLP"),
+        "hidden_dims": list(st.hidden_dims), "activation": st.activation,
+        "obs_normalization": st.obs_normalization, "decoder_hidden_dims": list(st.decoder_hidden_dims),
+        "reconstruction_group": "reconstruction",
+        "distribution_cfg": {"class_name": "GaussianDistribution", "init_std": st.init_noise_std,
+                             "std_type": "scalar"},
+    }
+    if st.recurrent:
+        student.update(rnn_type=st.rnn_type, rnn_hidden_dim=st.rnn_hidden_dim, rnn_num_layers=st.rnn_num_layers)
+    return {
+        "num_steps_per_env": a.num_steps_per_env,
+        "save_interval": dcfg.save_interval,
+        "obs_groups": {"student": ["policy"], "teacher": ["teacher"]},
+        "algorithm": {"class_name": "locomotion.learn.student:BeliefDistillation",
+                      "num_learning_epochs": a.num_learning_epochs, "gradient_length": a.gradient_length,
+                      "learning_rate": a.learning_rate, "max_grad_norm": a.max_grad_norm,
+                      "loss_type": a.loss_type, "privileged_loss_coef": a.privileged_loss_coef,
+                      "heights_loss_coef": a.heights_loss_coef, "heights_columns": [sl.start, sl.stop],
+                      "reconstruction_group": "reconstruction", "beta": a.beta,
+                      "beta_decay": a.beta_decay, "use_mixed_precision": a.use_mixed_precision},
+        "student": student,
+        "teacher": rsl_rl_cfg(teacher_cfg)["actor"],
+        "run_name": dcfg.run_name,
+        "check_for_nan": True,
+    }
+
+
+def noise_scale(dcfg: DistillCfg, iteration: int) -> float:
+    """The height-noise curriculum: noise_scale_start -> 1 linearly over noise_curriculum_iterations."""
+    n = dcfg.noise_curriculum_iterations
+    frac = 1.0 if n == 0 else min(1.0, iteration / n)
+    return dcfg.noise_scale_start + (1.0 - dcfg.noise_scale_start) * frac
+
+
+def build(dcfg: DistillCfg, teacher_cfg: TrainCfg, log_dir=None):
+    """(env, runner) for a distillation config; the teacher's weights are not loaded here."""
+    from locomotion.env import LocomotionEnv
+    from locomotion.learn.runner import Runner
+    env_cfg = student_env_cfg(dcfg, teacher_cfg)
+    env = LocomotionEnv(env_cfg)
+    runner = Runner(env, rsl_rl_distill_cfg(dcfg, teacher_cfg, env), log_dir=log_dir,
+                    resolved_cfg=OmegaConf.to_container(OmegaConf.structured(env_cfg), resolve=True))
+    runner.extra_infos = {"distill": OmegaConf.to_container(OmegaConf.structured(dcfg), resolve=True),
+                          "teacher_config": OmegaConf.to_container(OmegaConf.structured(teacher_cfg), resolve=True)}
+    return env, runner
+
+
+def distill(cfg: DictConfig, run_dir: Path) -> Path:
+    t_start = time.time()
+    torch.manual_seed(cfg.seed)
+    torch.set_num_threads(int(cfg.torch_threads))
+    OmegaConf.save(cfg, run_dir / "config.yaml", resolve=True)
+    dcfg: DistillCfg = to_typed(cfg)
+    teacher_cfg: TrainCfg = to_typed(checkpoint_train_cfg(dcfg.teacher, "teacher"))
+    env, runner = build(dcfg, teacher_cfg, log_dir=str(run_dir))
+    if dcfg.resume:
+        runner.load(dcfg.resume)
+        print(f"resumed from {dcfg.resume} at iteration {runner.current_learning_iteration}", flush=True)
+    else:
+        runner.load(dcfg.teacher, load_cfg={"teacher": True, "iteration": False})
+    if not runner.alg.teacher_loaded:
+        raise RuntimeError(f"teacher weights not loaded from {dcfg.teacher}")
+
+    def on_iteration(it: int) -> None:
+        env.set_height_noise_scale(noise_scale(dcfg, it))
+    runner.on_iteration = on_iteration
+    on_iteration(runner.current_learning_iteration)
+    startup = time.time() - t_start
+    print(f"run dir {run_dir} | student of {dcfg.teacher} | {env.num_envs} envs | start-up {startup:.1f} s",
+          flush=True)
+    t_learn = time.time()
+    runner.learn_until(dcfg.max_iterations, None if dcfg.max_time_min is None else 60.0 * dcfg.max_time_min)
+    wall = time.time() - t_learn
+    print(f"distillation wall time {wall:.1f} s (start-up {startup:.1f} s excluded)", flush=True)
+    if dcfg.export:
+        out = run_dir / "exported"
+        runner.export_policy_to_jit(str(out), "student.pt")
+        runner.export_policy_to_onnx(str(out), "student.onnx")
+        print(f"exported {out / 'student.pt'} and {out / 'student.onnx'}", flush=True)
+    (run_dir / "timing.txt").write_text(f"startup_s {startup:.2f}\ntrain_wall_s {wall:.2f}\n")
+    return run_dir

@@ -1,0 +1,53 @@
+"""A trained policy back from its checkpoint: a `train` teacher or a `distill` student, deterministic,
+on an env built from the checkpoint's own config."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from omegaconf import OmegaConf
+
+from locomotion.envcfg import to_typed
+from locomotion.learn import checkpoints
+from locomotion.learn.distill import DistillCfg, rsl_rl_distill_cfg
+from locomotion.learn.ppo import TrainCfg, checkpoint_train_cfg, rsl_rl_cfg
+
+
+def run_config(checkpoint: str | Path) -> TrainCfg:
+    """The typed training config of a checkpoint (a student's: the env it was distilled in)."""
+    return to_typed(checkpoint_train_cfg(checkpoint))
+
+
+def load_policy(checkpoint: str | Path, env, train_cfg: TrainCfg):
+    """The deterministic policy of a checkpoint, on env. A recurrent student keeps its hidden state
+    between calls; `policy.reset()` clears it."""
+    from locomotion.learn.runner import Runner
+    ckpt = checkpoints.read_checkpoint(checkpoint)
+    if "student_state_dict" in ckpt:
+        infos = ckpt["infos"]
+        dcfg = to_typed(OmegaConf.merge(OmegaConf.structured(DistillCfg), infos["distill"]))
+        teacher_cfg = to_typed(OmegaConf.merge(OmegaConf.structured(TrainCfg), infos["teacher_config"]))
+        runner = Runner(env, rsl_rl_distill_cfg(dcfg, teacher_cfg, env), log_dir=None)
+        runner.load(str(checkpoint), load_cfg={"student": True, "teacher": True, "iteration": False})
+    else:
+        runner = Runner(env, rsl_rl_cfg(train_cfg), log_dir=None)
+        runner.load(str(checkpoint), load_cfg={"actor": True, "critic": False, "optimizer": False,
+                                               "iteration": False})
+    return runner.get_inference_policy()
+
+
+def reset_policy(policy) -> None:
+    """A recurrent student starts with a clear memory."""
+    if hasattr(policy, "reset"):
+        policy.reset()
+
+
+def load_checkpoint(checkpoint: str | Path):
+    """(policy, train_cfg) of a checkpoint: its typed training config, and its policy on a one-env probe."""
+    import copy
+
+    from locomotion.env import LocomotionEnv
+    train_cfg = run_config(checkpoint)
+    probe_cfg = copy.deepcopy(train_cfg)
+    probe_cfg.num_envs = 1
+    return load_policy(checkpoint, LocomotionEnv(probe_cfg), train_cfg), train_cfg

@@ -1,0 +1,173 @@
+"""`train`'s schema and loop: rsl-rl PPO on the batched env.
+
+The run dir (Hydra's) holds config.yaml, TensorBoard logs, metrics.csv, checkpoints model_<it>.pt every
+save_interval iterations (and at the end), exported/ policies and timing.txt.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import torch
+from omegaconf import DictConfig, OmegaConf
+
+from locomotion.envcfg import EnvCfg, to_typed, validate_env
+from locomotion.errors import ConfigError, check_positive
+from locomotion.learn import checkpoints
+
+
+@dataclass
+class AlgoCfg:
+    """rsl-rl PPO settings (conf/algo/ppo.yaml). Keys under `ppo` go to rsl_rl.algorithms.PPO verbatim."""
+
+    name: str = "ppo"
+    num_steps_per_env: int = 24
+    actor_hidden_dims: list[int] = field(default_factory=lambda: [256, 128, 64])
+    critic_hidden_dims: list[int] = field(default_factory=lambda: [256, 128, 64])
+    activation: str = "elu"
+    obs_normalization: bool = True
+    init_noise_std: float = 1.0
+    ppo: dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass
+class TrainCfg(EnvCfg):
+    algo: AlgoCfg = field(default_factory=AlgoCfg)
+    max_iterations: int = 200
+    max_time_min: float | None = None  # also stop (and save) after this much wall-clock training
+    save_interval: int = 50  # checkpoint every K iterations (and at the end)
+    resume: str | None = None  # checkpoint to continue from (iteration, optimizer, normalizer, RNG, curriculum)
+    init_from: str | None = None  # checkpoint whose actor/critic (and normalizers) start a new run
+    torch_threads: int = 2
+    device: str = "cpu"
+    run_name: str = ""
+    export: bool = True  # TorchScript + ONNX of the final policy into <run>/exported
+    evaluate_at_end: bool = False  # run `evaluate` on the final checkpoint; train returns its metric (sweeps)
+    sweep_metric: str = "lin_vel_error_m_s"  # the evaluate summary key a sweep optimizes
+    video_every: int = 0  # every K iterations, record env 0 for video_length_s into <run>/videos/ (0: never)
+    video_length_s: float = 4.0
+    save_rank_weights: bool = False  # torchrun: every process writes rank<r>_actor.pt at the end (to check sync)
+
+
+PPO_KEYS = {"num_learning_epochs", "num_mini_batches", "clip_param", "gamma", "lam", "value_loss_coef",
+            "entropy_coef", "learning_rate", "max_grad_norm", "optimizer", "use_clipped_value_loss", "schedule",
+            "desired_kl", "normalize_advantage_per_mini_batch", "use_mixed_precision"}
+
+
+def validate_algo(a: AlgoCfg, samples_per_iteration: int) -> None:
+    check_positive("algo.num_steps_per_env", a.num_steps_per_env)
+    check_positive("algo.init_noise_std", a.init_noise_std)
+    for k in ("actor_hidden_dims", "critic_hidden_dims"):
+        dims = getattr(a, k)
+        if not dims or any(int(h) <= 0 for h in dims):
+            raise ConfigError(f"algo.{k}", f"must be a non-empty list of positive sizes, got {list(dims)}")
+    for k in a.ppo:
+        if k not in PPO_KEYS:
+            raise ConfigError(f"algo.ppo.{k}", f"unknown PPO setting; known: {', '.join(sorted(PPO_KEYS))}")
+    for k in ("num_learning_epochs", "num_mini_batches", "learning_rate"):
+        if k in a.ppo:
+            check_positive(f"algo.ppo.{k}", a.ppo[k])
+    if "num_mini_batches" in a.ppo and samples_per_iteration < a.ppo["num_mini_batches"]:
+        raise ConfigError("algo.ppo.num_mini_batches", "more minibatches than samples per iteration")
+
+
+def check_checkpoint_robot(key: str, path: str, robot_name: str) -> None:
+    """A checkpoint to resume or start from was trained on this robot."""
+    other = checkpoints.stored_config(path, key)
+    if other and other.get("robot", {}).get("name") not in (None, robot_name):
+        raise ConfigError(key, f"checkpoint was trained on robot {other['robot']['name']!r}, "
+                               f"this run is robot {robot_name!r}")
+
+
+def validate_train(cfg) -> None:
+    validate_env(cfg)
+    validate_algo(cfg.algo, cfg.num_envs * cfg.algo.num_steps_per_env)
+    check_positive("max_iterations", cfg.max_iterations)
+    if cfg.max_time_min is not None:
+        check_positive("max_time_min", cfg.max_time_min)
+    check_positive("save_interval", cfg.save_interval)
+    check_positive("torch_threads", cfg.torch_threads)
+    check_positive("video_every", cfg.video_every, allow_zero=True)
+    check_positive("video_length_s", cfg.video_length_s)
+    if cfg.device != "cpu" and not cfg.device.startswith("cuda"):
+        raise ConfigError("device", f"expected 'cpu' or 'cuda[:i]', got {cfg.device!r}")
+    if cfg.resume is not None and cfg.init_from is not None:
+        raise ConfigError("init_from", "give resume (continue a run) or init_from (start from its weights), not both")
+    for key in ("resume", "init_from"):
+        if cfg[key] is not None:
+            check_checkpoint_robot(key, cfg[key], cfg.robot.name)
+
+
+def checkpoint_train_cfg(path: str | Path, key: str = "checkpoint") -> DictConfig:
+    """The resolved training config of a `train` checkpoint, against the TrainCfg schema."""
+    return OmegaConf.merge(OmegaConf.structured(TrainCfg), checkpoints.run_config_node(path, key))
+
+
+def rsl_rl_cfg(cfg: TrainCfg) -> dict:
+    """The plain dict rsl-rl wants, from our TrainCfg."""
+    a = cfg.algo
+    model = lambda dims: {"class_name": "MLPModel", "hidden_dims": list(dims), "activation": a.activation,
+                          "obs_normalization": bool(a.obs_normalization)}
+    actor = model(a.actor_hidden_dims)
+    actor["distribution_cfg"] = {"class_name": "GaussianDistribution", "init_std": float(a.init_noise_std),
+                                 "std_type": "scalar"}
+    return {
+        "num_steps_per_env": int(a.num_steps_per_env),
+        "save_interval": int(cfg.save_interval),
+        "obs_groups": {"actor": ["policy"], "critic": ["critic"]},
+        "algorithm": {"class_name": "PPO", **dict(a.ppo)},
+        "actor": actor,
+        "critic": model(a.critic_hidden_dims),
+        "run_name": cfg.run_name,
+        "check_for_nan": True,
+    }
+
+
+def train(cfg: DictConfig, run_dir: Path) -> Path:
+    """PPO on cfg (validated, per-job thread split applied); checkpoints and exports into run_dir."""
+    from locomotion.env import LocomotionEnv
+    from locomotion.learn.runner import Runner
+
+    t_start = time.time()
+    rank, world = int(os.environ.get("RANK", "0")), int(os.environ.get("WORLD_SIZE", "1"))
+    if world > 1:  # torchrun: one env batch per process, each with its own seed
+        cfg.seed = int(cfg.seed) + rank
+    torch.manual_seed(cfg.seed)
+    torch.set_num_threads(int(cfg.torch_threads))
+    if rank == 0:
+        OmegaConf.save(cfg, run_dir / "config.yaml", resolve=True)
+    typed: TrainCfg = to_typed(cfg)
+    env = LocomotionEnv(typed, device=typed.device)
+    runner = Runner(env, rsl_rl_cfg(typed), log_dir=str(run_dir) if rank == 0 else None,
+                    resolved_cfg=OmegaConf.to_container(cfg, resolve=True), device=typed.device)
+    runner.video_every, runner.video_length_s = typed.video_every, typed.video_length_s
+    if typed.resume:
+        runner.load(typed.resume)
+        print(f"resumed from {typed.resume} at iteration {runner.current_learning_iteration}", flush=True)
+    elif typed.init_from:
+        runner.load(typed.init_from, load_cfg={"actor": True, "critic": True, "optimizer": False, "iteration": False})
+        print(f"initialized weights from {typed.init_from}", flush=True)
+    startup = time.time() - t_start
+    if world > 1:
+        print(f"process {rank}/{world}: {env.num_envs} envs, seed {typed.seed}", flush=True)
+    print(f"run dir {run_dir} | {env.num_envs} envs x {typed.algo.num_steps_per_env} steps | "
+          f"{typed.max_iterations} iterations | start-up {startup:.1f} s", flush=True)
+    t_learn = time.time()
+    runner.learn_until(typed.max_iterations, None if typed.max_time_min is None else 60.0 * typed.max_time_min)
+    wall = time.time() - t_learn
+    print(f"training wall time {wall:.1f} s (start-up {startup:.1f} s excluded)", flush=True)
+    if typed.save_rank_weights:
+        torch.save(runner.alg.get_policy().state_dict(), run_dir / f"rank{rank}_actor.pt")
+    if rank != 0:
+        return run_dir
+    if typed.export:
+        from locomotion.learn.export import export_policy
+        obs_dim = env.get_observations()["policy"].shape[-1]
+        paths = export_policy(runner.alg.get_policy(), obs_dim, run_dir / "exported")
+        print(f"exported {paths['torchscript']} and {paths['onnx']}", flush=True)
+    (run_dir / "timing.txt").write_text(f"startup_s {startup:.2f}\ntrain_wall_s {wall:.2f}\n")
+    return run_dir
