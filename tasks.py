@@ -2,9 +2,9 @@
 """Set up the project's virtual environment and run its two jobs.
 
     python3 tasks.py train [hydra overrides...]   # the default training (Go1, flat ground, PPO)
-    python3 tasks.py test  [pytest args...]       # the test suite (what CI runs)
+    python3 tasks.py test  [pytest args...]       # lint, types and the test suite (what CI runs)
 
-Needs only Python >= 3.10. The first call creates .venv/ and installs the pinned
+Needs only Python >= 3.11. The first call creates .venv/ and installs the pinned
 dependencies (torch==2.13.0 first, so pip takes the CPU build); later calls
 reuse it unless pyproject.toml changed.
 """
@@ -47,10 +47,21 @@ def main(argv):
     job, rest = argv[0], argv[1:]
     env = dict(os.environ, MUJOCO_GL=os.environ.get("MUJOCO_GL", "egl"))
     if job == "train":
-        cmd = [BIN / "train", *rest]
-    else:
-        cmd = [PY, "-m", "pytest", "-q", *(rest or ["tests"])]
-    return subprocess.run([str(c) for c in cmd], cwd=ROOT, env=env).returncode
+        return subprocess.run([str(BIN / "train"), *rest], cwd=ROOT, env=env).returncode
+    checks = [] if rest else [  # the full run (CI's): format, lint and types of locomotion/ and terrains/ first
+        [BIN / "ruff", "format", "--check"],
+        [BIN / "ruff", "check"],
+        [BIN / "pyright"],
+    ]
+    pytest = [PY, "-m", "pytest", "-q", "--durations=15", *(rest or ["tests"])]
+    failed = []
+    for cmd in [*checks, pytest]:
+        print("+", " ".join(str(c) for c in cmd), flush=True)
+        if subprocess.run([str(c) for c in cmd], cwd=ROOT, env=env).returncode != 0:
+            failed.append(Path(str(cmd[0])).name if cmd is not pytest else "pytest")
+    if failed:
+        print(f"failed: {', '.join(failed)}", flush=True)
+    return 1 if failed else 0
 
 
 if __name__ == "__main__":

@@ -3,7 +3,7 @@
     .venv/bin/python benchmarks/eval_scenarios.py outputs/<run>/model_<it>.pt [--envs 64] [--out eval_all.json]
 
 Rows: stairs up/down at 8, 12 and 16 cm risers, fractal and blocks at difficulty 0.5 and 1, lateral pushes of
-0.5/1.0/1.5 m/s, friction 0.5-1.25 on fractal terrain (locomotion/apps/scenarios.py).
+0.5/1.0/1.5 m/s, friction 0.5-1.25 on fractal terrain (locomotion/eval/scenarios.py).
 """
 import argparse
 import json
@@ -12,9 +12,9 @@ from pathlib import Path
 
 import torch
 
-from locomotion.apps import scenarios
-from locomotion.apps.evaluate import load_checkpoint
-from locomotion.config import EvaluateCfg
+from locomotion.eval import scenarios
+from locomotion.learn.policy import load_checkpoint
+from locomotion.eval.config import EvaluateCfg
 from omegaconf import OmegaConf
 
 
@@ -40,7 +40,7 @@ def main():
     results = {}
     for name in a.scenarios:
         t = time.time()
-        r = scenarios.evaluate_scenario(policy, train_cfg, name, cfg)
+        r = scenarios.evaluate_scenario(policy, train_cfg, name, cfg=cfg)
         r["wall_s"] = round(time.time() - t, 1)
         results[name] = r
         print(scenarios.format_table(r), f"\n({r['wall_s']} s)\n", flush=True)

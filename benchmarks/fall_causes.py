@@ -15,8 +15,8 @@ import numpy as np
 import torch
 
 from locomotion import math as lm
-from locomotion.apps import scenarios
-from locomotion.apps.evaluate import load_checkpoint
+from locomotion.eval import scenarios
+from locomotion.learn.policy import load_checkpoint
 
 
 def main():
@@ -31,7 +31,7 @@ def main():
     torch.set_num_threads(2)
     policy, cfg = load_checkpoint(a.checkpoint)
     m, seed = a.envs, 1
-    env = scenarios._make_env(cfg, m, scenarios._tile_cfg(cfg, a.kind, a.difficulty, tiles=3), a.seconds, seed, 0)
+    env = scenarios._make_env(cfg, m, scenarios._tile_cfg(cfg, a.kind, a.difficulty, tiles=3), duration_s=a.seconds, seed=seed, threads=0)
     g = torch.Generator().manual_seed(seed)  # as scenarios._survive draws them
     yaw = (2 * torch.rand(m, generator=g) - 1) * math.pi
     env.place(torch.arange(m), torch.as_tensor(env.terrain.origins_w[1, 1, :2], dtype=torch.float32).repeat(m, 1), yaw)
@@ -72,7 +72,7 @@ def main():
             records[i] = (" + ".join(cause), pose["pitch_deg"][i], pose["front_minus_base_m"][i],
                           pose["rear_minus_base_m"][i], k * e.step_dt)
 
-    fell, *_ = scenarios._rollout(env, policy, yaw, 0.5, a.seconds, on_step=on_step)
+    fell, *_ = scenarios._rollout(env, policy, yaw, speed_m_s=0.5, duration_s=a.seconds, on_step=on_step)
     print(f"{a.kind} difficulty {a.difficulty:g}: {int(fell.sum())} of {m} fell "
           f"({len(records)} with a recorded cause)")
     print("| cause | falls | median pitch (deg, + nose down) | front over higher ground | median time (s) |")

@@ -29,9 +29,20 @@ from locomotion.terms.rewards import RewardManager
 from locomotion.terms.terminations import TerminationManager
 
 # what terms read that a faulted env's state must not poison (it is reset right after)
-_STATE_FIELDS_SANITIZED = ("base_pos_w", "base_quat_w", "base_lin_vel_w", "base_lin_vel_b", "base_ang_vel_b",
-                           "projected_gravity_b", "joint_pos", "joint_vel", "joint_acc", "joint_torque",
-                           "foot_pos_w", "foot_force_w")
+_STATE_FIELDS_SANITIZED = (
+    "base_pos_w",
+    "base_quat_w",
+    "base_lin_vel_w",
+    "base_lin_vel_b",
+    "base_ang_vel_b",
+    "projected_gravity_b",
+    "joint_pos",
+    "joint_vel",
+    "joint_acc",
+    "joint_torque",
+    "foot_pos_w",
+    "foot_force_w",
+)
 
 
 class LocomotionEnv(VecEnv):
@@ -46,23 +57,34 @@ class LocomotionEnv(VecEnv):
         self.terrain, self.curriculum, ground = None, None, None  # None: a plane at z = 0
         if cfg.terrain.kind == "grid":
             from terrains import TerrainGrid
-            self.terrain = TerrainGrid(terrain_config(cfg.terrain))
-            self.curriculum = TerrainCurriculum(self.terrain, cfg.curriculum, self.num_envs, self.gen)
-            ground = lambda spec: self.terrain.add_to_spec(spec, friction=[1.0, 0.005, 0.0001])
+
+            grid = self.terrain = TerrainGrid(terrain_config(cfg.terrain))
+            self.curriculum = TerrainCurriculum(grid, cfg.curriculum, num_envs=self.num_envs, gen=self.gen)
+            ground = lambda spec: grid.add_to_spec(spec, friction=[1.0, 0.005, 0.0001])
 
         self.model, self.info = build_scene(cfg.robot, cfg.sim, add_ground=ground)
         self.decimation = cfg.sim.decimation
         self.step_dt = self.decimation * cfg.sim.timestep_s  # policy period (s)
         t = cfg.task
-        self.action_term = actions.ACTIONS[t.actions.kind](t.actions, info=self.info, num_envs=self.num_envs,
-                                                           robot_cfg=cfg.robot, model=self.model,
-                                                           step_dt=self.step_dt)
+        self.action_term = actions.ACTIONS[t.actions.kind](
+            t.actions,
+            info=self.info,
+            num_envs=self.num_envs,
+            robot_cfg=cfg.robot,
+            model=self.model,
+            step_dt=self.step_dt,
+        )
         self.num_actions = self.action_term.dim
         self.action_term.prepare_model(self.model)
-        self.sim = BatchSim(self.model, self.num_envs, cfg.sim.num_threads, cfg.sim.skip_static_geoms)
+        self.sim = BatchSim(
+            self.model, self.num_envs, num_threads=cfg.sim.num_threads, skip_static=cfg.sim.skip_static_geoms
+        )
         self.randomization = DomainRandomization(cfg.randomization, self) if is_active(cfg.randomization) else None
-        self._latency_steps = (self.randomization.latency_steps if self.randomization is not None
-                               and cfg.randomization.action_latency_steps is not None else None)
+        self._latency_steps = (
+            self.randomization.latency_steps
+            if self.randomization is not None and cfg.randomization.action_latency_steps is not None
+            else None
+        )
         self.max_episode_length = int(np.ceil(t.episode_length_s / self.step_dt))
         self.episode_length_buf = torch.zeros(self.num_envs, dtype=torch.long)
         self.joint_limits = torch.as_tensor(self.info.joint_limits, dtype=torch.float32)
@@ -86,7 +108,7 @@ class LocomotionEnv(VecEnv):
         """Restart every env: fresh state, histories and observations (construction, gymnasium's reset)."""
         ids = torch.arange(self.num_envs)
         self._reset_envs(ids)
-        self.state = EnvState.read(self.sim, self.info, None, self.step_dt)
+        self.state = EnvState.read(self.sim, self.info, prev_joint_vel=None, dt_policy=self.step_dt)
         self.obs_manager.update(self, ids)
         self._obs = self.obs_manager.compute(self)
 
@@ -97,12 +119,12 @@ class LocomotionEnv(VecEnv):
         ground = ground_height_m(self.terrain, pos_xy_w)
         self.spawn_origins_w[ids] = torch.cat([pos_xy_w, ground[:, None]], 1)
         qpos, qvel = self.sim.qpos[ids].clone(), torch.zeros_like(self.sim.qvel[ids])
-        qpos[:, b:b + 2] = pos_xy_w.double()
+        qpos[:, b : b + 2] = pos_xy_w.double()
         qpos[:, b + 2] = (ground + self.info.init_base_height_m).double()
-        qpos[:, b + 3:b + 7] = lm.quat_from_yaw(yaw_rad).double()
+        qpos[:, b + 3 : b + 7] = lm.quat_from_yaw(yaw_rad).double()
         qpos[:, self.info.qpos_adr] = torch.as_tensor(self.info.default_joint_pos).double()
         self.sim.reset(ids.numpy(), qpos, qvel)
-        self.state = EnvState.read(self.sim, self.info, None, self.step_dt)
+        self.state = EnvState.read(self.sim, self.info, prev_joint_vel=None, dt_policy=self.step_dt)
         self.obs_manager.update(self, ids)
         self._obs = self.obs_manager.compute(self)
 
@@ -121,7 +143,7 @@ class LocomotionEnv(VecEnv):
         if self.randomization is not None:
             self.randomization.push(self.step_dt)
         self.episode_length_buf += 1
-        self.state = EnvState.read(self.sim, self.info, self.state.joint_vel, self.step_dt)
+        self.state = EnvState.read(self.sim, self.info, prev_joint_vel=self.state.joint_vel, dt_policy=self.step_dt)
         fault = self._detect_faults(faults)
         self.air_time.update(self.state.foot_contact, self.step_dt)
         self.command.update(self.step_dt, self.state.base_quat_w)
@@ -139,7 +161,9 @@ class LocomotionEnv(VecEnv):
         log.update(self.command.metrics(self.state.base_lin_vel_b, self.state.base_ang_vel_b))
         log.update({f"Faults/{cause}": float(n) for cause, n in self.fault_counts.items()})
         if len(ids):
-            self.state = EnvState.read(self.sim, self.info, None, self.step_dt)  # joint_acc 0: no previous step
+            self.state = EnvState.read(
+                self.sim, self.info, prev_joint_vel=None, dt_policy=self.step_dt
+            )  # joint_acc 0: no previous step
         self.obs_manager.update(self, ids)
         self._obs = self.obs_manager.compute(self)
         for hook in list(self.post_step_hooks):
@@ -159,7 +183,7 @@ class LocomotionEnv(VecEnv):
         masks = torch.stack(list(faults.values()))
         any_fault = masks.any(0)
         if any_fault.any():
-            for cause, n in zip(faults, masks.sum(1).tolist()):
+            for cause, n in zip(faults, masks.sum(1).tolist(), strict=True):
                 if n:
                     self.fault_counts[cause] = self.fault_counts.get(cause, 0) + n
             for name in _STATE_FIELDS_SANITIZED:
@@ -193,7 +217,7 @@ class LocomotionEnv(VecEnv):
 
     def state_dict(self) -> dict:
         """What a checkpoint must carry to resume this env's schedule (curricula join here)."""
-        s = {"episode_length_buf": self.episode_length_buf.clone()}
+        s: dict[str, torch.Tensor | dict] = {"episode_length_buf": self.episode_length_buf.clone()}
         if self.curriculum is not None:
             s["curriculum"] = self.curriculum.state_dict()
         return s

@@ -8,9 +8,9 @@ import dataclasses
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
-from omegaconf import DictConfig, OmegaConf
+from omegaconf import Container, DictConfig, OmegaConf
 
 from locomotion import robot as robot_mod
 from locomotion import sim as sim_mod
@@ -77,7 +77,7 @@ class EnvCfg:
 def terrain_config(terrain) -> TerrainConfig:
     """The terrain package's config from our schema (a dataclass or a DictConfig)."""
     if OmegaConf.is_config(terrain):
-        return TerrainConfig.from_dict(OmegaConf.to_container(terrain, resolve=True))
+        return TerrainConfig.from_dict(to_plain_dict(terrain))
     return TerrainConfig.from_dict(dataclasses.asdict(terrain))
 
 
@@ -112,18 +112,30 @@ def validate_env(cfg) -> None:
     curriculum.validate(cfg.curriculum)
     # across parts: what the action term drives decides what can be randomized
     term, rz = actions.ACTIONS[t.actions.kind], cfg.randomization
-    check_range("randomization.action_latency_steps", rz.action_latency_steps, 0, cfg.sim.decimation)
+    check_range("randomization.action_latency_steps", rz.action_latency_steps, lo_bound=0, hi_bound=cfg.sim.decimation)
     if term.physics_rate and rz.action_latency_steps is not None:
-        raise ConfigError("randomization.action_latency_steps",
-                          f"not supported with task.actions.kind={t.actions.kind} (it computes torques every substep)")
+        raise ConfigError(
+            "randomization.action_latency_steps",
+            f"not supported with task.actions.kind={t.actions.kind} (it computes torques every substep)",
+        )
     if term.torque_mode and (rz.kp_scale is not None or rz.kd_scale is not None):
-        raise ConfigError("randomization.kp_scale", f"task.actions.kind={t.actions.kind} drives the motors "
-                                                    "directly; there are no joint PD gains to randomize")
+        raise ConfigError(
+            "randomization.kp_scale",
+            f"task.actions.kind={t.actions.kind} drives the motors directly; there are no joint PD gains to randomize",
+        )
 
 
-def to_typed(cfg: DictConfig):
-    """The structured config as its dataclass (EnvCfg, TrainCfg, ...), with plain dicts and lists inside."""
+def to_typed(cfg: Container) -> Any:
+    """The structured config as its dataclass (EnvCfg, TrainCfg, ...), with plain dicts and lists inside.
+    Which dataclass depends on the schema the config was built on: the caller's annotation says it."""
     return OmegaConf.to_object(cfg)
+
+
+def to_plain_dict(cfg: DictConfig) -> dict[str, Any]:
+    """A DictConfig as plain nested dicts and lists, interpolations resolved."""
+    d = OmegaConf.to_container(cfg, resolve=True)
+    assert isinstance(d, dict), type(d)
+    return cast("dict[str, Any]", d)  # a schema's keys are field names: str
 
 
 def load_env_cfg(cfg) -> EnvCfg:
@@ -141,12 +153,19 @@ def load_env_cfg(cfg) -> EnvCfg:
 def _load_group(group: str, name: str):
     """conf/<group>/<name>.yaml, with a `defaults: [base, _self_]` list applied as Hydra would."""
     node = OmegaConf.load(CONF_DIR / group / f"{name}.yaml")
+    assert isinstance(node, DictConfig), f"conf/{group}/{name}.yaml is not a mapping"
     bases = [d for d in node.pop("defaults", []) if d != "_self_"]
     return OmegaConf.merge(*[_load_group(group, b) for b in bases], node) if bases else node
 
 
-def make_env_cfg(robot: str = "go1", task: str = "velocity", terrain: str | None = None,
-                 randomization: str | None = None, **overrides):
+def make_env_cfg(
+    robot: str = "go1",
+    task: str = "velocity",
+    terrain: str | None = None,
+    *,
+    randomization: str | None = None,
+    **overrides,
+):
     """EnvCfg from conf/ groups plus dotted overrides, e.g. make_env_cfg(num_envs=16, **{"sim.decimation": 2})."""
     cfg = OmegaConf.structured(EnvCfg)
     parts = {"robot": _load_group("robot", robot), "task": _load_group("task", task)}

@@ -15,7 +15,7 @@ class ConfigError(ValueError):
 
 
 def check_range(
-    key: str, value: Sequence[float] | None, lo_bound: float = -math.inf, hi_bound: float = math.inf
+    key: str, value: Sequence[float] | None, *, lo_bound: float = -math.inf, hi_bound: float = math.inf
 ) -> None:
     """value is None (off) or [min, max] with finite bounds, min <= max, inside [lo_bound, hi_bound]."""
     if value is None:
@@ -41,6 +41,6 @@ def check_fraction(key: str, value: float) -> None:
         raise ConfigError(key, f"must be in [0, 1], got {value}")
 
 
-def check_choice(key: str, value: str, known: Sequence[str], what: str = "") -> None:
+def check_choice(key: str, value: str, known: Sequence[str], *, what: str = "") -> None:
     if value not in known:
         raise ConfigError(key, f"unknown {what + ' ' if what else ''}{value!r}; known: {', '.join(known)}")

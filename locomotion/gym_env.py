@@ -4,7 +4,10 @@ Observations are the 'policy' group as a Box; the other groups come in info["obs
 Envs reset inside step (autoreset mode SAME_STEP): the returned obs of an ended env is
 its first obs of the next episode, and info["final_obs"] holds its last one.
 """
+
 from __future__ import annotations
+
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -38,7 +41,8 @@ class GymVectorEnv(gym.vector.VectorEnv):
         obs, rew, dones, extras = self.env.step(torch.as_tensor(np.asarray(actions), dtype=torch.float32))
         terminated = extras["terminated"].numpy()
         truncated = extras["time_outs"].numpy()
-        info = {"obs_groups": {k: v.numpy() for k, v in obs.items() if k != "policy"}}
+        # gymnasium's info dict: values of any kind
+        info: dict[str, Any] = {"obs_groups": {k: v.numpy() for k, v in obs.items() if k != "policy"}}
         if "final_obs" in extras:
             done = dones.numpy()
             final = np.full(self.num_envs, None, dtype=object)

@@ -6,6 +6,7 @@ Each leg is the chain of bodies from the base to a foot body; every body contrib
 steps or queries MuJoCo at run time: the action terms that need per-substep Jacobians (task-space PD)
 call `foot_pos_and_jacobian` between `Batch.step(nstep=1)` calls.
 """
+
 from __future__ import annotations
 
 import mujoco
@@ -49,11 +50,18 @@ class LegKinematics:
                 for j in range(model.body_jntadr[b], model.body_jntadr[b] + model.body_jntnum[b]):
                     if model.jnt_type[j] != mujoco.mjtJoint.mjJNT_HINGE:
                         raise ValueError(f"joint {model.joint(j).name!r}: leg kinematics needs hinge joints")
-                    joint = (col_of_qpos[int(model.jnt_qposadr[j])],
-                             torch.as_tensor(model.jnt_pos[j], dtype=dtype),
-                             torch.as_tensor(model.jnt_axis[j] / np.linalg.norm(model.jnt_axis[j]), dtype=dtype))
-                links.append((torch.as_tensor(model.body_pos[b], dtype=dtype),
-                              torch.as_tensor(_quat_to_mat(model.body_quat[b]), dtype=dtype), joint))
+                    joint = (
+                        col_of_qpos[int(model.jnt_qposadr[j])],
+                        torch.as_tensor(model.jnt_pos[j], dtype=dtype),
+                        torch.as_tensor(model.jnt_axis[j] / np.linalg.norm(model.jnt_axis[j]), dtype=dtype),
+                    )
+                links.append(
+                    (
+                        torch.as_tensor(model.body_pos[b], dtype=dtype),
+                        torch.as_tensor(_quat_to_mat(model.body_quat[b]), dtype=dtype),
+                        joint,
+                    )
+                )
             self.legs.append(links)
         self.cols = [[lk[2][0] for lk in leg if lk[2] is not None] for leg in self.legs]  # joint columns per leg
         q0 = torch.as_tensor(info.default_joint_pos, dtype=dtype)[None]
@@ -91,14 +99,21 @@ class LegKinematics:
         for leg in range(self.num_legs):
             _, p, anchors, axes = self._walk(q, leg)
             pos.append(p)
-            jac.append(torch.stack([torch.linalg.cross(ax, p - an) for ax, an in zip(axes, anchors)], -1))
+            jac.append(torch.stack([torch.linalg.cross(ax, p - an) for ax, an in zip(axes, anchors, strict=True)], -1))
         return torch.stack(pos, 1), torch.stack(jac, 1)
 
     def foot_pos(self, q: torch.Tensor) -> torch.Tensor:
         return self.foot_pos_and_jacobian(q)[0]
 
-    def inverse(self, target_b: torch.Tensor, q_init: torch.Tensor, iterations: int = 6, damping: float = 1e-3,
-                limits: torch.Tensor | None = None) -> torch.Tensor:
+    def inverse(
+        self,
+        target_b: torch.Tensor,
+        q_init: torch.Tensor,
+        *,
+        iterations: int = 6,
+        damping: float = 1e-3,
+        limits: torch.Tensor | None = None,
+    ) -> torch.Tensor:
         """Damped least-squares IK: joint angles (N, J) placing each foot at target_b (N, L, 3), from q_init."""
         q = q_init.clone().to(self.dtype)
         eye = torch.eye(3, dtype=self.dtype)
@@ -107,8 +122,9 @@ class LegKinematics:
             err = target_b - p  # (N, L, 3)
             for leg, cols in enumerate(self.cols):
                 Jl = J[:, leg]  # (N, 3, k)
-                step = Jl.transpose(1, 2) @ torch.linalg.solve(Jl @ Jl.transpose(1, 2) + damping * eye,
-                                                               err[:, leg, :, None])
+                step = Jl.transpose(1, 2) @ torch.linalg.solve(
+                    Jl @ Jl.transpose(1, 2) + damping * eye, err[:, leg, :, None]
+                )
                 q[:, cols] += step.squeeze(-1)
             if limits is not None:
                 q = torch.minimum(torch.maximum(q, limits[:, 0]), limits[:, 1])

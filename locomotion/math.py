@@ -1,4 +1,5 @@
 """Batched rotation helpers. Quaternions are MuJoCo order (w, x, y, z)."""
+
 import torch
 
 

@@ -5,6 +5,7 @@ simulation options, the contact sensors the terms read, and the PD gains from
 the robot config, then compiles once. `RobotInfo` holds the resolved indices
 (qpos/qvel addresses, actuators, bodies) every term uses.
 """
+
 from __future__ import annotations
 
 import re
@@ -44,8 +45,9 @@ class RobotCfg:
     effort_limit_nm: Optional[float] = None  # for joints the model gives no actuator (URDF): their torque limit
 
 
-ROBOT_REQUIRED = ("mjcf", "base_body", "foot_bodies", "joint_names", "default_joint_pos", "kp", "kd",
-                  "nominal_base_height_m", "init_base_height_m")
+ROBOT_REQUIRED = tuple(
+    "mjcf base_body foot_bodies joint_names default_joint_pos kp kd nominal_base_height_m init_base_height_m".split()
+)
 
 
 def resolve_robot(cfg: DictConfig) -> None:
@@ -53,8 +55,11 @@ def resolve_robot(cfg: DictConfig) -> None:
     name every required key that is still missing in one error."""
     r = cfg.robot
     if OmegaConf.is_config(r) and OmegaConf.is_missing(r, "mapping"):
-        raise ConfigError("robot.mapping", f"robot {r.name!r} needs robot.mapping=<yaml> naming its base, feet, "
-                                           "joints, homing pose and gains (docs/robots.md)")
+        raise ConfigError(
+            "robot.mapping",
+            f"robot {r.name!r} needs robot.mapping=<yaml> naming its base, feet, "
+            "joints, homing pose and gains (docs/robots.md)",
+        )
     if r.mapping:
         path = Path(r.mapping)
         if not path.is_file():
@@ -101,7 +106,7 @@ def _names(spec_list) -> List[str]:
     return [x.name for x in spec_list if x.name]
 
 
-def _require(key: str, wanted: Sequence[str], have: Sequence[str], what: str):
+def _require(key: str, wanted: Sequence[str], have: Sequence[str], *, what: str):
     missing = [n for n in wanted if n not in have]
     if missing:
         raise ConfigError(key, f"no {what} named {', '.join(missing)} in the model; it has: {', '.join(have)}")
@@ -115,7 +120,7 @@ def match_joint_values(key: str, patterns: Dict[str, float], joint_names: Sequen
             if re.fullmatch(pat, j):
                 out[i] = float(v)
                 break
-    unmatched = [j for j, v in zip(joint_names, out) if np.isnan(v)]
+    unmatched = [j for j, v in zip(joint_names, out, strict=True) if np.isnan(v)]
     if unmatched:
         raise ConfigError(key, f"no pattern matches joint(s) {', '.join(unmatched)}; patterns: {list(patterns)}")
     return out
@@ -154,7 +159,7 @@ class RobotInfo:
         return len(self.joint_names)
 
 
-def _add_contact_sensor(spec: mujoco.MjSpec, name: str, body: str, force: bool) -> None:
+def _add_contact_sensor(spec: mujoco.MjSpec, name: str, body: str, *, force: bool) -> None:
     s = spec.add_sensor()
     s.name = name
     s.type = mujoco.mjtSensor.mjSENS_CONTACT
@@ -186,7 +191,7 @@ def _complete_description(spec: mujoco.MjSpec, robot_cfg) -> None:
             g.contype, g.conaffinity = 1, 0
 
 
-def build_scene(robot_cfg: RobotCfg, sim_cfg, add_ground: Optional[Callable[[mujoco.MjSpec], None]] = None):
+def build_scene(robot_cfg: RobotCfg, sim_cfg, add_ground: Optional[Callable[[mujoco.MjSpec], object]] = None):
     """Compile robot + ground; returns (model, RobotInfo). Raises ConfigError on bad names."""
     path = resolve_mjcf(robot_cfg.mjcf)
     try:
@@ -198,13 +203,13 @@ def build_scene(robot_cfg: RobotCfg, sim_cfg, add_ground: Optional[Callable[[muj
         _complete_description(spec, robot_cfg)
     bodies = _names(spec.bodies)
     joints = [j.name for j in spec.joints if j.name and j.type != mujoco.mjtJoint.mjJNT_FREE]
-    _require("robot.base_body", [robot_cfg.base_body], bodies, "body")
-    _require("robot.foot_bodies", list(robot_cfg.foot_bodies), bodies, "body")
-    _require("robot.thigh_bodies", list(robot_cfg.thigh_bodies), bodies, "body")
-    _require("robot.calf_bodies", list(robot_cfg.calf_bodies), bodies, "body")
-    _require("robot.termination_contact_bodies", list(robot_cfg.termination_contact_bodies), bodies, "body")
-    _require("robot.penalized_contact_bodies", list(robot_cfg.penalized_contact_bodies), bodies, "body")
-    _require("robot.joint_names", list(robot_cfg.joint_names), joints, "joint")
+    _require("robot.base_body", [robot_cfg.base_body], bodies, what="body")
+    _require("robot.foot_bodies", list(robot_cfg.foot_bodies), bodies, what="body")
+    _require("robot.thigh_bodies", list(robot_cfg.thigh_bodies), bodies, what="body")
+    _require("robot.calf_bodies", list(robot_cfg.calf_bodies), bodies, what="body")
+    _require("robot.termination_contact_bodies", list(robot_cfg.termination_contact_bodies), bodies, what="body")
+    _require("robot.penalized_contact_bodies", list(robot_cfg.penalized_contact_bodies), bodies, what="body")
+    _require("robot.joint_names", list(robot_cfg.joint_names), joints, what="joint")
 
     opt = spec.option
     opt.timestep = sim_cfg.timestep_s
@@ -243,7 +248,7 @@ def build_scene(robot_cfg: RobotCfg, sim_cfg, add_ground: Optional[Callable[[muj
     missing = [j for j in jn if j not in actuated]
     if missing:
         raise ConfigError("robot.joint_names", f"joint(s) {', '.join(missing)} have no actuator in {path.name}")
-    for j, p, d in zip(jn, kp, kd):
+    for j, p, d in zip(jn, kp, kd, strict=True):
         a = actuated[j]  # a position actuator: force = kp (ctrl - q) - kd qdot
         a.gainprm[0] = p
         a.biasprm[:3] = [0.0, -p, -d]

@@ -15,11 +15,16 @@ from locomotion.envcfg import CONF_DIR, TERM_KEY
 from locomotion.eval.config import EvaluateCfg
 from locomotion.learn.distill import DistillCfg
 from locomotion.learn.ppo import TrainCfg
-from locomotion.learn.replay import ReplayCfg
+from locomotion.eval.replay import ReplayCfg
 from locomotion.terrain_export import TerrainExportCfg
 
-SCHEMAS = {"train": TrainCfg, "distill": DistillCfg, "evaluate": EvaluateCfg, "replay": ReplayCfg,
-           "terrain_export": TerrainExportCfg}
+SCHEMAS = {
+    "train": TrainCfg,
+    "distill": DistillCfg,
+    "evaluate": EvaluateCfg,
+    "replay": ReplayCfg,
+    "terrain_export": TerrainExportCfg,
+}
 
 
 # Term tables are Dict[str, <term dataclass>] nodes, and OmegaConf cannot add a key to one from an override:
@@ -43,7 +48,7 @@ def expand_term_overrides(overrides: list[str]) -> list[str]:
             continue
         at = len(out) if at is None else at
         table, name, fld, deeper = m.groups()
-        value = o[m.end():]
+        value = o[m.end() :]
         if fld is None:  # +task.rewards.NAME={weight: -1, params: {...}}
             new.setdefault(table, {})[name] = value
             continue

@@ -4,6 +4,7 @@ N simulations of one compiled model on a C thread pool (GIL released). State
 arrays (qpos, qvel, ctrl) are live float64 views, shared with torch without
 copying; outputs (sensordata, xpos, actuator_force) are refreshed after each call.
 """
+
 from __future__ import annotations
 
 import warnings
@@ -42,6 +43,7 @@ def merge_faults(a: Optional[Dict[str, torch.Tensor]], b: Dict[str, torch.Tensor
     """Per-cause fault masks of two physics calls, or-ed (a None: b)."""
     return b if a is None else {k: a[k] | b[k] for k in b}
 
+
 _WARNINGS = {
     "bad_qacc": mujoco.mjtWarning.mjWARN_BADQACC,
     "bad_qpos": mujoco.mjtWarning.mjWARN_BADQPOS,
@@ -60,8 +62,9 @@ AUTO_SKIP_STATIC_GEOMS = 100  # skip_static=None turns it on above this many geo
 
 
 class BatchSim:
-    def __init__(self, model: mujoco.MjModel, num_envs: int, num_threads: int = 0,
-                 skip_static: Optional[bool] = None):
+    def __init__(
+        self, model: mujoco.MjModel, num_envs: int, *, num_threads: int = 0, skip_static: Optional[bool] = None
+    ):
         """skip_static: keep one MjData per env and enable MuJoCo's sleeping, whose bookkeeping skips the
         world's static geoms (the terrain's boxes) in kinematics; every moving tree is set never to sleep, so
         the trajectories are bit-identical. It costs about 0.9 MB of memory per env. None: on when the world
@@ -122,8 +125,9 @@ class BatchSim:
             faults[name] = rose_t[:, i]
         return faults
 
-    def step_with_latency(self, nstep: int, latency: torch.Tensor, old_ctrl: torch.Tensor,
-                          new_ctrl: torch.Tensor) -> Dict[str, torch.Tensor]:
+    def step_with_latency(
+        self, nstep: int, latency: torch.Tensor, *, old_ctrl: torch.Tensor, new_ctrl: torch.Tensor
+    ) -> Dict[str, torch.Tensor]:
         """Envs with latency L (substeps) run L substeps on old_ctrl, then nstep - L on new_ctrl."""
         faults = None
         self.ctrl[:] = old_ctrl
@@ -134,6 +138,7 @@ class BatchSim:
             self.ctrl[ids] = new_ctrl[ids]
             if nstep - lat > 0:
                 faults = merge_faults(faults, self.step(int(nstep - lat), ids.numpy()))
+        assert faults is not None  # num_envs >= 1 and nstep >= 1: some substep ran
         return faults
 
     def reset(self, ids: np.ndarray, qpos: torch.Tensor, qvel: torch.Tensor) -> None:

@@ -1,4 +1,5 @@
 """The per-step state view every term reads: computed once after physics, float32 torch."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -32,24 +33,24 @@ class EnvState:
     penalized_contact: torch.Tensor  # (N, P) bool
 
     @staticmethod
-    def read(sim: BatchSim, info: RobotInfo, prev_joint_vel: torch.Tensor | None, dt_policy: float) -> "EnvState":
+    def read(sim: BatchSim, info: RobotInfo, *, prev_joint_vel: torch.Tensor | None, dt_policy: float) -> "EnvState":
         idx = _indices(info)
         qpos, qvel, sd = sim.qpos.float(), sim.qvel.float(), sim.sensordata.float()
         b, v = info.base_qpos_adr, info.base_qvel_adr
-        quat = qpos[:, b + 3:b + 7]
-        lin_w = qvel[:, v:v + 3]
+        quat = qpos[:, b + 3 : b + 7]
+        lin_w = qvel[:, v : v + 3]
         joint_vel = qvel[:, idx["qvel"]]
         acc = torch.zeros_like(joint_vel) if prev_joint_vel is None else (joint_vel - prev_joint_vel) / dt_policy
         # contact sensor [found, netforce xyz]; MuJoCo reports the force on the other body
         foot = sd[:, idx["foot"]]
         both = lm.quat_rotate_inverse(quat.repeat(2, 1), torch.cat([lin_w, GRAVITY_W.expand(len(quat), 3)]))
         return EnvState(
-            base_pos_w=qpos[:, b:b + 3],
+            base_pos_w=qpos[:, b : b + 3],
             base_quat_w=quat,
             base_lin_vel_w=lin_w,
-            base_lin_vel_b=both[:len(quat)],
-            base_ang_vel_b=qvel[:, v + 3:v + 6],
-            projected_gravity_b=both[len(quat):],
+            base_lin_vel_b=both[: len(quat)],
+            base_ang_vel_b=qvel[:, v + 3 : v + 6],
+            projected_gravity_b=both[len(quat) :],
             joint_pos=qpos[:, idx["qpos"]],
             joint_vel=joint_vel,
             joint_acc=acc,

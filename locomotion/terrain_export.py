@@ -29,5 +29,11 @@ def validate(cfg) -> None:
 def export(cfg, out_dir: str) -> dict:
     """Writes the meshes and previews into cfg.out_dir (or out_dir); returns {kind: path}."""
     from terrains.cli import export_terrain
-    return export_terrain(terrain_config(cfg.terrain), cfg.out_dir or out_dir, name=cfg.name,
-                          formats=list(cfg.formats), previews=cfg.previews)
+
+    return export_terrain(
+        terrain_config(cfg.terrain),
+        cfg.out_dir or out_dir,
+        name=cfg.name,
+        formats=list(cfg.formats),
+        previews=cfg.previews,
+    )

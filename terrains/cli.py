@@ -25,7 +25,7 @@ def _surface(grid: TerrainGrid, max_px: int):
     return grid.sample_grid(res)
 
 
-def render_top(grid: TerrainGrid, path: str, max_px: int = 1200, title: str | None = None) -> str:
+def render_top(grid: TerrainGrid, path: str, *, max_px: int = 1200, title: str | None = None) -> str:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -34,8 +34,12 @@ def render_top(grid: TerrainGrid, path: str, max_px: int = 1200, title: str | No
     X, Y, Z = _surface(grid, max_px)
     aspect = grid.size_m[1] / grid.size_m[0]
     fig, ax = plt.subplots(figsize=(6, max(3, min(12, 6 * aspect))), dpi=150)
-    im = ax.imshow(Z.T, origin="lower", cmap="terrain",
-                   extent=[grid.y0, grid.y0 + grid.size_m[1], grid.x0, grid.x0 + grid.size_m[0]][::1])
+    im = ax.imshow(
+        Z.T,
+        origin="lower",
+        cmap="terrain",
+        extent=(grid.y0, grid.y0 + grid.size_m[1], grid.x0, grid.x0 + grid.size_m[0]),
+    )
     ax.set_xlabel("y [m]")
     ax.set_ylabel("x [m] (rows = difficulty)")
     fig.colorbar(im, ax=ax, label="height [m]", shrink=0.8)
@@ -47,7 +51,7 @@ def render_top(grid: TerrainGrid, path: str, max_px: int = 1200, title: str | No
     return path
 
 
-def render_3d(grid: TerrainGrid, path: str, max_px: int = 240, title: str | None = None) -> str:
+def render_3d(grid: TerrainGrid, path: str, *, max_px: int = 240, title: str | None = None) -> str:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -59,8 +63,7 @@ def render_3d(grid: TerrainGrid, path: str, max_px: int = 240, title: str | None
     rgb = ls.shade(Z, cmap=plt.get_cmap("gist_earth"), vert_exag=1.0, blend_mode="soft")
     fig = plt.figure(figsize=(7, 5), dpi=150)
     ax = fig.add_subplot(projection="3d")
-    ax.plot_surface(X, Y, Z, facecolors=rgb, rstride=1, cstride=1, linewidth=0,
-                    antialiased=False, shade=False)
+    ax.plot_surface(X, Y, Z, facecolors=rgb, rstride=1, cstride=1, linewidth=0, antialiased=False, shade=False)
     zr = max(float(np.ptp(Z)), 0.05)
     ax.set_box_aspect((grid.size_m[0], grid.size_m[1], max(zr, 0.1 * max(grid.size_m))))
     ax.view_init(elev=40, azim=-60)
@@ -73,8 +76,9 @@ def render_3d(grid: TerrainGrid, path: str, max_px: int = 240, title: str | None
     return path
 
 
-def export_terrain(cfg: TerrainConfig, out_dir: str, name: str = "terrain",
-                   formats=("obj", "stl", "glb"), previews: bool = True) -> dict[str, str]:
+def export_terrain(
+    cfg: TerrainConfig, out_dir: str, *, name: str = "terrain", formats=("obj", "stl", "glb"), previews: bool = True
+) -> dict[str, str]:
     """Build ``cfg`` and write ``<name>.{obj,stl,glb}`` plus ``<name>_top.png`` and
     ``<name>_3d.png`` into ``out_dir``. Returns {kind: path}."""
     grid = TerrainGrid(cfg)
@@ -92,9 +96,16 @@ def export_terrain(cfg: TerrainConfig, out_dir: str, name: str = "terrain",
 
 
 def gallery_config(type_name: str, difficulty: float = 0.7, seed: int = 0) -> TerrainConfig:
-    return TerrainConfig(kind="grid", num_rows=1, num_cols=1, tile_size_m=8.0, border_m=0.5,
-                         proportions={type_name: 1.0}, seed=seed,
-                         difficulty_range=[difficulty, difficulty])
+    return TerrainConfig(
+        kind="grid",
+        num_rows=1,
+        num_cols=1,
+        tile_size_m=8.0,
+        border_m=0.5,
+        proportions={type_name: 1.0},
+        seed=seed,
+        difficulty_range=[difficulty, difficulty],
+    )
 
 
 def make_gallery(out_dir: str, difficulty: float = 0.7) -> list[str]:
@@ -105,16 +116,17 @@ def make_gallery(out_dir: str, difficulty: float = 0.7) -> list[str]:
     for t in sorted(TERRAIN_TYPES):
         grid = TerrainGrid(gallery_config(t, difficulty))
         paths.append(render_3d(grid, os.path.join(out_dir, f"{t}.png"), title=f"{t} (d={difficulty})"))
-    mixed = TerrainConfig(num_rows=5, num_cols=7, border_m=1.0,
-                          proportions={k: 1.0 for k in sorted(TERRAIN_TYPES) if k != "flat"})
-    paths.append(render_top(TerrainGrid(mixed), os.path.join(out_dir, "grid_top.png"),
-                            title="5 levels x 7 types"))
+    mixed = TerrainConfig(
+        num_rows=5, num_cols=7, border_m=1.0, proportions={k: 1.0 for k in sorted(TERRAIN_TYPES) if k != "flat"}
+    )
+    paths.append(render_top(TerrainGrid(mixed), os.path.join(out_dir, "grid_top.png"), title="5 levels x 7 types"))
     return paths
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m terrains.cli", description=__doc__,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(
+        prog="python -m terrains.cli", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     sub = ap.add_subparsers(dest="cmd", required=True)
     e = sub.add_parser("export", help="write mesh (.obj/.stl/.glb) + PNG previews")
     e.add_argument("--config", required=True, help="YAML with TerrainConfig fields")
@@ -132,7 +144,7 @@ def main(argv=None) -> int:
         paths = export_terrain(cfg, a.out, name=name, previews=not a.no_previews)
     else:
         paths = make_gallery(a.out, a.difficulty)
-    for p in (paths.values() if isinstance(paths, dict) else paths):
+    for p in paths.values() if isinstance(paths, dict) else paths:
         print(p)
     print(f"done in {time.perf_counter() - t0:.1f} s")
     return 0

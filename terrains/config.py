@@ -83,9 +83,7 @@ class TerrainConfig:
         d = dict(d)
         unknown = sorted(set(d) - set(cls.field_names()))
         if unknown:
-            raise ValueError(
-                f"terrain config: unknown key(s) {unknown}; allowed: {cls.field_names()}"
-            )
+            raise ValueError(f"terrain config: unknown key(s) {unknown}; allowed: {cls.field_names()}")
         if "proportions" in d and d["proportions"] is not None:
             d["proportions"] = {str(k): v for k, v in dict(d["proportions"]).items()}
         if "params" in d and d["params"] is not None:

@@ -8,11 +8,12 @@ surrounds the grid, so the heightfield spans ``[-border, R*L+border] x
 [-border, C*L+border]``. ``heightmap[iy, ix]`` is the vertex at
 ``(x0 + ix*hs, y0 + iy*hs)`` -- the same (row = y, col = x) order as a MuJoCo
 hfield's data.
+
+Long: TerrainGrid keeps its build, its exact height query and its MuJoCo/mesh writers together: they
+share one layout (tile origins, heightmap indexing, box raster), and splitting them would split that.
 """
 
 from __future__ import annotations
-
-import math
 
 import numpy as np
 
@@ -30,7 +31,7 @@ def allocate_columns(proportions: dict[str, float], num_cols: int) -> list[str]:
     rem = num_cols - counts.sum()
     order = np.argsort(-(exact - counts), kind="stable")
     counts[order[:rem]] += 1
-    return [n for n, k in zip(names, counts) for _ in range(k)]
+    return [n for n, k in zip(names, counts, strict=True) for _ in range(k)]
 
 
 class TerrainGrid:
@@ -43,22 +44,23 @@ class TerrainGrid:
         R, C, L = cfg.num_rows, cfg.num_cols, float(cfg.tile_size_m)
         self.num_rows, self.num_cols, self.tile_size_m = R, C, L
         self.border_m = float(cfg.border_m)
-        self.horizontal_scale_m = hs = float(cfg.horizontal_scale_m)
+        self.horizontal_scale_m = float(cfg.horizontal_scale_m)
         self.box_resolution_m = float(cfg.box_resolution_m)
         self.x0 = self.y0 = -self.border_m
         self.size_m = np.array([R * L + 2 * self.border_m, C * L + 2 * self.border_m])
 
         lo, hi = (float(v) for v in cfg.difficulty_range)
         if cfg.curriculum:
-            self.levels = (np.linspace(lo, hi, R) if R > 1 else np.array([hi]))
+            self.levels = np.linspace(lo, hi, R) if R > 1 else np.array([hi])
             self.difficulties = np.repeat(self.levels[:, None], C, axis=1)
         else:
             rng = np.random.default_rng([cfg.seed, 0xD1FF])
             self.difficulties = rng.uniform(lo, hi, size=(R, C))
             self.levels = self.difficulties.mean(axis=1)
 
-        centres = np.stack(np.meshgrid((np.arange(R) + 0.5) * L, (np.arange(C) + 0.5) * L,
-                                       indexing="ij"), axis=-1)  # (R, C, 2)
+        centres = np.stack(
+            np.meshgrid((np.arange(R) + 0.5) * L, (np.arange(C) + 0.5) * L, indexing="ij"), axis=-1
+        )  # (R, C, 2)
 
         if self.kind == "plane":
             self.tile_types = ["flat"] * C
@@ -80,13 +82,13 @@ class TerrainGrid:
             for c in range(C):
                 t = self.tile_types[c]
                 rng = np.random.default_rng([cfg.seed, r, c])
-                geo: TileGeometry = TERRAIN_TYPES[t].fn(float(self.difficulties[r, c]), rng,
-                                                        params_by_type[t])
+                geo: TileGeometry = TERRAIN_TYPES[t].fn(float(self.difficulties[r, c]), rng, params_by_type[t])
                 if geo.heightmap.shape != (n + 1, n + 1):
-                    raise ValueError(f"terrain type {t!r} returned heightmap {geo.heightmap.shape}, "
-                                     f"expected {(n + 1, n + 1)}")
+                    raise ValueError(
+                        f"terrain type {t!r} returned heightmap {geo.heightmap.shape}, expected {(n + 1, n + 1)}"
+                    )
                 ix0, iy0 = b + r * n, b + c * n
-                hm[iy0:iy0 + n + 1, ix0:ix0 + n + 1] = geo.heightmap
+                hm[iy0 : iy0 + n + 1, ix0 : ix0 + n + 1] = geo.heightmap
                 if len(geo.boxes):
                     bx = np.array(geo.boxes, dtype=float).copy()
                     bx[:, 0] += r * L
@@ -113,7 +115,7 @@ class TerrainGrid:
             j0 = np.round((bx[:, 1] - bx[:, 4] - self.y0) / res).astype(int)
             j1 = np.round((bx[:, 1] + bx[:, 4] - self.y0) / res).astype(int)
             zt = (bx[:, 2] + bx[:, 5]).astype(np.float32)
-            for a0, a1, c0, c1, z in zip(i0, i1, j0, j1, zt):
+            for a0, a1, c0, c1, z in zip(i0, i1, j0, j1, zt, strict=True):
                 view = top[c0:c1, a0:a1]
                 np.maximum(view, z, out=view)
         self.box_top = top
@@ -223,9 +225,18 @@ class TerrainGrid:
         return X, Y, self.height_at(X, Y)
 
     # ---------------------------------------------------------------- mujoco
-    def add_to_spec(self, spec, contype: int = 1, conaffinity: int = 1, friction=None,
-                    name_prefix: str = "terrain", rgba=(0.45, 0.47, 0.5, 1.0),
-                    box_rgba=(0.55, 0.5, 0.45, 1.0), group: int = 0) -> dict:
+    def add_to_spec(
+        self,
+        spec,
+        *,
+        contype: int = 1,
+        conaffinity: int = 1,
+        friction=None,
+        name_prefix: str = "terrain",
+        rgba=(0.45, 0.47, 0.5, 1.0),
+        box_rgba=(0.55, 0.5, 0.45, 1.0),
+        group: int = 0,
+    ) -> dict:
         """Add the terrain to ``spec.worldbody``. Returns ``{"hfield": name|None,
         "geoms": [names]}``. ``friction`` None keeps MuJoCo's default."""
         import mujoco
@@ -241,8 +252,9 @@ class TerrainGrid:
                 g.friction = np.asarray(friction, float)
 
         if self.heightmap is None:
-            g = wb.add_geom(name=f"{name_prefix}_plane", type=mujoco.mjtGeom.mjGEOM_PLANE,
-                            size=[0.0, 0.0, 0.05], rgba=list(rgba))
+            g = wb.add_geom(
+                name=f"{name_prefix}_plane", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0.0, 0.0, 0.05], rgba=list(rgba)
+            )
             common(g)
             return {"hfield": None, "geoms": [g.name]}
 
@@ -251,19 +263,30 @@ class TerrainGrid:
         zr = zmax - zmin
         data = (hm - zmin) / zr if zr > 1e-9 else np.zeros_like(hm)
         hname = f"{name_prefix}_hfield"
-        spec.add_hfield(name=hname, nrow=hm.shape[0], ncol=hm.shape[1],
-                        size=[self.size_m[0] / 2, self.size_m[1] / 2, max(zr, 1e-6),
-                              float(self.cfg.hfield_base_m)],
-                        userdata=data.ravel().tolist())
-        g = wb.add_geom(name=f"{name_prefix}_hfield_geom", type=mujoco.mjtGeom.mjGEOM_HFIELD,
-                        hfieldname=hname,
-                        pos=[self.x0 + self.size_m[0] / 2, self.y0 + self.size_m[1] / 2, zmin],
-                        rgba=list(rgba))
+        spec.add_hfield(
+            name=hname,
+            nrow=hm.shape[0],
+            ncol=hm.shape[1],
+            size=[self.size_m[0] / 2, self.size_m[1] / 2, max(zr, 1e-6), float(self.cfg.hfield_base_m)],
+            userdata=data.ravel().tolist(),
+        )
+        g = wb.add_geom(
+            name=f"{name_prefix}_hfield_geom",
+            type=mujoco.mjtGeom.mjGEOM_HFIELD,
+            hfieldname=hname,
+            pos=[self.x0 + self.size_m[0] / 2, self.y0 + self.size_m[1] / 2, zmin],
+            rgba=list(rgba),
+        )
         common(g)
         names.append(g.name)
         for i, bx in enumerate(self.boxes):
-            g = wb.add_geom(name=f"{name_prefix}_box{i}", type=mujoco.mjtGeom.mjGEOM_BOX,
-                            pos=bx[:3].tolist(), size=bx[3:].tolist(), rgba=list(box_rgba))
+            g = wb.add_geom(
+                name=f"{name_prefix}_box{i}",
+                type=mujoco.mjtGeom.mjGEOM_BOX,
+                pos=bx[:3].tolist(),
+                size=bx[3:].tolist(),
+                rgba=list(box_rgba),
+            )
             common(g)
             names.append(g.name)
         return {"hfield": hname, "geoms": names}
@@ -280,8 +303,15 @@ class TerrainGrid:
 
         if self.heightmap is None:
             sx, sy = self.size_m
-            v = np.array([[self.x0, self.y0, 0], [self.x0 + sx, self.y0, 0],
-                          [self.x0 + sx, self.y0 + sy, 0], [self.x0, self.y0 + sy, 0]], float)
+            v = np.array(
+                [
+                    [self.x0, self.y0, 0],
+                    [self.x0 + sx, self.y0, 0],
+                    [self.x0 + sx, self.y0 + sy, 0],
+                    [self.x0, self.y0 + sy, 0],
+                ],
+                float,
+            )
             return trimesh.Trimesh(v, np.array([[0, 1, 2], [0, 2, 3]]), process=False)
         hs = self.horizontal_scale_m
         H, W = self.heightmap.shape
@@ -294,8 +324,22 @@ class TerrainGrid:
         if len(self.boxes):
             corners = np.array([[x, y, z] for z in (-1, 1) for y in (-1, 1) for x in (-1, 1)], float)
             # faces of a unit cube over the corner order above (outward, CCW)
-            cube = np.array([[0, 2, 1], [1, 2, 3], [4, 5, 6], [5, 7, 6], [0, 1, 4], [1, 5, 4],
-                             [2, 6, 3], [3, 6, 7], [0, 4, 2], [2, 4, 6], [1, 3, 5], [3, 7, 5]])
+            cube = np.array(
+                [
+                    [0, 2, 1],
+                    [1, 2, 3],
+                    [4, 5, 6],
+                    [5, 7, 6],
+                    [0, 1, 4],
+                    [1, 5, 4],
+                    [2, 6, 3],
+                    [3, 6, 7],
+                    [0, 4, 2],
+                    [2, 4, 6],
+                    [1, 3, 5],
+                    [3, 7, 5],
+                ]
+            )
             bv = self.boxes[:, None, :3] + corners[None] * self.boxes[:, None, 3:]
             off = len(verts[0]) + 8 * np.arange(len(self.boxes))
             verts.append(bv.reshape(-1, 3))
@@ -312,7 +356,7 @@ def build_terrain(cfg: TerrainConfig) -> TerrainGrid:
     return TerrainGrid(cfg)
 
 
-def ray_heights(model, data=None, x_w=None, y_w=None, z_start: float = 10.0, geomgroup=None):
+def ray_heights(model, data=None, *, x_w=None, y_w=None, z_start: float = 10.0, geomgroup=None):
     """Surface height seen by MuJoCo: cast rays straight down.
 
     Uses ``mujoco.batch.Batch(model, 1).ray`` when available (one C call for all

@@ -8,6 +8,9 @@ common keys ``tile_size_m``, ``horizontal_scale_m``, ``box_resolution_m`` and
 
 Tile-local frame: origin at the tile's min (x, y) corner, z = 0 is the nominal
 ground level; heightmap vertex ``[iy, ix]`` sits at ``(ix*hs, iy*hs)``.
+
+Long: every built-in terrain type is here, one short function each, so that a reader finds any type (and
+its defaults) in one file; a new type is one more function and a register_terrain call.
 """
 
 from __future__ import annotations
@@ -50,9 +53,13 @@ class TerrainType:
 TERRAIN_TYPES: dict[str, TerrainType] = {}
 
 
-def register_terrain(name: str, defaults: dict[str, Any] | None = None,
-                     presets: dict[str, dict[str, Any]] | None = None,
-                     check: Callable[[dict], str | None] | None = None):
+def register_terrain(
+    name: str,
+    *,
+    defaults: dict[str, Any] | None = None,
+    presets: dict[str, dict[str, Any]] | None = None,
+    check: Callable[[dict], str | None] | None = None,
+):
     """Decorator registering a tile function under ``name``.
 
     ``check(params) -> error message or None`` may add type-specific validation.
@@ -142,11 +149,12 @@ def snap(v, res):
     return np.round(np.asarray(v, dtype=float) / res) * res
 
 
-def box_rows(x0, x1, y0, y1, z0, z1) -> np.ndarray:
+def box_rows(*, x0, x1, y0, y1, z0, z1) -> np.ndarray:
     """Boxes from extents (arrays broadcast) -> (k, 6) [cx, cy, cz, hx, hy, hz]."""
-    x0, x1, y0, y1, z0, z1 = np.broadcast_arrays(*(np.atleast_1d(np.asarray(a, float)) for a in (x0, x1, y0, y1, z0, z1)))
-    return np.stack([(x0 + x1) / 2, (y0 + y1) / 2, (z0 + z1) / 2,
-                     (x1 - x0) / 2, (y1 - y0) / 2, (z1 - z0) / 2], axis=-1)
+    x0, x1, y0, y1, z0, z1 = np.broadcast_arrays(
+        *(np.atleast_1d(np.asarray(a, float)) for a in (x0, x1, y0, y1, z0, z1))
+    )
+    return np.stack([(x0 + x1) / 2, (y0 + y1) / 2, (z0 + z1) / 2, (x1 - x0) / 2, (y1 - y0) / 2, (z1 - z0) / 2], axis=-1)
 
 
 def _check_difficulty(d: float) -> float:
@@ -163,7 +171,7 @@ def flat(difficulty, rng, params) -> TileGeometry:
     return TileGeometry(np.zeros((n + 1, n + 1)), bounds=(0.0, 0.0))
 
 
-def _value_noise(dx, dy, freq_per_tile, tile, rng) -> np.ndarray:
+def _value_noise(dx, dy, *, freq_per_tile, tile, rng) -> np.ndarray:
     """Smooth value noise in [-1, 1]; ``freq_per_tile`` lattice cells per tile side."""
     f = freq_per_tile / tile  # cells per metre
     m = int(math.ceil(freq_per_tile)) + 3
@@ -196,8 +204,9 @@ def _check_fractal(p):
 
 @register_terrain(
     "fractal",
-    defaults=dict(octaves=2, amplitude_min_m=0.0, amplitude_m=0.02, frequency=10.0,
-                  gain=0.25, lacunarity=2.0, blend_m=0.5),
+    defaults=dict(
+        octaves=2, amplitude_min_m=0.0, amplitude_m=0.02, frequency=10.0, gain=0.25, lacunarity=2.0, blend_m=0.5
+    ),
     # seed001 section 4.4: 2 octaves, 0.02 m amplitude, frequency 10, gain 0.25, lacunarity 2.
     presets={"seed001": dict(octaves=2, amplitude_m=0.02, frequency=10.0, gain=0.25, lacunarity=2.0)},
     check=_check_fractal,
@@ -217,7 +226,7 @@ def fractal(difficulty, rng, params) -> TileGeometry:
     wsum = 0.0
     for o in range(int(params["octaves"])):
         w = params["gain"] ** o
-        h += w * _value_noise(dx, dy, params["frequency"] * params["lacunarity"] ** o, tile, rng)
+        h += w * _value_noise(dx, dy, freq_per_tile=params["frequency"] * params["lacunarity"] ** o, tile=tile, rng=rng)
         wsum += w
     h *= amp / max(wsum, 1e-12)
     # Flat spawn patch, smoothly blended (multiplying by a [0,1] mask keeps |h| <= amp).
@@ -301,8 +310,7 @@ def pyramid_slope_inverted(difficulty, rng, params) -> TileGeometry:
     return _pyramid_slope(difficulty, params, -1.0)
 
 
-_STAIRS_DEFAULTS = dict(step_height_min_m=0.05, step_height_max_m=0.23, step_width_m=0.3,
-                        platform_size_m=1.5)
+_STAIRS_DEFAULTS = dict(step_height_min_m=0.05, step_height_max_m=0.23, step_width_m=0.3, platform_size_m=1.5)
 
 
 def _check_stairs(p):
@@ -339,7 +347,7 @@ def pyramid_stairs(difficulty, rng, params) -> TileGeometry:
     L = params["tile_size_m"]
     k = np.arange(1, n + 1)
     e = L / 2 - k * w
-    boxes = box_rows(L / 2 - e, L / 2 + e, L / 2 - e, L / 2 + e, 0.0, k * h)
+    boxes = box_rows(x0=L / 2 - e, x1=L / 2 + e, y0=L / 2 - e, y1=L / 2 + e, z0=0.0, z1=k * h)
     nn = tile_shape(params)
     return TileGeometry(np.zeros((nn + 1, nn + 1)), boxes, bounds=(0.0, n * h))
 
@@ -362,12 +370,16 @@ def pyramid_stairs_inverted(difficulty, rng, params) -> TileGeometry:
         eo = c - k * w  # outer half-size
         ei = c - (k + 1) * w  # inner half-size
         top = -k * h
-        rows.append(box_rows(
-            [c - eo, c - eo, c - eo, c + ei],
-            [c + eo, c + eo, c - ei, c + eo],
-            [c - eo, c + ei, c - ei, c - ei],
-            [c - ei, c + eo, c + ei, c + ei],
-            bottom, top))
+        rows.append(
+            box_rows(
+                x0=[c - eo, c - eo, c - eo, c + ei],
+                x1=[c + eo, c + eo, c - ei, c + eo],
+                y0=[c - eo, c + ei, c - ei, c - ei],
+                y1=[c - ei, c + eo, c + ei, c + ei],
+                z0=bottom,
+                z1=top,
+            )
+        )
     boxes = np.concatenate(rows) if rows else np.zeros((0, 6))
     dx, dy = centred_coords(params)
     r = np.maximum(np.abs(dx), np.abs(dy))
@@ -389,8 +401,14 @@ def _check_blocks(p):
 
 @register_terrain(
     "discrete_blocks",
-    defaults=dict(num_blocks=20, block_size_min_m=0.4, block_size_max_m=1.5,
-                  block_height_min_m=0.05, block_height_max_m=0.2, spawn_margin_m=0.2),
+    defaults=dict(
+        num_blocks=20,
+        block_size_min_m=0.4,
+        block_size_max_m=1.5,
+        block_height_min_m=0.05,
+        block_height_max_m=0.2,
+        spawn_margin_m=0.2,
+    ),
     check=_check_blocks,
 )
 def discrete_blocks(difficulty, rng, params) -> TileGeometry:
@@ -423,7 +441,7 @@ def discrete_blocks(difficulty, rng, params) -> TileGeometry:
     n = tile_shape(params)
     if out:
         a = np.array(out)
-        boxes = box_rows(a[:, 0], a[:, 1], a[:, 2], a[:, 3], 0.0, a[:, 4])
+        boxes = box_rows(x0=a[:, 0], x1=a[:, 1], y0=a[:, 2], y1=a[:, 3], z0=0.0, z1=a[:, 4])
     else:
         boxes = np.zeros((0, 6))
     return TileGeometry(np.zeros((n + 1, n + 1)), boxes, bounds=(0.0, hmax))

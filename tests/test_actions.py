@@ -11,7 +11,7 @@ from locomotion.env import LocomotionEnv
 from locomotion.envcfg import make_env_cfg
 from locomotion.kinematics import LegKinematics
 from locomotion.robot import build_scene, resolve_mjcf
-from locomotion.terms.actions import TaskSpaceAction
+from locomotion.terms.actions import ActionCfg, TaskSpaceAction
 
 ROBOTS = ["go1", "a1", "aliengo", "anymal_c", "spot", "hexapod"]
 
@@ -62,9 +62,9 @@ def test_task_space_pd_drives_each_foot_to_its_target_within_5_mm(gravity):
     model, info, cfg = fixed_base_a1()
     if gravity == "off":
         model.opt.gravity[:] = 0.0
-    act_cfg = SimpleNamespace(cartesian_kp=500.0, cartesian_kd=10.0,
-                              cartesian_gravity_compensation=gravity == "compensated")
-    term = TaskSpaceAction(act_cfg, info, 1, 0.25, model=model, robot_cfg=cfg.robot)
+    act_cfg = ActionCfg(kind="task_space", cartesian_kp=500.0, cartesian_kd=10.0,
+                        cartesian_gravity_compensation=gravity == "compensated")
+    term = TaskSpaceAction(act_cfg, info=info, num_envs=1, robot_cfg=cfg.robot, model=model)
     a = torch.tensor([[0.5, -0.3, -0.2, -0.4, 0.6, 0.1, 0.2, 0.2, -0.8, -0.6, -0.5, 0.3]])
     term.process(a)
     target_leg = term.target_b[0] - term.kin.hip_pos_b  # in each leg frame
@@ -122,7 +122,7 @@ def test_task_space_robot_stands_on_its_box_centre_springs():
 
 
 def test_cpg_trots_diagonal_pairs_and_lifts_the_swing_feet():
-    from locomotion.config import ObsTermCfg
+    from locomotion.terms.observations import ObsTermCfg
     cfg = make_env_cfg(robot="go1", num_envs=1, **{"sim.num_threads": 1, "task.actions.kind": "cpg"})
     cfg.task.observations.policy.terms["cpg_phase"] = ObsTermCfg()
     env = LocomotionEnv(cfg)

@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-from locomotion.config import ConfigError
+from locomotion.errors import ConfigError
 from locomotion.envcfg import make_env_cfg
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -69,7 +69,7 @@ def test_checkpoint_of_another_robot_is_refused(tmp_path):
 
 
 def test_validate_names_the_bad_key():
-    from locomotion.config import validate_env
+    from locomotion.envcfg import validate_env
     cfg = make_env_cfg()
     cfg.task.reset.yaw_rad = [1.0, 0.0]
     with pytest.raises(ConfigError, match=r"task.reset.yaw_rad: min 1.0 > max 0.0"):

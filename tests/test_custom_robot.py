@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 import torch
 
-from locomotion.config import ConfigError
+from locomotion.errors import ConfigError
 from locomotion.env import LocomotionEnv
 from locomotion.envcfg import make_env_cfg
 

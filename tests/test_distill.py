@@ -76,7 +76,8 @@ def _distill(run_dir, teacher, *extra, timeout=300):
 
 
 def test_a_teacher_group_that_differs_from_the_teachers_inputs_is_refused(teacher, tmp_path):
-    from locomotion.config import ConfigError, validate_distill
+    from locomotion.errors import ConfigError
+    from locomotion.learn.distill import validate_distill
     from locomotion.schemas import make_train_cfg
     cfg = make_train_cfg([f"teacher={teacher}"], config_name="distill")
     validate_distill(cfg)  # the shipped config matches the shipped teacher
@@ -121,13 +122,13 @@ def test_distill_trains_resumes_evaluates_and_exports_a_recurrent_student(teache
     assert p.returncode == 0, p.stderr[-2000:]
     assert json.loads(out.read_text())["rows"][0]["row"] == "step_12cm"
 
-    from locomotion.apps.evaluate import load_policy, run_config
+    from locomotion.learn.policy import load_policy, run_config
 
     # evaluation keeps the student's height noise on unless height_noise_scale says otherwise
-    from locomotion.apps import scenarios
+    from locomotion.eval import scenarios
     cfg = run_config(run / "model_1.pt")
     for scale in (1.0, 0.0):
-        env = scenarios._make_env(cfg, 2, None, 1.0, seed=1, threads=1, height_noise_scale=scale)
+        env = scenarios._make_env(cfg, 2, None, duration_s=1.0, seed=1, threads=1, height_noise_scale=scale)
         obs = env.obs_manager.compute(env)
         seen = obs["policy"][:, env.obs_manager.term_slices("policy")["height_scan_feet_noisy"]]
         clean = obs["reconstruction"][:, env.obs_manager.term_slices("reconstruction")["height_scan_feet"]]

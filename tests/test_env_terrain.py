@@ -49,7 +49,7 @@ def test_out_of_terrain_terminates():
 
 def test_bad_terrain_parameter_names_the_key():
     import pytest
-    from locomotion.config import ConfigError
+    from locomotion.errors import ConfigError
     cfg = make_env_cfg(terrain="stairs", num_envs=2, **SMALL_GRID)
     cfg.terrain.params["pyramid_stairs"]["step_height_min_m"] = -0.1
     with pytest.raises(ConfigError, match=r"^terrain\.params\.pyramid_stairs\.step_height_min_m"):
@@ -60,7 +60,7 @@ def test_a_terrain_preset_sets_the_proportions_exactly():
     """Hydra merges dicts key by key: a default mapping in the schema would add its types to every preset."""
     from omegaconf import OmegaConf
     from locomotion.envcfg import CONF_DIR
-from locomotion.schemas import make_train_cfg
+    from locomotion.schemas import make_train_cfg
     for preset in ("rough", "stairs", "blocks", "fractal"):
         want = OmegaConf.load(CONF_DIR / "terrain" / f"{preset}.yaml").proportions
         assert dict(make_train_cfg([f"terrain={preset}"]).terrain.proportions) == dict(want)

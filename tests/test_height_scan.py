@@ -33,7 +33,7 @@ def test_star_is_centred_on_the_foot_and_yaw_aligned():
 
 
 def test_scan_on_a_plane_is_minus_foot_height_and_sees_a_stair():
-    from locomotion.config import ObsTermCfg
+    from locomotion.terms.observations import ObsTermCfg
     cfg = make_env_cfg(num_envs=2, **{"sim.num_threads": 1})
     cfg.task.observations.critic.terms["height_scan_feet"] = ObsTermCfg()
     env = LocomotionEnv(cfg)

@@ -4,10 +4,10 @@ import math
 import pytest
 import torch
 
-from locomotion.apps import scenarios
-from locomotion.config import ObsTermCfg
+from locomotion.eval import scenarios
+from locomotion.terms.observations import ObsTermCfg
 from locomotion.env import LocomotionEnv
-from locomotion.envcfg import make_env_cfg
+from locomotion.envcfg import load_env_cfg, make_env_cfg
 from locomotion.terms import observations as obs_terms
 
 PRIVILEGED = ("foot_contact", "foot_contact_forces", "foot_normals", "leg_contact", "foot_air_time")
@@ -24,7 +24,7 @@ def lift(env, z_m):
     qpos = env.sim.qpos.clone()
     qpos[:, b + 2] = z_m
     env.sim.reset(torch.arange(env.num_envs).numpy(), qpos, torch.zeros_like(env.sim.qvel))
-    env.state = type(env.state).read(env.sim, env.info, None, env.step_dt)
+    env.state = type(env.state).read(env.sim, env.info, prev_joint_vel=None, dt_policy=env.step_dt)
 
 
 def test_standing_robot_feet_carry_its_weight_on_flat_ground():
@@ -57,9 +57,9 @@ def test_robot_sunk_into_the_ground_reports_thigh_and_shank_contacts():
 
 
 def test_foot_normals_follow_the_slope_under_each_foot():
-    cfg = make_env_cfg(num_envs=1, **{"sim.num_threads": 1})
+    cfg = load_env_cfg(make_env_cfg(num_envs=1, **{"sim.num_threads": 1}))
     t = scenarios._tile_cfg(cfg, "pyramid_slope", 1.0)  # rise/run 0.4 on the flanks
-    env = scenarios._make_env(cfg, 1, t, 1.0, seed=0, threads=1)
+    env = scenarios._make_env(cfg, 1, t, duration_s=1.0, seed=0, threads=1)
     centre = torch.as_tensor(env.terrain.origins_w[0, 0, :2], dtype=torch.float32)
     env.place(torch.arange(1), centre[None] + torch.tensor([[2.5, 0.0]]), torch.zeros(1))  # the +x flank
     n = obs_terms.foot_normals(env).reshape(4, 3)

@@ -2,7 +2,7 @@
 import numpy as np
 import torch
 
-from locomotion.config import ObsTermCfg
+from locomotion.terms.observations import ObsTermCfg
 from locomotion.env import LocomotionEnv
 from locomotion.envcfg import make_env_cfg
 
@@ -58,6 +58,7 @@ def test_history_terms_hold_the_last_steps_newest_first():
     cfg = make_env_cfg(num_envs=3, **{"sim.num_threads": 1})
     cfg.task.observations.critic.terms["action_history"] = ObsTermCfg(params={"length": 2})
     cfg.task.observations.critic.terms["randomized_params"] = ObsTermCfg()
+    cfg.task.observations.critic.terms["joint_pos_rel_history"] = ObsTermCfg(params={"length": 3})
     env = LocomotionEnv(cfg)
     a1, a2 = torch.full((3, 12), 0.1), torch.full((3, 12), -0.2)
     env.step(a1)
@@ -65,7 +66,7 @@ def test_history_terms_hold_the_last_steps_newest_first():
     sl = env.obs_manager.term_slices("critic")["action_history"]
     h = obs["critic"][:, sl].reshape(3, 2, 12)
     assert torch.allclose(h[:, 0], a2) and torch.allclose(h[:, 1], a1)
-    assert env.history.get("joint_pos_rel", 3).shape == (3, 36)
+    assert obs["critic"][:, env.obs_manager.term_slices("critic")["joint_pos_rel_history"]].shape == (3, 36)
 
 
 def test_physical_parameters_are_redrawn_when_an_env_resets():

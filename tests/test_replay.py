@@ -22,7 +22,7 @@ def checkpoint(tmp_path_factory):
 
 
 def _env_and_policy(checkpoint, k):
-    from locomotion.apps.evaluate import load_policy, run_config
+    from locomotion.learn.policy import load_policy, run_config
     from locomotion.env import LocomotionEnv
     cfg = run_config(checkpoint)
     cfg.num_envs, cfg.sim.num_threads = k, 1
@@ -35,7 +35,7 @@ def test_rrd_has_the_scene_and_the_simulators_base_position(checkpoint, tmp_path
     from locomotion.learn.replay import RerunRecorder, rollout
     env, policy = _env_and_policy(checkpoint, 2)
     rec = RerunRecorder(env, tmp_path / "replay.rrd", num_envs=2)
-    steps = rollout(env, policy, 0.5, [rec])
+    steps = rollout(env, policy, 0.5, recorders=[rec])
     assert steps == 25
     final_base = env.sim.qpos[1, :3].numpy().copy()
 
@@ -70,7 +70,7 @@ def test_headless_mp4_has_the_expected_frames_and_size(checkpoint, tmp_path):
         video = VideoRecorder(env, tmp_path / "r.mp4", width=320, height=240)
     except Exception as e:  # no OpenGL at all on this machine
         pytest.skip(f"offscreen rendering unavailable: {e}")
-    rollout(env, policy, 0.4, [video])
+    rollout(env, policy, 0.4, recorders=[video])
     frames = iio.imread(tmp_path / "r.mp4")
     assert frames.shape == (20, 240, 320, 3)
     assert frames.std() > 5  # not a blank image

@@ -123,7 +123,7 @@ def test_reward_sum_is_weighted_and_scaled_by_dt(env_cfg):
     parts = env.reward_manager.last_step
     assert torch.allclose(rew, sum(parts.values()), atol=1e-6)
     r = env.reward_manager
-    name, func, weight, params = r.terms[0]
+    name, func, weight, params, _ = r.terms[0]
     assert torch.allclose(parts[name], func(env, **params) * weight * env.step_dt, atol=1e-6)
 
 

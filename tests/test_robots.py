@@ -36,7 +36,7 @@ def test_robot_stands_for_5_s_under_zero_action_at_its_nominal_height(robot):
 
 
 def test_hexapod_scanner_gives_6_x_52_heights_and_its_feet_carry_its_weight():
-    from locomotion.config import ObsTermCfg
+    from locomotion.terms.observations import ObsTermCfg
     cfg = make_env_cfg(robot="hexapod", num_envs=2, **{"sim.num_threads": 1})
     cfg.task.observations.critic.terms["height_scan_feet"] = ObsTermCfg()
     cfg.task.observations.critic.terms["foot_contact_forces"] = ObsTermCfg()

@@ -6,9 +6,10 @@ import torch
 from omegaconf import OmegaConf
 
 from locomotion import math as lm
-from locomotion.apps import scenarios
-from locomotion.config import ConfigError, EvaluateCfg, validate_evaluate
-from locomotion.envcfg import make_env_cfg
+from locomotion.eval import scenarios
+from locomotion.errors import ConfigError
+from locomotion.eval.config import EvaluateCfg, validate_evaluate
+from locomotion.envcfg import load_env_cfg, make_env_cfg
 
 
 def standing_policy(obs):
@@ -16,12 +17,12 @@ def standing_policy(obs):
 
 
 def train_cfg():
-    return make_env_cfg(num_envs=4, **{"sim.num_threads": 1})
+    return load_env_cfg(make_env_cfg(num_envs=4, **{"sim.num_threads": 1}))
 
 
 def stairs_env(m, h=0.12):
-    t = scenarios._tile_cfg(train_cfg(), "pyramid_stairs", 0.0, {"step_height_min_m": h, "step_height_max_m": h})
-    return scenarios._make_env(train_cfg(), m, t, 5.0, seed=0, threads=1)
+    t = scenarios._tile_cfg(train_cfg(), "pyramid_stairs", 0.0, params={"step_height_min_m": h, "step_height_max_m": h})
+    return scenarios._make_env(train_cfg(), m, t, duration_s=5.0, seed=0, threads=1)
 
 
 def test_place_stands_robots_on_the_ground_at_the_given_pose_and_goals_read_the_stairs():
@@ -59,7 +60,7 @@ def test_a_standing_policy_neither_climbs_nor_falls():
     cfg = OmegaConf.structured(EvaluateCfg(checkpoint="x", envs_per_command=4, num_threads=1, seed=0,
                                            stairs_time_limit_s=2.0, step_heights_m=[0.12]))
     for name in ("stairs_up", "stairs_down"):
-        r = scenarios.evaluate_scenario(standing_policy, train_cfg(), name, cfg)
+        r = scenarios.evaluate_scenario(standing_policy, train_cfg(), name, cfg=cfg)
         row = r["rows"][0]
         assert row["row"] == "step_12cm" and row["envs"] == 4
         assert row["success_rate"] == 0.0 and row["fall_rate"] == 0.0 and math.isnan(row["time_to_goal_s"])
@@ -70,14 +71,14 @@ def test_a_standing_policy_neither_climbs_nor_falls():
 def test_a_hard_lateral_push_topples_a_standing_robot_and_no_push_does_not():
     cfg = OmegaConf.structured(EvaluateCfg(checkpoint="x", envs_per_command=4, num_threads=1, seed=0,
                                            episode_length_s=5.0, speed_m_s=0.0, push_velocities_m_s=[0.0, 4.0]))
-    r = scenarios.evaluate_scenario(standing_policy, train_cfg(), "push", cfg)
+    r = scenarios.evaluate_scenario(standing_policy, train_cfg(), "push", cfg=cfg)
     none, hard = r["rows"]
     assert none["fall_rate"] == 0.0 and none["success_rate"] == 1.0
     assert hard["fall_rate"] >= 0.5
 
 
 def test_friction_rows_set_every_contact_friction():
-    env = scenarios._make_env(train_cfg(), 2, None, 1.0, seed=0, threads=1, friction=[0.3, 0.3])
+    env = scenarios._make_env(train_cfg(), 2, None, duration_s=1.0, seed=0, threads=1, friction=[0.3, 0.3])
     for i in range(2):
         assert torch.allclose(torch.as_tensor(env.sim.batch.get_model(i).geom_friction[:, 0]),
                               torch.tensor(0.3, dtype=torch.float64))
@@ -104,7 +105,7 @@ def test_a_robot_that_reached_the_goal_is_not_counted_as_falling_afterwards():
             e.sim.qvel[:, e.info.base_qvel_adr + 1] += 6.0
             e.sim.qvel[:, e.info.base_qvel_adr + 3] += 20.0
 
-    fell, t_goal, _, _ = scenarios._rollout(env, standing_policy, torch.zeros(n), 0.0, 3.0,
+    fell, t_goal, _, _ = scenarios._rollout(env, standing_policy, torch.zeros(n), speed_m_s=0.0, duration_s=3.0,
                                             goal=lambda e: at_goal, on_step=topple)
     assert t_goal[0] == pytest.approx(env.step_dt) and torch.isnan(t_goal[1])
     assert fell.tolist() == [False, True]

@@ -43,7 +43,7 @@ def test_smoke_train_evaluate_export(tmp_path):
 
 def test_onnx_and_torchscript_agree_with_the_trained_policy(tmp_path):
     import onnxruntime as ort
-    from locomotion.apps.evaluate import load_policy, run_config
+    from locomotion.learn.policy import load_policy, run_config
     from locomotion.env import LocomotionEnv
     run = tmp_path / "run"
     assert _train(run, "max_iterations=1").returncode == 0
@@ -92,7 +92,7 @@ def test_killed_training_resumes_from_its_last_checkpoint(tmp_path):
 
 def test_velocity_grid_fits_the_trained_command_range():
     from omegaconf import OmegaConf
-    from locomotion.apps.evaluate import VELOCITY_GRID, velocity_grid
+    from locomotion.eval.velocity_grid import VELOCITY_GRID, velocity_grid
 
     def cfg(vx, wz):
         return OmegaConf.create({"task": {"commands": {"lin_vel_x": vx, "ang_vel_z": wz}}})

@@ -29,8 +29,11 @@ def one_line(exc: BaseException) -> str:
             line = line.strip()
             if line.startswith("Config search path"):
                 break
-            if line and not line.startswith(("object_type", "reference_type", "To append", "provider=")) \
-                    and line not in msgs:
+            if (
+                line
+                and not line.startswith(("object_type", "reference_type", "To append", "provider="))
+                and line not in msgs
+            ):
                 msgs.append(line)
         e = e.__cause__ or e.__context__
     return "; ".join(msgs) or type(exc).__name__
@@ -44,6 +47,7 @@ def fail(message: str) -> None:
 def check_writable_dir(key: str, path: str) -> None:
     """path (or its nearest existing parent) must be a writable directory."""
     import os
+
     p = Path(path).absolute()
     while not p.exists():
         p = p.parent
@@ -72,8 +76,13 @@ def precheck(config_name: str, argv: list[str], validate: Callable) -> None:
         fail(one_line(e))
 
 
-def run(config_name: str, job: Callable[[DictConfig], object], validate: Callable,
-        prepare: Callable[[DictConfig], None] | None = None) -> None:
+def run(
+    config_name: str,
+    job: Callable[[DictConfig], object],
+    validate: Callable,
+    *,
+    prepare: Callable[[DictConfig], None] | None = None,
+) -> None:
     """The app's main: job(cfg) under hydra.main, cfg validated once. prepare(cfg) runs in the job when
     the precheck has already validated (what validation would have filled in: robot=custom's mapping)."""
     register_schemas()
@@ -102,6 +111,7 @@ def run(config_name: str, job: Callable[[DictConfig], object], validate: Callabl
 def run_dir(cfg, default: str) -> Path:
     """Hydra's output dir for this job (created); outside Hydra (tests) cfg.run_dir or default."""
     from hydra.core.hydra_config import HydraConfig
+
     try:
         path = Path(HydraConfig.get().runtime.output_dir)
     except ValueError:

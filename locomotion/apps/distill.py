@@ -1,7 +1,7 @@
 """`distill`: a DAgger student from a trained teacher (locomotion/learn/distill.py).
 
-    distill teacher=outputs/<teacher run>/model_<it>.pt [max_time_min=45]
-    distill teacher=... resume=outputs/<distill run>/model_<it>.pt
+distill teacher=outputs/<teacher run>/model_<it>.pt [max_time_min=45]
+distill teacher=... resume=outputs/<distill run>/model_<it>.pt
 """
 
 from __future__ import annotations

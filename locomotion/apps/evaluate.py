@@ -18,6 +18,7 @@ from locomotion.eval.config import validate_evaluate
 
 def evaluate(cfg: DictConfig) -> dict:
     from locomotion.eval import evaluate_checkpoint
+
     torch.set_num_threads(int(cfg.torch_threads))
     typed = to_typed(cfg)
     return evaluate_checkpoint(typed.checkpoint, typed)

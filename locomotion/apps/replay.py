@@ -1,5 +1,5 @@
 """`replay`: run a checkpoint for T seconds on K envs and write replay.rrd (open with `rerun replay.rrd`)
-and optionally replay.mp4 (locomotion/learn/replay.py).
+and optionally replay.mp4 (locomotion/eval/replay.py).
 
     replay checkpoint=outputs/<run>/model_199.pt terrain=stairs duration_s=10 num_envs=4 video=true
 """
@@ -10,11 +10,12 @@ from omegaconf import DictConfig
 
 from locomotion.apps._cli import run
 from locomotion.envcfg import to_typed
-from locomotion.learn.replay import validate_replay
+from locomotion.eval.replay import validate_replay
 
 
 def replay(cfg: DictConfig) -> dict:
-    from locomotion.learn.replay import replay as write_replay
+    from locomotion.eval.replay import replay as write_replay
+
     paths = write_replay(to_typed(cfg))
     steps = paths.pop("steps")
     for k, p in paths.items():

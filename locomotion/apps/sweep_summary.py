@@ -4,6 +4,7 @@ Reads every job's overrides (.hydra/overrides.yaml) and final metrics (evaluate'
 the job ran it, else the last row of metrics.csv), prints a ranked Markdown table, and writes
 summary.md, summary.csv and curves.png (learning curves, one line per job) into the sweep dir.
 """
+
 from __future__ import annotations
 
 import csv
@@ -14,9 +15,15 @@ from pathlib import Path
 
 import yaml
 
-KEYS = [("eval_lin_vel_error_m_s", "eval lin err (m/s)"), ("eval_yaw_rate_error_rad_s", "eval yaw err (rad/s)"),
-        ("eval_fall_rate", "eval falls"), ("train_lin_vel_error_m_s", "train lin err (m/s)"),
-        ("mean_return", "return"), ("iterations", "iterations"), ("wall_time_s", "wall s")]
+KEYS = [
+    ("eval_lin_vel_error_m_s", "eval lin err (m/s)"),
+    ("eval_yaw_rate_error_rad_s", "eval yaw err (rad/s)"),
+    ("eval_fall_rate", "eval falls"),
+    ("train_lin_vel_error_m_s", "train lin err (m/s)"),
+    ("mean_return", "return"),
+    ("iterations", "iterations"),
+    ("wall_time_s", "wall s"),
+]
 
 
 def read_job(job: Path) -> dict | None:
@@ -28,15 +35,23 @@ def read_job(job: Path) -> dict | None:
     rows = list(csv.DictReader(open(metrics)))
     last = rows[-1] if rows else {}
     num = lambda v: float(v) if v not in (None, "") else math.nan
-    out = {"job": job.name, "overrides": " ".join(overrides or []) or "(defaults)", "dir": str(job),
-           "iterations": int(num(last.get("iteration", "nan"))) if last else 0,
-           "wall_time_s": num(last.get("wall_time_s")), "mean_return": num(last.get("mean_return")),
-           "train_lin_vel_error_m_s": num(last.get("Metrics/lin_vel_error_m_s"))}
+    out = {
+        "job": job.name,
+        "overrides": " ".join(overrides or []) or "(defaults)",
+        "dir": str(job),
+        "iterations": int(num(last.get("iteration", "nan"))) if last else 0,
+        "wall_time_s": num(last.get("wall_time_s")),
+        "mean_return": num(last.get("mean_return")),
+        "train_lin_vel_error_m_s": num(last.get("Metrics/lin_vel_error_m_s")),
+    }
     ev = job / "eval_velocity_grid.json"
     if ev.is_file():
         s = json.loads(ev.read_text())["summary"]
-        out.update(eval_lin_vel_error_m_s=s["lin_vel_error_m_s"], eval_yaw_rate_error_rad_s=s["yaw_rate_error_rad_s"],
-                   eval_fall_rate=s["fall_rate"])
+        out.update(
+            eval_lin_vel_error_m_s=s["lin_vel_error_m_s"],
+            eval_yaw_rate_error_rad_s=s["yaw_rate_error_rad_s"],
+            eval_fall_rate=s["fall_rate"],
+        )
     return out
 
 
@@ -61,7 +76,9 @@ def to_markdown(jobs) -> str:
         cells = []
         for k, _ in KEYS:
             v = j.get(k, math.nan)
-            cells.append("-" if isinstance(v, float) and math.isnan(v) else (f"{v:.3f}" if isinstance(v, float) else str(v)))
+            cells.append(
+                "-" if isinstance(v, float) and math.isnan(v) else (f"{v:.3f}" if isinstance(v, float) else str(v))
+            )
         lines.append(f"| {i} | {j['job']} | {j['overrides']} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
@@ -87,6 +104,7 @@ def main(argv=None) -> int:
         w.writeheader()
         w.writerows(jobs)
     from locomotion.learn.plots import plot_runs
+
     plot_runs([j["dir"] for j in jobs], sweep / "curves.png", labels=[j["overrides"] for j in jobs])
     print(f"wrote {sweep / 'summary.md'}, {sweep / 'summary.csv'}, {sweep / 'curves.png'}")
     return 0

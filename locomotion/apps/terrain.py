@@ -1,6 +1,6 @@
 """`terrain`: write any terrain config as a mesh (.obj, .stl, .glb) and PNG previews.
 
-    terrain terrain=stairs out_dir=outputs/stairs_preview
+terrain terrain=stairs out_dir=outputs/stairs_preview
 """
 
 from __future__ import annotations

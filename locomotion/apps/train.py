@@ -1,7 +1,7 @@
 """`train`: PPO on the batched env (locomotion/learn/ppo.py).
 
-    train                                   # Go1, flat ground, joystick velocity commands
-    train resume=outputs/<run>/model_99.pt  # continue a (killed) run: iteration, optimizer, normalizer, RNG
+train                                   # Go1, flat ground, joystick velocity commands
+train resume=outputs/<run>/model_99.pt  # continue a (killed) run: iteration, optimizer, normalizer, RNG
 """
 
 from __future__ import annotations
@@ -24,9 +24,11 @@ def train(cfg: DictConfig):
     if not cfg.evaluate_at_end or int(os.environ.get("RANK", "0")) != 0:
         return out
     from locomotion.eval import evaluate_checkpoint
+
     ckpt = max(out.glob("model_*.pt"), key=lambda p: int(p.stem.split("_")[1]))
-    result = evaluate_checkpoint(ckpt, envs_per_command=8, num_threads=int(cfg.sim.num_threads),
-                                 output_json=str(out / "eval_velocity_grid.json"))
+    result = evaluate_checkpoint(
+        ckpt, envs_per_command=8, num_threads=int(cfg.sim.num_threads), output_json=str(out / "eval_velocity_grid.json")
+    )
     value = float(result["summary"][cfg.sweep_metric])
     fall = float(result["summary"]["fall_rate"])
     print(f"evaluate: {cfg.sweep_metric} {value:.4f}, fall rate {fall:.3f}", flush=True)
@@ -39,7 +41,8 @@ def _threads_for_this_job(cfg: DictConfig) -> None:
         hc = HydraConfig.get()
     except ValueError:
         return
-    n_jobs = int(OmegaConf.select(hc, "launcher.n_jobs", default=1) or 1)
+    # HydraConfig.get() is annotated as the HydraConf dataclass but returns its DictConfig node
+    n_jobs = int(OmegaConf.select(hc, "launcher.n_jobs", default=1) or 1)  # pyright: ignore[reportArgumentType]
     if str(hc.mode) != "RunMode.MULTIRUN" or n_jobs <= 1:
         return
     n_jobs = min(n_jobs, os.cpu_count() or 1)

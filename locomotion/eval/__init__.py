@@ -21,12 +21,19 @@ def evaluate_checkpoint(checkpoint, cfg: EvaluateCfg | None = None, **settings) 
     policy, train_cfg = load_checkpoint(checkpoint)
     if cfg.scenario == "velocity_grid":
         result = vg.evaluate_velocity_grid(
-            policy, train_cfg, envs_per_command=cfg.envs_per_command, episode_length_s=cfg.episode_length_s,
-            settle_s=cfg.settle_s, num_threads=cfg.num_threads, seed=cfg.seed,
-            commands=vg.velocity_grid(train_cfg, cfg.command_scale), height_noise_scale=cfg.height_noise_scale)
+            policy,
+            train_cfg,
+            envs_per_command=cfg.envs_per_command,
+            episode_length_s=cfg.episode_length_s,
+            settle_s=cfg.settle_s,
+            num_threads=cfg.num_threads,
+            seed=cfg.seed,
+            commands=vg.velocity_grid(train_cfg, cfg.command_scale),
+            height_noise_scale=cfg.height_noise_scale,
+        )
         table = vg.format_table(result)
     else:
-        result = scenarios.evaluate_scenario(policy, train_cfg, cfg.scenario, cfg)
+        result = scenarios.evaluate_scenario(policy, train_cfg, cfg.scenario, cfg=cfg)
         table = scenarios.format_table(result)
     result["checkpoint"] = str(checkpoint)
     print(table, flush=True)

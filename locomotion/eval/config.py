@@ -36,13 +36,17 @@ class EvaluateCfg:
 
 STAIRS_UP_TIME_LIMIT_S = 10.0  # EvaluateCfg.stairs_time_limit_s=null: the climb's limit
 SCENARIOS = ("velocity_grid", "stairs_up", "stairs_down", "fractal", "blocks", "push", "friction")
-_ROW_BOUNDS = {"step_heights_m": (0.0, 0.5, True), "difficulties": (0.0, 1.0, False),
-               "push_velocities_m_s": (0.0, 10.0, False), "frictions": (0.0, 5.0, True)}  # lo, hi, lo excluded
+_ROW_BOUNDS = {
+    "step_heights_m": (0.0, 0.5, True),
+    "difficulties": (0.0, 1.0, False),
+    "push_velocities_m_s": (0.0, 10.0, False),
+    "frictions": (0.0, 5.0, True),
+}  # lo, hi, lo excluded
 
 
 def validate_evaluate(cfg) -> None:
-    checkpoints.read_checkpoint(cfg.checkpoint)
-    check_choice("scenario", cfg.scenario, SCENARIOS, "scenario")
+    checkpoints.require_file(cfg.checkpoint)
+    check_choice("scenario", cfg.scenario, SCENARIOS, what="scenario")
     check_positive("envs_per_command", cfg.envs_per_command)
     check_positive("episode_length_s", cfg.episode_length_s)
     check_positive("settle_s", cfg.settle_s, allow_zero=True)

@@ -15,6 +15,7 @@ error and time to the goal. Training noise and domain randomization are off unle
                success: no fall in episode_length_s
   friction     fractal at difficulty 1 with every contact's friction set to each value; success: no fall
 """
+
 from __future__ import annotations
 
 import copy
@@ -28,7 +29,7 @@ from omegaconf import OmegaConf
 
 from locomotion import math as lm
 from locomotion.env import LocomotionEnv
-from locomotion.envcfg import CONF_DIR, TerrainSchema
+from locomotion.envcfg import CONF_DIR, TerrainSchema, to_typed
 from locomotion.eval.config import STAIRS_UP_TIME_LIMIT_S, EvaluateCfg
 from locomotion.ground import ground_height_m
 from locomotion.learn.policy import reset_policy
@@ -44,11 +45,12 @@ PUSH_AT_S = 3.0
 def terrain_preset(name: str) -> TerrainSchema:
     """conf/terrain/<name>.yaml as the typed schema."""
     node = OmegaConf.merge(OmegaConf.structured(TerrainSchema), OmegaConf.load(CONF_DIR / "terrain" / f"{name}.yaml"))
-    return OmegaConf.to_object(node)
+    return to_typed(node)
 
 
-def _tile_cfg(train_cfg: TrainCfg, kind: str, difficulty: float, params: dict | None = None,
-              tiles: int = 1) -> TerrainSchema:
+def _tile_cfg(
+    train_cfg: TrainCfg, kind: str, difficulty: float, *, params: dict | None = None, tiles: int = 1
+) -> TerrainSchema:
     """A tiles x tiles grid of one terrain type at one difficulty, with the training terrain's tile geometry
     (conf/terrain/rough.yaml's when the run trained on a plane)."""
     t = train_cfg.terrain
@@ -56,12 +58,30 @@ def _tile_cfg(train_cfg: TrainCfg, kind: str, difficulty: float, params: dict | 
         t = terrain_preset("rough")
     p = {**(t.params.get(kind) or {}), **(params or {})}
     return dataclasses.replace(
-        t, kind="grid", num_rows=tiles, num_cols=tiles, border_m=4.0, proportions={kind: 1.0},
-        params={kind: p}, seed=7, curriculum=False, difficulty_range=[float(difficulty), float(difficulty)])
+        t,
+        kind="grid",
+        num_rows=tiles,
+        num_cols=tiles,
+        border_m=4.0,
+        proportions={kind: 1.0},
+        params={kind: p},
+        seed=7,
+        curriculum=False,
+        difficulty_range=[float(difficulty), float(difficulty)],
+    )
 
 
-def _make_env(train_cfg: TrainCfg, n: int, terrain: TerrainSchema | None, *, duration_s: float, seed: int,
-              threads: int, friction=None, height_noise_scale: float = 1.0) -> LocomotionEnv:
+def _make_env(
+    train_cfg: TrainCfg,
+    n: int,
+    terrain: TerrainSchema | None,
+    *,
+    duration_s: float,
+    seed: int,
+    threads: int,
+    friction=None,
+    height_noise_scale: float = 1.0,
+) -> LocomotionEnv:
     cfg = copy.deepcopy(train_cfg)
     cfg.num_envs, cfg.seed, cfg.sim.num_threads = n, seed, threads
     cfg.task.episode_length_s = duration_s + 1.0  # no time-out inside the window
@@ -74,7 +94,7 @@ def _make_env(train_cfg: TrainCfg, n: int, terrain: TerrainSchema | None, *, dur
     return env
 
 
-def _rollout(env, policy, yaw_target, speed_m_s, duration_s, settle_s=1.0, goal=None, on_step=None):
+def _rollout(env, policy, yaw_target, *, speed_m_s, duration_s, settle_s=1.0, goal=None, on_step=None):
     """Walk forward holding yaw_target; (fell, time_to_goal_s [nan: not reached], mean lin-vel error).
     A robot that reached the goal is done: what happens to it afterwards is not counted."""
     n = env.num_envs
@@ -107,7 +127,7 @@ def _rollout(env, policy, yaw_target, speed_m_s, duration_s, settle_s=1.0, goal=
     return fell, t_goal, err_sum / err_count.clamp(min=1), err_count > 0
 
 
-def _row(name, fell, t_goal, err, has_err, success) -> dict:
+def _row(name, fell, t_goal, *, err, has_err, success) -> dict:
     ok = success & ~torch.isnan(t_goal) if t_goal is not None else success
     reached = t_goal[~torch.isnan(t_goal)] if t_goal is not None else torch.zeros(0)
     return {
@@ -137,6 +157,7 @@ def on_ground_level(env, step_height_m: float) -> torch.Tensor:
 @dataclass
 class _Setup:
     """What every row of a scenario shares: the policy, its training config and the EvaluateCfg's settings."""
+
     policy: Any
     train_cfg: Any
     envs: int
@@ -146,21 +167,30 @@ class _Setup:
     height_noise_scale: float
 
     def make_env(self, terrain, duration_s: float, friction=None):
-        return _make_env(self.train_cfg, self.envs, terrain, duration_s=duration_s, seed=self.seed,
-                         threads=self.threads, friction=friction, height_noise_scale=self.height_noise_scale)
+        return _make_env(
+            self.train_cfg,
+            self.envs,
+            terrain,
+            duration_s=duration_s,
+            seed=self.seed,
+            threads=self.threads,
+            friction=friction,
+            height_noise_scale=self.height_noise_scale,
+        )
 
 
-def _stairs(su: _Setup, up: bool, step_height_m: float, limit_s: float):
+def _stairs(su: _Setup, *, up: bool, step_height_m: float, limit_s: float):
     h, m, seed = float(step_height_m), su.envs, su.seed
-    terrain = _tile_cfg(su.train_cfg, "pyramid_stairs", 0.0, {"step_height_min_m": h, "step_height_max_m": h})
+    terrain = _tile_cfg(su.train_cfg, "pyramid_stairs", 0.0, params={"step_height_min_m": h, "step_height_max_m": h})
     env = su.make_env(terrain, limit_s)
+    assert env.terrain is not None  # a stairs tile
     centre = torch.as_tensor(env.terrain.origins_w[0, 0, :2], dtype=torch.float32)
     top_m = float(env.terrain.height_range[1])
     side = torch.arange(m) % 4  # approach from all four sides
     out = torch.stack([torch.cos(side * math.pi / 2), torch.sin(side * math.pi / 2)], 1)
     across = torch.stack([-out[:, 1], out[:, 0]], 1)
     g = torch.Generator().manual_seed(seed)
-    jitter = (2 * torch.rand(m, 1, generator=g) - 1)
+    jitter = 2 * torch.rand(m, 1, generator=g) - 1
     if up:
         r = env.terrain.tile_size_m / 2 + STAIRS_SPAWN_OUTSIDE_M
         xy, yaw = centre + r * out + 0.3 * jitter * across, side * math.pi / 2 + math.pi
@@ -168,32 +198,39 @@ def _stairs(su: _Setup, up: bool, step_height_m: float, limit_s: float):
         xy, yaw = centre + 0.2 * jitter * across, side * math.pi / 2
     env.place(torch.arange(m), xy, yaw.float())
     goal = (lambda e: on_top_platform(e, top_m, h)) if up else (lambda e: on_ground_level(e, h))
-    fell, t_goal, err, has = _rollout(env, su.policy, yaw.float(), su.speed_m_s, limit_s, goal=goal)
-    return _row(f"step_{100 * h:.0f}cm", fell, t_goal, err, has, ~fell)
+    fell, t_goal, err, has = _rollout(
+        env, su.policy, yaw.float(), speed_m_s=su.speed_m_s, duration_s=limit_s, goal=goal
+    )
+    return _row(f"step_{100 * h:.0f}cm", fell, t_goal, err=err, has_err=has, success=~fell)
 
 
-def _survive(su: _Setup, kind, difficulty: float, duration_s: float, friction=None, push=None):
+def _survive(su: _Setup, kind, difficulty: float, *, duration_s: float, friction=None, push=None):
     m, seed = su.envs, su.seed
     terrain = None if kind is None else _tile_cfg(su.train_cfg, kind, difficulty, tiles=3)
     env = su.make_env(terrain, duration_s, friction=None if friction is None else [friction, friction])
     g = torch.Generator().manual_seed(seed)
     yaw = (2 * torch.rand(m, generator=g) - 1) * math.pi
-    centre = (torch.zeros(m, 2) if env.terrain is None
-              else torch.as_tensor(env.terrain.origins_w[1, 1, :2], dtype=torch.float32).repeat(m, 1))
+    centre = (
+        torch.zeros(m, 2)
+        if env.terrain is None
+        else torch.as_tensor(env.terrain.origins_w[1, 1, :2], dtype=torch.float32).repeat(m, 1)
+    )
     env.place(torch.arange(m), centre, yaw)
     on_step = None
     if push is not None:
         sign = torch.where(torch.rand(m, generator=g) < 0.5, -1.0, 1.0)
         at = int(round(PUSH_AT_S / env.step_dt))
 
-        def on_step(e, k):
+        def kick_at_push_time(e, k):
             if k == at:  # a kick along the base's lateral axis
                 y = lm.yaw_from_quat(e.state.base_quat_w)
                 v = e.info.base_qvel_adr
                 kick = push * sign[:, None] * torch.stack([-torch.sin(y), torch.cos(y)], 1)
-                e.sim.qvel[:, v:v + 2] += kick.double()
+                e.sim.qvel[:, v : v + 2] += kick.double()
 
-    fell, _, err, has = _rollout(env, su.policy, yaw, su.speed_m_s, duration_s, on_step=on_step)
+        on_step = kick_at_push_time
+
+    fell, _, err, has = _rollout(env, su.policy, yaw, speed_m_s=su.speed_m_s, duration_s=duration_s, on_step=on_step)
     return fell, err, has
 
 
@@ -204,33 +241,36 @@ def stairs_time_limit_s(cfg, scenario: str) -> float:
     return STAIRS_UP_TIME_LIMIT_S if scenario == "stairs_up" else float(cfg.episode_length_s)
 
 
-def evaluate_scenario(policy, train_cfg: TrainCfg, scenario: str, cfg: EvaluateCfg) -> dict:
+def evaluate_scenario(policy, train_cfg: TrainCfg, scenario: str, *, cfg: EvaluateCfg) -> dict:
     """Rows for one terrain scenario; cfg: the EvaluateCfg (row values, speed, time limits, envs per row)."""
-    su = _Setup(policy, train_cfg, cfg.envs_per_command, cfg.speed_m_s, cfg.seed, cfg.num_threads,
-                cfg.height_noise_scale)
+    su = _Setup(
+        policy, train_cfg, cfg.envs_per_command, cfg.speed_m_s, cfg.seed, cfg.num_threads, cfg.height_noise_scale
+    )
     t = cfg.episode_length_s
     rows = []
     if scenario in ("stairs_up", "stairs_down"):
         limit = stairs_time_limit_s(cfg, scenario)
         for h in cfg.step_heights_m:
-            rows.append(_stairs(su, scenario == "stairs_up", h, limit))
+            rows.append(_stairs(su, up=scenario == "stairs_up", step_height_m=h, limit_s=limit))
     elif scenario in ("fractal", "blocks"):
         kind = "fractal" if scenario == "fractal" else "discrete_blocks"
         for d in cfg.difficulties:
-            fell, err, has = _survive(su, kind, d, t)
-            rows.append(_row(f"difficulty_{d:g}", fell, None, err, has, ~fell))
+            fell, err, has = _survive(su, kind, d, duration_s=t)
+            rows.append(_row(f"difficulty_{d:g}", fell, None, err=err, has_err=has, success=~fell))
     elif scenario == "push":
         for p in cfg.push_velocities_m_s:
-            fell, err, has = _survive(su, None, 0.0, t, push=p)
-            rows.append(_row(f"push_{p:g}_m_s", fell, None, err, has, ~fell))
+            fell, err, has = _survive(su, None, 0.0, duration_s=t, push=p)
+            rows.append(_row(f"push_{p:g}_m_s", fell, None, err=err, has_err=has, success=~fell))
     elif scenario == "friction":
         for mu in cfg.frictions:
-            fell, err, has = _survive(su, "fractal", 1.0, t, friction=mu)
-            rows.append(_row(f"friction_{mu:g}", fell, None, err, has, ~fell))
+            fell, err, has = _survive(su, "fractal", 1.0, duration_s=t, friction=mu)
+            rows.append(_row(f"friction_{mu:g}", fell, None, err=err, has_err=has, success=~fell))
     else:
         raise ValueError(f"unknown scenario {scenario!r}; known: {', '.join(TERRAIN_SCENARIOS)}")
-    summary = {"success_rate": sum(r["success_rate"] for r in rows) / len(rows),
-               "fall_rate": sum(r["fall_rate"] for r in rows) / len(rows)}
+    summary = {
+        "success_rate": sum(r["success_rate"] for r in rows) / len(rows),
+        "fall_rate": sum(r["fall_rate"] for r in rows) / len(rows),
+    }
     out = {"scenario": scenario, "rows": rows, "summary": summary}
     if scenario in ("stairs_up", "stairs_down"):
         out["time_limit_s"] = stairs_time_limit_s(cfg, scenario)
@@ -239,10 +279,15 @@ def evaluate_scenario(policy, train_cfg: TrainCfg, scenario: str, cfg: EvaluateC
 
 def format_table(result) -> str:
     limit = f" (within {result['time_limit_s']:g} s)" if "time_limit_s" in result else ""
-    lines = [f"scenario: {result['scenario']}{limit}",
-             "| row | success | falls | lin err (m/s) | time to goal (s) | envs |", "|---|---|---|---|---|---|"]
+    lines = [
+        f"scenario: {result['scenario']}{limit}",
+        "| row | success | falls | lin err (m/s) | time to goal (s) | envs |",
+        "|---|---|---|---|---|---|",
+    ]
     for r in result["rows"]:
         t = "-" if math.isnan(r["time_to_goal_s"]) else f"{r['time_to_goal_s']:.1f}"
-        lines.append(f"| {r['row']} | {100 * r['success_rate']:.1f} % | {100 * r['fall_rate']:.1f} % | "
-                     f"{r['lin_vel_error_m_s']:.3f} | {t} | {r['envs']} |")
+        lines.append(
+            f"| {r['row']} | {100 * r['success_rate']:.1f} % | {100 * r['fall_rate']:.1f} % | "
+            f"{r['lin_vel_error_m_s']:.3f} | {t} | {r['envs']} |"
+        )
     return "\n".join(lines)

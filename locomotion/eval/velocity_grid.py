@@ -50,9 +50,18 @@ def velocity_grid(train_cfg: TrainCfg, lin_scale: float | None = None) -> list:
     return grid
 
 
-def evaluate_velocity_grid(policy, train_cfg: TrainCfg, *, envs_per_command: int = 32,
-                           episode_length_s: float = 20.0, settle_s: float = 1.0, num_threads: int = 0,
-                           seed: int = 1, commands=VELOCITY_GRID, height_noise_scale: float = 1.0) -> dict:
+def evaluate_velocity_grid(
+    policy,
+    train_cfg: TrainCfg,
+    *,
+    envs_per_command: int = 32,
+    episode_length_s: float = 20.0,
+    settle_s: float = 1.0,
+    num_threads: int = 0,
+    seed: int = 1,
+    commands=VELOCITY_GRID,
+    height_noise_scale: float = 1.0,
+) -> dict:
     """Tracking errors, falls, torque, cost of transport and air time per command, robots that fell excluded
     from the metrics; training noise off, a student's height noise at height_noise_scale."""
     cfg = copy.deepcopy(train_cfg)
@@ -103,21 +112,27 @@ def evaluate_velocity_grid(policy, train_cfg: TrainCfg, *, envs_per_command: int
         k = int(ok.sum()) * count  # metrics average over the envs that never fell
         nan = float("nan")
         v = speed[sl].sum().item() / k if k else nan
-        rows.append({
-            "command": name, "vx": vx, "vy": vy, "yaw_rate": wz,
-            "lin_vel_error_m_s": lin_err[sl].sum().item() / k if k else nan,
-            "yaw_rate_error_rad_s": yaw_err[sl].sum().item() / k if k else nan,
-            "fall_rate": fell[sl].float().mean().item(),
-            "mean_abs_torque_Nm": torque[sl].sum().item() / k if k else nan,
-            "cost_of_transport": (power[sl].sum().item() / k) / (weight * v) if k and v > 0.05 else nan,
-            "air_time_fraction": (air[sl].sum(0) / k).tolist() if k else [nan] * env.info.num_legs,
-        })
+        rows.append(
+            {
+                "command": name,
+                "vx": vx,
+                "vy": vy,
+                "yaw_rate": wz,
+                "lin_vel_error_m_s": lin_err[sl].sum().item() / k if k else nan,
+                "yaw_rate_error_rad_s": yaw_err[sl].sum().item() / k if k else nan,
+                "fall_rate": fell[sl].float().mean().item(),
+                "mean_abs_torque_Nm": torque[sl].sum().item() / k if k else nan,
+                "cost_of_transport": (power[sl].sum().item() / k) / (weight * v) if k and v > 0.05 else nan,
+                "air_time_fraction": (air[sl].sum(0) / k).tolist() if k else [nan] * env.info.num_legs,
+            }
+        )
     moving = [r for r in rows if abs(r["vx"]) <= 1.0 and (r["vx"], r["vy"]) != (0.0, 0.0)]
     summary = {  # NaN if every env of some command fell: then the fall rate is the story
         "lin_vel_error_m_s": float(np.mean([r["lin_vel_error_m_s"] for r in moving])),
         "yaw_rate_error_rad_s": float(np.mean([r["yaw_rate_error_rad_s"] for r in rows])),
         "fall_rate": float(fell.float().mean().item()),
-        "envs": n, "episode_length_s": episode_length_s,
+        "envs": n,
+        "episode_length_s": episode_length_s,
     }
     return {"rows": rows, "summary": summary}
 
@@ -128,25 +143,13 @@ def format_table(result) -> str:
     for r in result["rows"]:
         air = " ".join(f"{a:.2f}" for a in r["air_time_fraction"])
         cot = "-" if math.isnan(r["cost_of_transport"]) else f"{r['cost_of_transport']:.2f}"
-        lines.append(f"| {r['command']} | {r['lin_vel_error_m_s']:.3f} | {r['yaw_rate_error_rad_s']:.3f} | "
-                     f"{100 * r['fall_rate']:.1f} % | {r['mean_abs_torque_Nm']:.2f} | {cot} | {air} |")
+        lines.append(
+            f"| {r['command']} | {r['lin_vel_error_m_s']:.3f} | {r['yaw_rate_error_rad_s']:.3f} | "
+            f"{100 * r['fall_rate']:.1f} % | {r['mean_abs_torque_Nm']:.2f} | {cot} | {air} |"
+        )
     s = result["summary"]
-    lines.append(f"| **summary** | {s['lin_vel_error_m_s']:.3f} | {s['yaw_rate_error_rad_s']:.3f} | "
-                 f"{100 * s['fall_rate']:.1f} % | | | |")
-    return "\n".join(lines)
-
-
-
-
-def format_table(result) -> str:
-    head = "| command | lin err (m/s) | yaw err (rad/s) | falls | mean abs torque (N m) | CoT | air-time fraction per foot |"
-    lines = [head, "|---|---|---|---|---|---|---|"]
-    for r in result["rows"]:
-        air = " ".join(f"{a:.2f}" for a in r["air_time_fraction"])
-        cot = "-" if math.isnan(r["cost_of_transport"]) else f"{r['cost_of_transport']:.2f}"
-        lines.append(f"| {r['command']} | {r['lin_vel_error_m_s']:.3f} | {r['yaw_rate_error_rad_s']:.3f} | "
-                     f"{100 * r['fall_rate']:.1f} % | {r['mean_abs_torque_Nm']:.2f} | {cot} | {air} |")
-    s = result["summary"]
-    lines.append(f"| **summary** | {s['lin_vel_error_m_s']:.3f} | {s['yaw_rate_error_rad_s']:.3f} | "
-                 f"{100 * s['fall_rate']:.1f} % | | | |")
+    lines.append(
+        f"| **summary** | {s['lin_vel_error_m_s']:.3f} | {s['yaw_rate_error_rad_s']:.3f} | "
+        f"{100 * s['fall_rate']:.1f} % | | | |"
+    )
     return "\n".join(lines)

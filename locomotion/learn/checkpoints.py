@@ -27,10 +27,14 @@ def atomic_save(obj, path: str | Path) -> None:
     os.replace(tmp, path)
 
 
-def read_checkpoint(path: str | Path, key: str = "checkpoint") -> dict:
-    """The checkpoint's dict; a missing or unreadable file is a ConfigError on `key`."""
+def require_file(path: str | Path, key: str = "checkpoint") -> None:
     if not Path(path).is_file():
         raise ConfigError(key, f"checkpoint not found: {path}")
+
+
+def read_checkpoint(path: str | Path, key: str = "checkpoint") -> dict:
+    """The checkpoint's dict; a missing or unreadable file is a ConfigError on `key`."""
+    require_file(path, key)
     try:
         d = torch.load(str(path), map_location="cpu", weights_only=False)
     except Exception as e:
@@ -48,4 +52,8 @@ def stored_config(path: str | Path, key: str = "checkpoint") -> dict:
 def run_config_node(path: str | Path, key: str = "checkpoint") -> DictConfig:
     """The run's config: stored inside the checkpoint, else its run dir's config.yaml (older runs)."""
     stored = stored_config(path, key)
-    return OmegaConf.create(stored) if stored else OmegaConf.load(Path(path).parent / "config.yaml")
+    if stored:
+        return OmegaConf.create(stored)
+    node = OmegaConf.load(Path(path).parent / "config.yaml")
+    assert isinstance(node, DictConfig), f"{Path(path).parent / 'config.yaml'} is not a mapping"
+    return node

@@ -16,7 +16,7 @@ from pathlib import Path
 import torch
 from omegaconf import MISSING, DictConfig, OmegaConf
 
-from locomotion.envcfg import to_typed
+from locomotion.envcfg import to_plain_dict, to_typed
 from locomotion.errors import ConfigError, check_choice, check_fraction, check_positive
 from locomotion.learn import checkpoints
 from locomotion.learn.ppo import TrainCfg, checkpoint_train_cfg, rsl_rl_cfg
@@ -80,9 +80,11 @@ STUDENT_GROUPS = ("policy", "teacher", "reconstruction")  # policy: the student'
 
 def _layout(group) -> list:
     """What fixes a group's columns: term names, functions, params, scales and clips (not noise)."""
-    g = OmegaConf.to_container(group, resolve=True) if OmegaConf.is_config(group) else dict(group)
-    return [(name, t.get("func") or name, t.get("params") or {}, float(t.get("scale", 1.0)), t.get("clip"))
-            for name, t in g["terms"].items()]
+    g = to_plain_dict(group) if OmegaConf.is_config(group) else dict(group)
+    return [
+        (name, t.get("func") or name, t.get("params") or {}, float(t.get("scale", 1.0)), t.get("clip"))
+        for name, t in g["terms"].items()
+    ]
 
 
 def check_teacher_layout(student_teacher_group, teacher_policy_group) -> None:
@@ -90,15 +92,19 @@ def check_teacher_layout(student_teacher_group, teacher_policy_group) -> None:
     mine, theirs = _layout(student_teacher_group), _layout(teacher_policy_group)
     if mine == theirs:
         return
-    for i, (a, b) in enumerate(zip(mine, theirs)):
+    for i, (a, b) in enumerate(zip(mine, theirs, strict=False)):  # a length mismatch is reported below
         if a != b:
-            raise ConfigError(f"observations.teacher.terms.{a[0]}",
-                              f"term {i} differs from the teacher's policy observation {b[0]!r} "
-                              f"(func, params, scale, clip {b[1:]} vs {a[1:]})")
+            raise ConfigError(
+                f"observations.teacher.terms.{a[0]}",
+                f"term {i} differs from the teacher's policy observation {b[0]!r} "
+                f"(func, params, scale, clip {b[1:]} vs {a[1:]})",
+            )
     longer, n = ("student config", len(mine)) if len(mine) > len(theirs) else ("teacher", len(theirs))
-    raise ConfigError("observations.teacher.terms",
-                      f"{len(mine)} terms, the teacher's policy group has {len(theirs)} "
-                      f"(first unmatched in the {longer}: term {min(len(mine), len(theirs))} of {n})")
+    raise ConfigError(
+        "observations.teacher.terms",
+        f"{len(mine)} terms, the teacher's policy group has {len(theirs)} "
+        f"(first unmatched in the {longer}: term {min(len(mine), len(theirs))} of {n})",
+    )
 
 
 def validate_distill(cfg) -> None:
@@ -120,8 +126,11 @@ def validate_distill(cfg) -> None:
     for k in ("num_steps_per_env", "num_learning_epochs", "gradient_length", "learning_rate"):
         check_positive(f"algo.{k}", a[k])
     if (a.num_steps_per_env * a.num_learning_epochs) % a.gradient_length:
-        raise ConfigError("algo.gradient_length", f"{a.gradient_length} must divide num_steps_per_env x "
-                                                  f"num_learning_epochs = {a.num_steps_per_env * a.num_learning_epochs}")
+        raise ConfigError(
+            "algo.gradient_length",
+            f"{a.gradient_length} must divide num_steps_per_env x "
+            f"num_learning_epochs = {a.num_steps_per_env * a.num_learning_epochs}",
+        )
     for k in ("privileged_loss_coef", "heights_loss_coef"):
         check_positive(f"algo.{k}", a[k], allow_zero=True)
     check_fraction("algo.beta", a.beta)
@@ -129,12 +138,13 @@ def validate_distill(cfg) -> None:
     check_choice("student.rnn_type", cfg.student.rnn_type, ("gru", "lstm"))
     check_positive("student.init_noise_std", cfg.student.init_noise_std)
     if cfg.resume is not None:
-        checkpoints.read_checkpoint(cfg.resume, "resume")
+        checkpoints.require_file(cfg.resume, "resume")
 
 
 def student_env_cfg(dcfg: DistillCfg, teacher_cfg: TrainCfg) -> TrainCfg:
     """The teacher's env config with the student's observation groups, envs and seed."""
     import copy
+
     cfg = copy.deepcopy(teacher_cfg)
     cfg.num_envs, cfg.seed, cfg.sim.num_threads = dcfg.num_envs, dcfg.seed, dcfg.num_threads
     cfg.task.observations = copy.deepcopy(dcfg.observations)  # replaces the teacher's groups (same schema)
@@ -146,11 +156,12 @@ def rsl_rl_distill_cfg(dcfg: DistillCfg, teacher_cfg: TrainCfg, env) -> dict:
     sl = env.obs_manager.term_slices("reconstruction")[dcfg.heights_term]
     student = {
         "class_name": "locomotion.learn.student:" + ("BeliefStudent" if st.recurrent else "BeliefStudentMLP"),
-        "hidden_dims": list(st.hidden_dims), "activation": st.activation,
-        "obs_normalization": st.obs_normalization, "decoder_hidden_dims": list(st.decoder_hidden_dims),
+        "hidden_dims": list(st.hidden_dims),
+        "activation": st.activation,
+        "obs_normalization": st.obs_normalization,
+        "decoder_hidden_dims": list(st.decoder_hidden_dims),
         "reconstruction_group": "reconstruction",
-        "distribution_cfg": {"class_name": "GaussianDistribution", "init_std": st.init_noise_std,
-                             "std_type": "scalar"},
+        "distribution_cfg": {"class_name": "GaussianDistribution", "init_std": st.init_noise_std, "std_type": "scalar"},
     }
     if st.recurrent:
         student.update(rnn_type=st.rnn_type, rnn_hidden_dim=st.rnn_hidden_dim, rnn_num_layers=st.rnn_num_layers)
@@ -158,13 +169,21 @@ def rsl_rl_distill_cfg(dcfg: DistillCfg, teacher_cfg: TrainCfg, env) -> dict:
         "num_steps_per_env": a.num_steps_per_env,
         "save_interval": dcfg.save_interval,
         "obs_groups": {"student": ["policy"], "teacher": ["teacher"]},
-        "algorithm": {"class_name": "locomotion.learn.student:BeliefDistillation",
-                      "num_learning_epochs": a.num_learning_epochs, "gradient_length": a.gradient_length,
-                      "learning_rate": a.learning_rate, "max_grad_norm": a.max_grad_norm,
-                      "loss_type": a.loss_type, "privileged_loss_coef": a.privileged_loss_coef,
-                      "heights_loss_coef": a.heights_loss_coef, "heights_columns": [sl.start, sl.stop],
-                      "reconstruction_group": "reconstruction", "beta": a.beta,
-                      "beta_decay": a.beta_decay, "use_mixed_precision": a.use_mixed_precision},
+        "algorithm": {
+            "class_name": "locomotion.learn.student:BeliefDistillation",
+            "num_learning_epochs": a.num_learning_epochs,
+            "gradient_length": a.gradient_length,
+            "learning_rate": a.learning_rate,
+            "max_grad_norm": a.max_grad_norm,
+            "loss_type": a.loss_type,
+            "privileged_loss_coef": a.privileged_loss_coef,
+            "heights_loss_coef": a.heights_loss_coef,
+            "heights_columns": [sl.start, sl.stop],
+            "reconstruction_group": "reconstruction",
+            "beta": a.beta,
+            "beta_decay": a.beta_decay,
+            "use_mixed_precision": a.use_mixed_precision,
+        },
         "student": student,
         "teacher": rsl_rl_cfg(teacher_cfg)["actor"],
         "run_name": dcfg.run_name,
@@ -183,12 +202,19 @@ def build(dcfg: DistillCfg, teacher_cfg: TrainCfg, log_dir=None):
     """(env, runner) for a distillation config; the teacher's weights are not loaded here."""
     from locomotion.env import LocomotionEnv
     from locomotion.learn.runner import Runner
+
     env_cfg = student_env_cfg(dcfg, teacher_cfg)
     env = LocomotionEnv(env_cfg)
-    runner = Runner(env, rsl_rl_distill_cfg(dcfg, teacher_cfg, env), log_dir=log_dir,
-                    resolved_cfg=OmegaConf.to_container(OmegaConf.structured(env_cfg), resolve=True))
-    runner.extra_infos = {"distill": OmegaConf.to_container(OmegaConf.structured(dcfg), resolve=True),
-                          "teacher_config": OmegaConf.to_container(OmegaConf.structured(teacher_cfg), resolve=True)}
+    runner = Runner(
+        env,
+        rsl_rl_distill_cfg(dcfg, teacher_cfg, env),
+        log_dir=log_dir,
+        resolved_cfg=to_plain_dict(OmegaConf.structured(env_cfg)),
+    )
+    runner.extra_infos = {
+        "distill": OmegaConf.to_container(OmegaConf.structured(dcfg), resolve=True),
+        "teacher_config": OmegaConf.to_container(OmegaConf.structured(teacher_cfg), resolve=True),
+    }
     return env, runner
 
 
@@ -205,16 +231,19 @@ def distill(cfg: DictConfig, run_dir: Path) -> Path:
         print(f"resumed from {dcfg.resume} at iteration {runner.current_learning_iteration}", flush=True)
     else:
         runner.load(dcfg.teacher, load_cfg={"teacher": True, "iteration": False})
+    from rsl_rl.algorithms import Distillation
+
+    assert isinstance(runner.alg, Distillation)  # rsl_rl_distill_cfg's algorithm
     if not runner.alg.teacher_loaded:
         raise RuntimeError(f"teacher weights not loaded from {dcfg.teacher}")
 
     def on_iteration(it: int) -> None:
         env.set_height_noise_scale(noise_scale(dcfg, it))
+
     runner.on_iteration = on_iteration
     on_iteration(runner.current_learning_iteration)
     startup = time.time() - t_start
-    print(f"run dir {run_dir} | student of {dcfg.teacher} | {env.num_envs} envs | start-up {startup:.1f} s",
-          flush=True)
+    print(f"run dir {run_dir} | student of {dcfg.teacher} | {env.num_envs} envs | start-up {startup:.1f} s", flush=True)
     t_learn = time.time()
     runner.learn_until(dcfg.max_iterations, None if dcfg.max_time_min is None else 60.0 * dcfg.max_time_min)
     wall = time.time() - t_learn

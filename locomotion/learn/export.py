@@ -1,4 +1,5 @@
 """Export a trained policy, observation normalizer included, as TorchScript and ONNX (dynamic batch)."""
+
 from __future__ import annotations
 
 import copy
@@ -27,6 +28,14 @@ def export_policy(actor, obs_dim: int, out_dir: str | Path) -> dict:
     module = _Policy(actor)
     torch.jit.script(module).save(str(out / "policy.pt"))
     dummy = torch.zeros(1, obs_dim)
-    torch.onnx.export(module, (dummy,), str(out / "policy.onnx"), input_names=["obs"], output_names=["actions"],
-                      dynamic_axes={"obs": {0: "batch"}, "actions": {0: "batch"}}, opset_version=17, dynamo=False)
+    torch.onnx.export(
+        module,
+        (dummy,),
+        str(out / "policy.onnx"),
+        input_names=["obs"],
+        output_names=["actions"],
+        dynamic_axes={"obs": {0: "batch"}, "actions": {0: "batch"}},
+        opset_version=17,
+        dynamo=False,
+    )
     return {"torchscript": str(out / "policy.pt"), "onnx": str(out / "policy.onnx")}

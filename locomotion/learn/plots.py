@@ -1,4 +1,5 @@
 """Training curves from a run's metrics.csv, as PNGs (`plot-run outputs/<run>`)."""
+
 from __future__ import annotations
 
 import csv
@@ -16,23 +17,30 @@ def read_metrics(run_dir: str | Path) -> dict:
     return cols
 
 
-RUN_PANELS = [("mean_return", "mean return"), ("Metrics/lin_vel_error_m_s", "lin-vel error (m/s)"),
-              ("Metrics/ang_vel_error_rad_s", "yaw-rate error (rad/s)"), ("mean_episode_length", "episode length")]
+RUN_PANELS = [
+    ("mean_return", "mean return"),
+    ("Metrics/lin_vel_error_m_s", "lin-vel error (m/s)"),
+    ("Metrics/ang_vel_error_rad_s", "yaw-rate error (rad/s)"),
+    ("mean_episode_length", "episode length"),
+]
 
 
-def plot_runs(run_dirs, out_png: str | Path, labels=None, x: str = "wall_time_s", panels=RUN_PANELS,
-              log_y: tuple = ()) -> Path:
+def plot_runs(
+    run_dirs, out_png: str | Path, *, labels=None, x: str = "wall_time_s", panels=RUN_PANELS, log_y: tuple = ()
+) -> Path:
     """One panel per (metrics column, title) against wall-clock minutes (or another column, e.g. env_steps);
     by default return, lin/yaw tracking error and episode length. log_y: columns drawn on a log axis."""
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
     fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 3.4))
     for i, run in enumerate(run_dirs):
         m = read_metrics(run)
         label = labels[i] if labels else Path(run).name
         xs = [v / 60 for v in m[x]] if x == "wall_time_s" else m[x]
-        for ax, (key, title) in zip(axes, panels):
+        for ax, (key, title) in zip(axes, panels, strict=True):
             if key in m:
                 ax.plot(xs, m[key], label=label)
             ax.set_title(title)
@@ -52,8 +60,10 @@ def plot_runs(run_dirs, out_png: str | Path, labels=None, x: str = "wall_time_s"
 def plot_terms(run_dir: str | Path, out_png: str | Path) -> Path:
     """Each reward term's per-second episode contribution, and terrain levels if any."""
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
     m = read_metrics(run_dir)
     xs = [v / 60 for v in m["wall_time_s"]]
     fig, axes = plt.subplots(1, 2, figsize=(11, 3.8))

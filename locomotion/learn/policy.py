@@ -22,6 +22,7 @@ def load_policy(checkpoint: str | Path, env, train_cfg: TrainCfg):
     """The deterministic policy of a checkpoint, on env. A recurrent student keeps its hidden state
     between calls; `policy.reset()` clears it."""
     from locomotion.learn.runner import Runner
+
     ckpt = checkpoints.read_checkpoint(checkpoint)
     if "student_state_dict" in ckpt:
         infos = ckpt["infos"]
@@ -31,8 +32,7 @@ def load_policy(checkpoint: str | Path, env, train_cfg: TrainCfg):
         runner.load(str(checkpoint), load_cfg={"student": True, "teacher": True, "iteration": False})
     else:
         runner = Runner(env, rsl_rl_cfg(train_cfg), log_dir=None)
-        runner.load(str(checkpoint), load_cfg={"actor": True, "critic": False, "optimizer": False,
-                                               "iteration": False})
+        runner.load(str(checkpoint), load_cfg={"actor": True, "critic": False, "optimizer": False, "iteration": False})
     return runner.get_inference_policy()
 
 
@@ -47,6 +47,7 @@ def load_checkpoint(checkpoint: str | Path):
     import copy
 
     from locomotion.env import LocomotionEnv
+
     train_cfg = run_config(checkpoint)
     probe_cfg = copy.deepcopy(train_cfg)
     probe_cfg.num_envs = 1

@@ -15,7 +15,7 @@ from typing import Any
 import torch
 from omegaconf import DictConfig, OmegaConf
 
-from locomotion.envcfg import EnvCfg, to_typed, validate_env
+from locomotion.envcfg import EnvCfg, to_plain_dict, to_typed, validate_env
 from locomotion.errors import ConfigError, check_positive
 from locomotion.learn import checkpoints
 
@@ -53,9 +53,23 @@ class TrainCfg(EnvCfg):
     save_rank_weights: bool = False  # torchrun: every process writes rank<r>_actor.pt at the end (to check sync)
 
 
-PPO_KEYS = {"num_learning_epochs", "num_mini_batches", "clip_param", "gamma", "lam", "value_loss_coef",
-            "entropy_coef", "learning_rate", "max_grad_norm", "optimizer", "use_clipped_value_loss", "schedule",
-            "desired_kl", "normalize_advantage_per_mini_batch", "use_mixed_precision"}
+PPO_KEYS = {
+    "num_learning_epochs",
+    "num_mini_batches",
+    "clip_param",
+    "gamma",
+    "lam",
+    "value_loss_coef",
+    "entropy_coef",
+    "learning_rate",
+    "max_grad_norm",
+    "optimizer",
+    "use_clipped_value_loss",
+    "schedule",
+    "desired_kl",
+    "normalize_advantage_per_mini_batch",
+    "use_mixed_precision",
+}
 
 
 def validate_algo(a: AlgoCfg, samples_per_iteration: int) -> None:
@@ -79,8 +93,9 @@ def check_checkpoint_robot(key: str, path: str, robot_name: str) -> None:
     """A checkpoint to resume or start from was trained on this robot."""
     other = checkpoints.stored_config(path, key)
     if other and other.get("robot", {}).get("name") not in (None, robot_name):
-        raise ConfigError(key, f"checkpoint was trained on robot {other['robot']['name']!r}, "
-                               f"this run is robot {robot_name!r}")
+        raise ConfigError(
+            key, f"checkpoint was trained on robot {other['robot']['name']!r}, this run is robot {robot_name!r}"
+        )
 
 
 def validate_train(cfg) -> None:
@@ -104,17 +119,26 @@ def validate_train(cfg) -> None:
 
 def checkpoint_train_cfg(path: str | Path, key: str = "checkpoint") -> DictConfig:
     """The resolved training config of a `train` checkpoint, against the TrainCfg schema."""
-    return OmegaConf.merge(OmegaConf.structured(TrainCfg), checkpoints.run_config_node(path, key))
+    cfg = OmegaConf.merge(OmegaConf.structured(TrainCfg), checkpoints.run_config_node(path, key))
+    assert isinstance(cfg, DictConfig)  # a merge onto a structured mapping is one
+    return cfg
 
 
 def rsl_rl_cfg(cfg: TrainCfg) -> dict:
     """The plain dict rsl-rl wants, from our TrainCfg."""
     a = cfg.algo
-    model = lambda dims: {"class_name": "MLPModel", "hidden_dims": list(dims), "activation": a.activation,
-                          "obs_normalization": bool(a.obs_normalization)}
+    model = lambda dims: {
+        "class_name": "MLPModel",
+        "hidden_dims": list(dims),
+        "activation": a.activation,
+        "obs_normalization": bool(a.obs_normalization),
+    }
     actor = model(a.actor_hidden_dims)
-    actor["distribution_cfg"] = {"class_name": "GaussianDistribution", "init_std": float(a.init_noise_std),
-                                 "std_type": "scalar"}
+    actor["distribution_cfg"] = {
+        "class_name": "GaussianDistribution",
+        "init_std": float(a.init_noise_std),
+        "std_type": "scalar",
+    }
     return {
         "num_steps_per_env": int(a.num_steps_per_env),
         "save_interval": int(cfg.save_interval),
@@ -133,6 +157,7 @@ def train(cfg: DictConfig, run_dir: Path) -> Path:
     from locomotion.learn.runner import Runner
 
     t_start = time.time()
+    run_dir.mkdir(parents=True, exist_ok=True)
     rank, world = int(os.environ.get("RANK", "0")), int(os.environ.get("WORLD_SIZE", "1"))
     if world > 1:  # torchrun: one env batch per process, each with its own seed
         cfg.seed = int(cfg.seed) + rank
@@ -142,8 +167,13 @@ def train(cfg: DictConfig, run_dir: Path) -> Path:
         OmegaConf.save(cfg, run_dir / "config.yaml", resolve=True)
     typed: TrainCfg = to_typed(cfg)
     env = LocomotionEnv(typed, device=typed.device)
-    runner = Runner(env, rsl_rl_cfg(typed), log_dir=str(run_dir) if rank == 0 else None,
-                    resolved_cfg=OmegaConf.to_container(cfg, resolve=True), device=typed.device)
+    runner = Runner(
+        env,
+        rsl_rl_cfg(typed),
+        log_dir=str(run_dir) if rank == 0 else None,
+        resolved_cfg=to_plain_dict(cfg),
+        device=typed.device,
+    )
     runner.video_every, runner.video_length_s = typed.video_every, typed.video_length_s
     if typed.resume:
         runner.load(typed.resume)
@@ -154,8 +184,11 @@ def train(cfg: DictConfig, run_dir: Path) -> Path:
     startup = time.time() - t_start
     if world > 1:
         print(f"process {rank}/{world}: {env.num_envs} envs, seed {typed.seed}", flush=True)
-    print(f"run dir {run_dir} | {env.num_envs} envs x {typed.algo.num_steps_per_env} steps | "
-          f"{typed.max_iterations} iterations | start-up {startup:.1f} s", flush=True)
+    print(
+        f"run dir {run_dir} | {env.num_envs} envs x {typed.algo.num_steps_per_env} steps | "
+        f"{typed.max_iterations} iterations | start-up {startup:.1f} s",
+        flush=True,
+    )
     t_learn = time.time()
     runner.learn_until(typed.max_iterations, None if typed.max_time_min is None else 60.0 * typed.max_time_min)
     wall = time.time() - t_learn
@@ -166,6 +199,7 @@ def train(cfg: DictConfig, run_dir: Path) -> Path:
         return run_dir
     if typed.export:
         from locomotion.learn.export import export_policy
+
         obs_dim = env.get_observations()["policy"].shape[-1]
         paths = export_policy(runner.alg.get_policy(), obs_dim, run_dir / "exported")
         print(f"exported {paths['torchscript']} and {paths['onnx']}", flush=True)

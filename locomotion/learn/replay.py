@@ -8,47 +8,14 @@ The recorder runs a policy on a LocomotionEnv and, per policy step, logs for K e
   world/env{i}/height_scan            the star-pattern samples around each foot, coloured by height
   plots/...                           env 0: commanded vs actual velocity, reward terms, joints, feet, torques
 """
+
 from __future__ import annotations
 
-from dataclasses import dataclass
 from pathlib import Path
 
 import mujoco
 import numpy as np
 import torch
-from omegaconf import MISSING
-
-from locomotion.envcfg import TerrainSchema, validate_terrain
-from locomotion.errors import ConfigError, check_positive
-
-
-@dataclass
-class ReplayCfg:
-    checkpoint: str = MISSING
-    duration_s: float = 10.0
-    num_envs: int = 4
-    terrain: TerrainSchema | None = None  # `terrain=<conf/terrain/name>`; None: the checkpoint's own
-    command: list[float] | None = None  # fixed [vx, vy, yaw rate]; None: the task's resampled commands
-    rrd: bool = True
-    video: bool = False
-    video_width: int = 480
-    video_height: int = 320
-    out_dir: str | None = None  # default: the checkpoint's run dir
-    num_threads: int = 0
-    seed: int = 2
-
-
-def validate_replay(cfg) -> None:
-    from locomotion.learn.checkpoints import read_checkpoint
-    read_checkpoint(cfg.checkpoint)
-    check_positive("duration_s", cfg.duration_s)
-    check_positive("num_envs", cfg.num_envs)
-    if cfg.command is not None and len(cfg.command) != 3:
-        raise ConfigError("command", f"expected [vx, vy, yaw_rate], got {list(cfg.command)}")
-    if cfg.terrain is not None:
-        validate_terrain(cfg.terrain)
-    if not (cfg.rrd or cfg.video):
-        raise ConfigError("rrd", "nothing to write: set rrd=true or video=true")
 
 FORCE_ARROW_M_PER_N = 0.002
 
@@ -66,23 +33,27 @@ def _geom_archetype(rr, model, g):
         return rr.Ellipsoids3D(half_sizes=[[size[0]] * 3], colors=[color], fill_mode="solid")
     if t in (mujoco.mjtGeom.mjGEOM_CAPSULE, mujoco.mjtGeom.mjGEOM_CYLINDER):
         # rerun capsules run along +z from the origin; MuJoCo's are centred on the geom frame
-        return rr.Capsules3D(lengths=[2 * size[1]], radii=[size[0]], translations=[[0, 0, -size[1]]],
-                             colors=[color])
+        return rr.Capsules3D(lengths=[2 * size[1]], radii=[size[0]], translations=[[0, 0, -size[1]]], colors=[color])
     if t == mujoco.mjtGeom.mjGEOM_ELLIPSOID:
         return rr.Ellipsoids3D(half_sizes=[size.tolist()], colors=[color], fill_mode="solid")
     if t == mujoco.mjtGeom.mjGEOM_MESH:
         m = model.geom_dataid[g]
         v0, nv = model.mesh_vertadr[m], model.mesh_vertnum[m]
         f0, nf = model.mesh_faceadr[m], model.mesh_facenum[m]
-        return rr.Mesh3D(vertex_positions=model.mesh_vert[v0:v0 + nv], triangle_indices=model.mesh_face[f0:f0 + nf],
-                         albedo_factor=color)
+        return rr.Mesh3D(
+            vertex_positions=model.mesh_vert[v0 : v0 + nv],
+            triangle_indices=model.mesh_face[f0 : f0 + nf],
+            albedo_factor=color,
+        )
     return None
 
 
 class RerunRecorder:
-    def __init__(self, env, path: str | Path, num_envs: int, app_id: str = "legged-locomotion"):
+    def __init__(self, env, path: str | Path, *, num_envs: int, app_id: str = "legged-locomotion"):
         import rerun as rr
+
         self.rr, self.env, self.k = rr, env, min(num_envs, env.num_envs)
+        # rerun's __init__ raises below Python 3.11, so at pythonVersion 3.10 pyright sees none of its names
         self.rec = rr.RecordingStream(app_id)
         self.path = Path(path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
@@ -90,9 +61,12 @@ class RerunRecorder:
         self.model = env.model
         self.data = mujoco.MjData(env.model)
         robot_bodies = [b for b in range(1, env.model.nbody)]
-        self.bodies = [(b, mujoco.mj_id2name(env.model, mujoco.mjtObj.mjOBJ_BODY, b) or f"body{b}") for b in robot_bodies]
+        self.bodies = [
+            (b, mujoco.mj_id2name(env.model, mujoco.mjtObj.mjOBJ_BODY, b) or f"body{b}") for b in robot_bodies
+        ]
         self.steps = 0
         from locomotion.sensors.height_scan import StarScanner
+
         self.scanner = StarScanner()
         self._log_static()
 
@@ -101,13 +75,22 @@ class RerunRecorder:
         self.rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
         if self.env.terrain is not None:
             mesh = self.env.terrain.to_trimesh()
-            self.rec.log("world/terrain", rr.Mesh3D(vertex_positions=mesh.vertices, triangle_indices=mesh.faces,
-                                                    albedo_factor=[150, 150, 140]), static=True)
+            self.rec.log(
+                "world/terrain",
+                rr.Mesh3D(vertex_positions=mesh.vertices, triangle_indices=mesh.faces, albedo_factor=[150, 150, 140]),
+                static=True,
+            )
         else:
             s = 20.0
-            self.rec.log("world/terrain", rr.Mesh3D(vertex_positions=[[-s, -s, 0], [s, -s, 0], [s, s, 0], [-s, s, 0]],
-                                                    triangle_indices=[[0, 1, 2], [0, 2, 3]],
-                                                    albedo_factor=[150, 150, 140]), static=True)
+            self.rec.log(
+                "world/terrain",
+                rr.Mesh3D(
+                    vertex_positions=[[-s, -s, 0], [s, -s, 0], [s, s, 0], [-s, s, 0]],
+                    triangle_indices=[[0, 1, 2], [0, 2, 3]],
+                    albedo_factor=[150, 150, 140],
+                ),
+                static=True,
+            )
         for i in range(self.k):
             for b, name in self.bodies:
                 for g in range(m.body_geomadr[b], m.body_geomadr[b] + m.body_geomnum[b]):
@@ -115,8 +98,13 @@ class RerunRecorder:
                     if arch is None:
                         continue
                     path = f"world/env{i}/{name}/geom{g}"
-                    self.rec.log(path, rr.Transform3D(translation=m.geom_pos[g], quaternion=rr.Quaternion(
-                        xyzw=_wxyz_to_xyzw(m.geom_quat[g]))), static=True)
+                    self.rec.log(
+                        path,
+                        rr.Transform3D(
+                            translation=m.geom_pos[g], quaternion=rr.Quaternion(xyzw=_wxyz_to_xyzw(m.geom_quat[g]))
+                        ),
+                        static=True,
+                    )
                     self.rec.log(path, arch, static=True)
 
     def log_step(self):
@@ -128,24 +116,34 @@ class RerunRecorder:
             d.qpos[:] = env.sim.qpos[i].numpy()
             mujoco.mj_kinematics(m, d)
             for b, name in self.bodies:
-                rec.log(f"world/env{i}/{name}", rr.Transform3D(translation=d.xpos[b], quaternion=rr.Quaternion(
-                    xyzw=_wxyz_to_xyzw(d.xquat[b]))))
+                rec.log(
+                    f"world/env{i}/{name}",
+                    rr.Transform3D(translation=d.xpos[b], quaternion=rr.Quaternion(xyzw=_wxyz_to_xyzw(d.xquat[b]))),
+                )
             feet = d.xpos[env.info.foot_body_ids]
             foot_t = torch.as_tensor(feet, dtype=torch.float32)[None]
-            quat_t = torch.as_tensor(d.qpos[env.info.base_qpos_adr + 3:env.info.base_qpos_adr + 7],
-                                     dtype=torch.float32)[None]
+            quat_t = torch.as_tensor(
+                d.qpos[env.info.base_qpos_adr + 3 : env.info.base_qpos_adr + 7], dtype=torch.float32
+            )[None]
             xy = self.scanner.points_w(foot_t, quat_t)[0].reshape(-1, 2).numpy()
             z = env.terrain.height_at(xy[:, 0], xy[:, 1]) if env.terrain is not None else np.zeros(len(xy))
             rel = np.clip((z - feet[:, 2].repeat(self.scanner.points_per_foot) + 0.25) / 0.5, 0, 1)
             colors = np.stack([255 * rel, 80 + 0 * rel, 255 * (1 - rel)], 1).astype(np.uint8)
             rec.log(f"world/env{i}/height_scan", rr.Points3D(np.column_stack([xy, z]), colors=colors, radii=0.008))
-            rec.log(f"world/env{i}/contact_forces", rr.Arrows3D(
-                origins=feet, vectors=s.foot_force_w[i].numpy() * FORCE_ARROW_M_PER_N, colors=[[230, 60, 60]]))
+            rec.log(
+                f"world/env{i}/contact_forces",
+                rr.Arrows3D(
+                    origins=feet, vectors=s.foot_force_w[i].numpy() * FORCE_ARROW_M_PER_N, colors=[[230, 60, 60]]
+                ),
+            )
         cmd = env.command.vel[0]
         scalars = {
-            "plots/velocity/vx_cmd": cmd[0], "plots/velocity/vx": s.base_lin_vel_b[0, 0],
-            "plots/velocity/vy_cmd": cmd[1], "plots/velocity/vy": s.base_lin_vel_b[0, 1],
-            "plots/velocity/yaw_rate_cmd": cmd[2], "plots/velocity/yaw_rate": s.base_ang_vel_b[0, 2],
+            "plots/velocity/vx_cmd": cmd[0],
+            "plots/velocity/vx": s.base_lin_vel_b[0, 0],
+            "plots/velocity/vy_cmd": cmd[1],
+            "plots/velocity/vy": s.base_lin_vel_b[0, 1],
+            "plots/velocity/yaw_rate_cmd": cmd[2],
+            "plots/velocity/yaw_rate": s.base_ang_vel_b[0, 2],
         }
         total = 0.0
         for name, r in env.reward_manager.last_step.items():
@@ -169,8 +167,9 @@ class RerunRecorder:
 class VideoRecorder:
     """MP4 of env 0 with a camera that tracks its base (MUJOCO_GL=egl for headless machines)."""
 
-    def __init__(self, env, path: str | Path, width: int = 480, height: int = 320, fps: int | None = None):
+    def __init__(self, env, path: str | Path, *, width: int = 480, height: int = 320, fps: int | None = None):
         import imageio
+
         self.env, self.path = env, Path(path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self.model = env.sim.batch.get_model(0)
@@ -180,8 +179,7 @@ class VideoRecorder:
         self.cam.type = mujoco.mjtCamera.mjCAMERA_FREE
         self.cam.distance, self.cam.elevation, self.cam.azimuth = 1.6, -20.0, 135.0
         self.fps = fps or int(round(1.0 / env.step_dt))
-        self.writer = imageio.get_writer(str(self.path), fps=self.fps, codec="libx264", quality=7,
-                                         macro_block_size=16)
+        self.writer = imageio.get_writer(str(self.path), fps=self.fps, codec="libx264", quality=7, macro_block_size=16)
         self.frames = 0
 
     def log_step(self):
@@ -197,7 +195,7 @@ class VideoRecorder:
         self.renderer.close()
 
 
-def rollout(env, policy, duration_s: float, recorders, command=None) -> int:
+def rollout(env, policy, duration_s: float, *, recorders, command=None) -> int:
     """Run policy for duration_s with training noise off, calling each recorder every policy step."""
     env.set_observation_noise(False)
     if command is not None:
@@ -214,28 +212,3 @@ def rollout(env, policy, duration_s: float, recorders, command=None) -> int:
     for r in recorders:
         r.close()
     return steps
-
-
-def replay(cfg: ReplayCfg) -> dict:
-    """Run cfg.checkpoint's policy and write replay.rrd and/or replay.mp4; returns {kind: path}."""
-    from locomotion.env import LocomotionEnv
-    from locomotion.learn.policy import load_policy, run_config
-    train_cfg = run_config(cfg.checkpoint)
-    train_cfg.num_envs, train_cfg.seed, train_cfg.sim.num_threads = cfg.num_envs, cfg.seed, cfg.num_threads
-    if cfg.terrain is not None:
-        train_cfg.terrain = cfg.terrain
-    if cfg.command is not None:  # a fixed command means a fixed yaw rate too, not heading steering
-        train_cfg.task.commands.heading_command = False
-    env = LocomotionEnv(train_cfg)
-    policy = load_policy(cfg.checkpoint, env, train_cfg)
-    out = Path(cfg.out_dir or Path(cfg.checkpoint).parent)
-    recorders, paths = [], {}
-    if cfg.rrd:
-        recorders.append(RerunRecorder(env, out / "replay.rrd", cfg.num_envs))
-        paths["rrd"] = str(out / "replay.rrd")
-    if cfg.video:
-        recorders.append(VideoRecorder(env, out / "replay.mp4", cfg.video_width, cfg.video_height))
-        paths["video"] = str(out / "replay.mp4")
-    steps = rollout(env, policy, cfg.duration_s, recorders, cfg.command)
-    paths["steps"] = steps
-    return paths

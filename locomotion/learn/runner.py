@@ -2,6 +2,7 @@
 state, the env's curriculum and the resolved config; a resumed run continues the iteration count,
 optimizer, normalizers, RNG streams and curriculum (not the simulator's state: its envs restart);
 one progress line per iteration, and a metrics.csv beside the TensorBoard logs."""
+
 from __future__ import annotations
 
 import contextlib
@@ -11,6 +12,7 @@ import os
 import random
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING, Callable
 
 import numpy as np
 import torch
@@ -18,10 +20,17 @@ from rsl_rl.runners import OnPolicyRunner
 
 from locomotion.learn.checkpoints import atomic_save
 
+if TYPE_CHECKING:
+    from locomotion.env import LocomotionEnv
+
 
 def rng_state(env) -> dict:
-    return {"torch": torch.get_rng_state(), "numpy": np.random.get_state(), "python": random.getstate(),
-            "env": env.gen.get_state()}
+    return {
+        "torch": torch.get_rng_state(),
+        "numpy": np.random.get_state(),
+        "python": random.getstate(),
+        "env": env.gen.get_state(),
+    }
 
 
 def set_rng_state(env, s: dict) -> None:
@@ -36,25 +45,41 @@ class _TimeUp(Exception):
 
 
 class Runner(OnPolicyRunner):
-    def __init__(self, env, train_cfg: dict, log_dir: str | None, resolved_cfg: dict | None = None,
-                 device: str = "cpu", quiet_build: bool = True):
+    env: LocomotionEnv  # what it steps (OnPolicyRunner types it as any VecEnv)
+
+    def __init__(
+        self,
+        env,
+        train_cfg: dict,
+        log_dir: str | None,
+        *,
+        resolved_cfg: dict | None = None,
+        device: str = "cpu",
+        quiet_build: bool = True,
+    ):
         out = io.StringIO()
         with contextlib.redirect_stdout(out) if quiet_build else contextlib.nullcontext():
             super().__init__(env, train_cfg, log_dir=log_dir, device=device)
         self.resolved_cfg = resolved_cfg
         self.extra_infos = {}  # more for every checkpoint's infos (distill: its settings, the teacher's config)
-        self.on_iteration = None  # called with the number of finished iterations (curricula that follow it)
-        self.total_iterations = None
-        self.deadline = None  # time.time() after which training stops (max_time_min)
+        # called with the number of finished iterations (curricula that follow it)
+        self.on_iteration: Callable[[int], None] | None = None
+        self.total_iterations: int | None = None
+        self.deadline: float | None = None  # time.time() after which training stops (max_time_min)
+        self.video_every = 0  # record a video every this many iterations (0: never)...
+        self.video_length_s = 0.0  # ... of this many seconds
         self._t0 = None
         self._rows = []
         self._rsl_log = self.logger.log
-        self.logger.log = self._log  # our one-line progress; rsl-rl still writes TensorBoard
+        # our one-line progress; rsl-rl still writes TensorBoard. _log takes rsl-rl's keywords (**kw), which is
+        # how rsl-rl calls Logger.log, not its positional signature
+        self.logger.log = self._log  # pyright: ignore[reportAttributeAccessIssue]
         init_writer = self.logger.init_logging_writer
 
         def quiet_init():
             with contextlib.redirect_stdout(io.StringIO()):
                 init_writer()
+
         self.logger.init_logging_writer = quiet_init
 
     # ------------------------------------------------------------------ multi-process
@@ -67,11 +92,15 @@ class Runner(OnPolicyRunner):
         if world <= 1 or str(self.device).startswith("cuda"):
             return super()._configure_multi_gpu()
         import torch.distributed as dist
+
         self.gpu_world_size, self.is_distributed = world, True
         self.gpu_local_rank = int(os.getenv("LOCAL_RANK", "0"))
         self.gpu_global_rank = int(os.getenv("RANK", "0"))
-        self.cfg["multi_gpu"] = {"global_rank": self.gpu_global_rank, "local_rank": self.gpu_local_rank,
-                                 "world_size": world}
+        self.cfg["multi_gpu"] = {
+            "global_rank": self.gpu_global_rank,
+            "local_rank": self.gpu_local_rank,
+            "world_size": world,
+        }
         if not dist.is_initialized():
             dist.init_process_group(backend="gloo", rank=self.gpu_global_rank, world_size=world)
 
@@ -101,12 +130,23 @@ class Runner(OnPolicyRunner):
         top = sorted(terms.items(), key=lambda kv: -abs(kv[1]))[:3]
         top_s = " ".join(f"{k} {v:+.3f}" for k, v in top)
         err = extras.get("Metrics/lin_vel_error_m_s", float("nan"))
-        print(f"it {it + 1}/{total} | ETA {int(eta // 60)}:{int(eta % 60):02d} | {fps:,.0f} steps/s | "
-              f"return {ret:.2f} | ep len {eplen:.0f} | lin err {err:.3f} m/s | {top_s}", flush=True)
-        row = {"iteration": it + 1, "wall_time_s": round(elapsed, 2), "env_steps": (it + 1) * steps,
-               "steps_per_s": round(fps, 1), "mean_return": ret, "mean_episode_length": eplen,
-               "collect_time_s": kw["collect_time"], "learn_time_s": kw["learn_time"],
-               **{k: float(v) for k, v in kw["loss_dict"].items()}, **extras}
+        print(
+            f"it {it + 1}/{total} | ETA {int(eta // 60)}:{int(eta % 60):02d} | {fps:,.0f} steps/s | "
+            f"return {ret:.2f} | ep len {eplen:.0f} | lin err {err:.3f} m/s | {top_s}",
+            flush=True,
+        )
+        row = {
+            "iteration": it + 1,
+            "wall_time_s": round(elapsed, 2),
+            "env_steps": (it + 1) * steps,
+            "steps_per_s": round(fps, 1),
+            "mean_return": ret,
+            "mean_episode_length": eplen,
+            "collect_time_s": kw["collect_time"],
+            "learn_time_s": kw["learn_time"],
+            **{k: float(v) for k, v in kw["loss_dict"].items()},
+            **extras,
+        }
         self._write_row(row)
         if self.on_iteration is not None:
             self.on_iteration(it + 1)
@@ -120,6 +160,7 @@ class Runner(OnPolicyRunner):
         if not every or iteration % every or self.logger.log_dir is None or getattr(self, "_recording", False):
             return
         from locomotion.learn.replay import VideoRecorder
+
         path = Path(self.logger.log_dir) / "videos" / f"it_{iteration:05d}.mp4"
         try:
             recorder = VideoRecorder(self.env, path)
@@ -137,6 +178,7 @@ class Runner(OnPolicyRunner):
                 recorder.close()
                 env.post_step_hooks.remove(record)
                 self._recording = False
+
         self.env.post_step_hooks.append(record)
 
     def _mean_extras(self) -> dict:
@@ -173,11 +215,17 @@ class Runner(OnPolicyRunner):
     def save(self, path: str, infos: dict | None = None) -> None:
         saved = self.alg.save()
         saved["iter"] = self.current_learning_iteration
-        saved["infos"] = {**self.extra_infos, **(infos or {}), "rng": rng_state(self.env), "config": self.resolved_cfg,
-                          "env_state": self.env.state_dict() if hasattr(self.env, "state_dict") else None}
+        saved["infos"] = {
+            **self.extra_infos,
+            **(infos or {}),
+            "rng": rng_state(self.env),
+            "config": self.resolved_cfg,
+            "env_state": self.env.state_dict() if hasattr(self.env, "state_dict") else None,
+        }
         atomic_save(saved, path)
 
-    def load(self, path: str, load_cfg: dict | None = None, strict: bool = True, map_location=None) -> dict:
+    # OnPolicyRunner.load's signature, which this overrides
+    def load(self, path: str, load_cfg: dict | None = None, strict: bool = True, map_location=None) -> dict:  # noqa: PLR0917
         """Load a checkpoint; the next learn() continues with the iteration after the saved one."""
         infos = super().load(path, load_cfg=load_cfg, strict=strict, map_location=map_location) or {}
         if load_cfg is None or load_cfg.get("iteration", False):  # resuming training, not just loading a policy
@@ -199,7 +247,7 @@ class Runner(OnPolicyRunner):
         try:
             self.learn(remaining, init_at_random_ep_len=self.current_learning_iteration == 0)
         except _TimeUp:
-            if self.logger.writer is not None:
+            if self.logger.writer is not None and self.logger.log_dir is not None:  # a writer implies a log dir
                 self.save(os.path.join(self.logger.log_dir, f"model_{self.current_learning_iteration}.pt"))
                 self.logger.stop_logging_writer()
             print(f"time budget reached after iteration {self.current_learning_iteration + 1}", flush=True)

@@ -10,6 +10,7 @@ which only the loss reads):
 Optionally the executed action is the teacher's with probability beta (DAgger's mixing), beta decaying
 by beta_decay per update.
 """
+
 from __future__ import annotations
 
 import torch
@@ -19,11 +20,12 @@ from rsl_rl.models import MLPModel, RNNModel
 from rsl_rl.modules import MLP
 
 
-class _BeliefDecoder:
+class _BeliefDecoder(MLPModel):
     """Adds a decoder from the model's latent (RNN output, or normalized input for the MLP) to the
-    reconstruction targets; `reconstruct()` decodes the latent of the last forward pass."""
+    reconstruction targets; `reconstruct()` decodes the latent of the last forward pass. A mixin placed
+    before MLPModel or RNNModel (itself an MLPModel): the MRO is that of a plain mixin."""
 
-    def _add_decoder(self, obs, reconstruction_group: str, decoder_hidden_dims, activation: str):
+    def _add_decoder(self, obs, *, reconstruction_group: str, decoder_hidden_dims, activation: str):
         self.reconstruction_group = reconstruction_group
         self.reconstruction_dim = obs[reconstruction_group].shape[-1]
         self.decoder = MLP(self._get_latent_dim(), self.reconstruction_dim, list(decoder_hidden_dims), activation)
@@ -40,25 +42,70 @@ class _BeliefDecoder:
 class BeliefStudent(_BeliefDecoder, RNNModel):
     """GRU/LSTM belief encoder, action MLP and reconstruction decoder."""
 
-    def __init__(self, obs, obs_groups, obs_set, output_dim, reconstruction_group: str = "reconstruction",
-                 decoder_hidden_dims=(256,), activation: str = "elu", **kwargs):
+    # rsl-rl builds its models as cls(obs, obs_groups, obs_set, output_dim, **cfg): four positionals
+    def __init__(  # noqa: PLR0917
+        self,
+        obs,
+        obs_groups,
+        obs_set,
+        output_dim,
+        *,
+        reconstruction_group: str = "reconstruction",
+        decoder_hidden_dims=(256,),
+        activation: str = "elu",
+        **kwargs,
+    ):
         super().__init__(obs, obs_groups, obs_set, output_dim, activation=activation, **kwargs)
-        self._add_decoder(obs, reconstruction_group, decoder_hidden_dims, activation)
+        self._add_decoder(
+            obs,
+            reconstruction_group=reconstruction_group,
+            decoder_hidden_dims=decoder_hidden_dims,
+            activation=activation,
+        )
 
 
 class BeliefStudentMLP(_BeliefDecoder, MLPModel):
     """The no-recurrence ablation: the same heads on the current observation only."""
 
-    def __init__(self, obs, obs_groups, obs_set, output_dim, reconstruction_group: str = "reconstruction",
-                 decoder_hidden_dims=(256,), activation: str = "elu", **kwargs):
+    # rsl-rl builds its models as cls(obs, obs_groups, obs_set, output_dim, **cfg): four positionals
+    def __init__(  # noqa: PLR0917
+        self,
+        obs,
+        obs_groups,
+        obs_set,
+        output_dim,
+        *,
+        reconstruction_group: str = "reconstruction",
+        decoder_hidden_dims=(256,),
+        activation: str = "elu",
+        **kwargs,
+    ):
         super().__init__(obs, obs_groups, obs_set, output_dim, activation=activation, **kwargs)
-        self._add_decoder(obs, reconstruction_group, decoder_hidden_dims, activation)
+        self._add_decoder(
+            obs,
+            reconstruction_group=reconstruction_group,
+            decoder_hidden_dims=decoder_hidden_dims,
+            activation=activation,
+        )
 
 
 class BeliefDistillation(Distillation):
-    def __init__(self, student, teacher, storage, privileged_loss_coef: float = 0.5, heights_loss_coef: float = 0.5,
-                 heights_columns=(0, 0), reconstruction_group: str = "reconstruction", beta: float = 0.0,
-                 beta_decay: float = 1.0, **kwargs):
+    student: _BeliefDecoder  # a BeliefStudent(MLP)
+
+    def __init__(
+        self,
+        student,
+        teacher,
+        storage,
+        *,
+        privileged_loss_coef: float = 0.5,
+        heights_loss_coef: float = 0.5,
+        heights_columns=(0, 0),
+        reconstruction_group: str = "reconstruction",
+        beta: float = 0.0,
+        beta_decay: float = 1.0,
+        **kwargs,
+    ):
         super().__init__(student, teacher, storage, **kwargs)
         self.privileged_loss_coef, self.heights_loss_coef = float(privileged_loss_coef), float(heights_loss_coef)
         self.reconstruction_group = reconstruction_group
@@ -72,7 +119,9 @@ class BeliefDistillation(Distillation):
         actions = super().act(obs)
         if self.beta > 0.0:  # execute the teacher's action in a beta fraction of the envs
             mix = torch.rand(actions.shape[0], device=actions.device) < self.beta
-            actions = torch.where(mix[:, None], self.transition.privileged_actions, actions)
+            teacher_actions = self.transition.privileged_actions
+            assert teacher_actions is not None  # super().act() has just set them
+            actions = torch.where(mix[:, None], teacher_actions, actions)
             self.transition.actions = actions
         return actions
 
@@ -93,8 +142,9 @@ class BeliefDistillation(Distillation):
             self.teacher.reset(hidden_state=self.last_hidden_states[1])
             self.student.detach_hidden_state()
             for batch in self.storage.generator():
-                with torch.amp.autocast(device_type=torch.device(self.device).type,
-                                        enabled=self.use_mixed_precision, dtype=torch.bfloat16):
+                with torch.amp.autocast(
+                    device_type=torch.device(self.device).type, enabled=self.use_mixed_precision, dtype=torch.bfloat16
+                ):
                     actions = self.student(batch.observations)
                     behavior = self.loss_fn(actions, batch.privileged_actions)
                     privileged, heights = self._reconstruction_losses(batch)
@@ -111,6 +161,7 @@ class BeliefDistillation(Distillation):
                     self.optimizer.step()
                     self.student.detach_hidden_state()
                     loss = 0
+                assert batch.dones is not None  # the distillation storage always carries them
                 dones = batch.dones.view(-1)
                 self.student.reset(dones)
                 self.teacher.reset(dones)

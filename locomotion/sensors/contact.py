@@ -1,4 +1,5 @@
 """Per-foot air time and contact time, updated once per policy step."""
+
 import torch
 
 

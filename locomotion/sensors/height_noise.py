@@ -5,6 +5,7 @@ Miki et al. 2022): per-sample Gaussian noise, a per-foot height offset drawn onc
 `scale` in [0, 1] multiplies every standard deviation and probability: the student's noise curriculum
 ramps it up from 0.
 """
+
 from __future__ import annotations
 
 import torch
@@ -18,9 +19,19 @@ def set_height_noise_scale(env, scale: float) -> None:
 
 
 class HeightNoise:
-    def __init__(self, num_envs: int, num_feet: int, gen: torch.Generator, gaussian_std_m: float = 0.02,
-                 foot_offset_std_m: float = 0.03, outlier_prob: float = 0.02, outlier_m: float = 0.3,
-                 missing_prob: float = 0.05, fill_m: float = 0.0):
+    def __init__(
+        self,
+        num_envs: int,
+        num_feet: int,
+        gen: torch.Generator,
+        *,
+        gaussian_std_m: float = 0.02,
+        foot_offset_std_m: float = 0.03,
+        outlier_prob: float = 0.02,
+        outlier_m: float = 0.3,
+        missing_prob: float = 0.05,
+        fill_m: float = 0.0,
+    ):
         self.gen = gen
         self.gaussian_std_m, self.foot_offset_std_m = float(gaussian_std_m), float(foot_offset_std_m)
         self.outlier_prob, self.outlier_m = float(outlier_prob), float(outlier_m)

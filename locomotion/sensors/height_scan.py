@@ -5,11 +5,11 @@ horizontal position; heights relative to the foot (seed 004, Miki et al. 2022: 5
 radii 0.08-0.48 m, 6+8+10+12+16 = 52 samples per foot).
 GridScanner: a regular grid under the base (legged_gym: 17 x 11 over 1.6 x 1.0 m), relative to the base.
 """
+
 from __future__ import annotations
 
 import math
 
-import numpy as np
 import torch
 
 from locomotion import math as lm
@@ -28,7 +28,7 @@ def star_pattern(rings=DEFAULT_RINGS) -> torch.Tensor:
     return torch.tensor(pts, dtype=torch.float32)
 
 
-def grid_pattern(size_x_m=1.6, size_y_m=1.0, nx=17, ny=11) -> torch.Tensor:
+def grid_pattern(*, size_x_m=1.6, size_y_m=1.0, nx=17, ny=11) -> torch.Tensor:
     xs = torch.linspace(-size_x_m / 2, size_x_m / 2, nx)
     ys = torch.linspace(-size_y_m / 2, size_y_m / 2, ny)
     gx, gy = torch.meshgrid(xs, ys, indexing="ij")
@@ -70,8 +70,8 @@ class StarScanner:
 
 
 class GridScanner:
-    def __init__(self, size_x_m=1.6, size_y_m=1.0, nx=17, ny=11):
-        self.offsets = grid_pattern(size_x_m, size_y_m, nx, ny)
+    def __init__(self, *, size_x_m=1.6, size_y_m=1.0, nx=17, ny=11):
+        self.offsets = grid_pattern(size_x_m=size_x_m, size_y_m=size_y_m, nx=nx, ny=ny)
 
     def scan(self, terrain, base_pos_w: torch.Tensor, base_quat_w: torch.Tensor) -> torch.Tensor:
         """(N, nx * ny) ground height minus base height (m)."""

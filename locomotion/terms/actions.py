@@ -17,6 +17,7 @@ torques from the state before every physics substep (`substep`).
 The leg frame of leg l: origin at the leg's second joint at zero angles (the thigh joint of a quadruped,
 the femur joint of the hexapod), axes of the base.
 """
+
 from __future__ import annotations
 
 import math
@@ -45,7 +46,7 @@ class ActionCfg:
 
 
 def validate(a: ActionCfg, key: str = "task.actions") -> None:
-    check_choice(f"{key}.kind", a.kind, list(ACTIONS), "action")
+    check_choice(f"{key}.kind", a.kind, list(ACTIONS), what="action")
     check_positive(f"{key}.clip", a.clip)
 
 
@@ -104,7 +105,7 @@ class JointPositionAction(ActionTerm):
             return sim.step(decimation)
         old = sim.ctrl.clone()
         self.apply(sim.ctrl)
-        return sim.step_with_latency(decimation, latency_steps, old, sim.ctrl.clone())
+        return sim.step_with_latency(decimation, latency_steps, old_ctrl=old, new_ctrl=sim.ctrl.clone())
 
     def prepare_model(self, model) -> None:
         """Position actuators as the robot describes them: nothing to change."""
@@ -169,6 +170,7 @@ class TaskSpaceAction(TorqueAction):
 
     def __init__(self, cfg: ActionCfg, *, info: RobotInfo, num_envs: int, robot_cfg: RobotCfg, model, **_):
         from locomotion.kinematics import LegKinematics
+
         self.kin = LegKinematics(model, info)
         self.info = info
         self.clip = 1.0
@@ -216,6 +218,7 @@ class TaskSpaceAction(TorqueAction):
             tau = self.substep(sim.qpos[:, qa], sim.qvel[:, va], sim.qfrc_bias[:, va])
             sim.ctrl[:, ids] = tau.to(sim.ctrl.dtype)
             faults = merge_faults(faults, sim.step(1))
+        assert faults is not None  # decimation >= 1 (validated)
         return faults
 
     def _reset(self, ids: torch.Tensor) -> None:
@@ -239,7 +242,7 @@ class TaskSpaceIKAction(TaskSpaceAction):
 
     def process(self, action: torch.Tensor) -> None:
         super().process(action)
-        self.q_target = self.kin.inverse(self.target_b, self.q_target, self.iterations, limits=self.limits)
+        self.q_target = self.kin.inverse(self.target_b, self.q_target, iterations=self.iterations, limits=self.limits)
 
     def apply(self, ctrl: torch.Tensor) -> None:
         ctrl[:, self.actuator_ids] = self.q_target.to(ctrl.dtype)
@@ -258,8 +261,7 @@ class CPGAction(TaskSpaceIKAction):
     a cycle the foot follows a swing arc of swing_height_m above its homing position, during the second it
     stays down. a = [L frequency offsets, 3 L foot residuals * residual_scale_m]; the sum goes through IK."""
 
-    def __init__(self, cfg: ActionCfg, *, info: RobotInfo, num_envs: int, robot_cfg: RobotCfg, model,
-                 step_dt: float):
+    def __init__(self, cfg: ActionCfg, *, info: RobotInfo, num_envs: int, robot_cfg: RobotCfg, model, step_dt: float):
         super().__init__(cfg, info=info, num_envs=num_envs, robot_cfg=robot_cfg, model=model)
         L = self.kin.num_legs
         self.dim = 4 * L
@@ -269,7 +271,7 @@ class CPGAction(TaskSpaceIKAction):
         self.f0, self.df = float(cfg.base_frequency_hz), float(cfg.max_frequency_offset_hz)
         self.swing_m, self.residual_m = float(cfg.swing_height_m), float(cfg.residual_scale_m)
         # a trot for 4 legs (diagonal pairs in phase), a tripod for 6 (alternate legs in phase)
-        self.phase0 = torch.tensor([math.pi * ((l + (l // 2 if L == 4 else 0)) % 2) for l in range(L)])
+        self.phase0 = torch.tensor([math.pi * ((leg + (leg // 2 if L == 4 else 0)) % 2) for leg in range(L)])
         self.phase = self.phase0.expand(num_envs, L).clone()
 
     def process(self, action: torch.Tensor) -> None:
@@ -282,12 +284,17 @@ class CPGAction(TaskSpaceIKAction):
         target = self.home_b + self.residual_m * self.action[:, L:].view(-1, L, 3)
         target[..., 2] += lift
         self.target_b = target
-        self.q_target = self.kin.inverse(target, self.q_target, self.iterations, limits=self.limits)
+        self.q_target = self.kin.inverse(target, self.q_target, iterations=self.iterations, limits=self.limits)
 
     def _reset(self, ids: torch.Tensor) -> None:
         super()._reset(ids)
         self.phase[ids] = self.phase0
 
 
-ACTIONS = {"joint_position": JointPositionAction, "torque": TorqueAction, "task_space": TaskSpaceAction,
-           "task_space_ik": TaskSpaceIKAction, "cpg": CPGAction}
+ACTIONS = {
+    "joint_position": JointPositionAction,
+    "torque": TorqueAction,
+    "task_space": TaskSpaceAction,
+    "task_space_ik": TaskSpaceIKAction,
+    "cpg": CPGAction,
+}

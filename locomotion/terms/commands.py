@@ -1,4 +1,5 @@
 """Velocity commands (vx, vy in the base frame, yaw rate) and an optional base-height reference."""
+
 from __future__ import annotations
 
 import math
@@ -30,8 +31,8 @@ class CommandCfg:
 def validate(c: CommandCfg, key: str = "task.commands") -> None:
     for k in ("lin_vel_x", "lin_vel_y", "ang_vel_z"):
         check_range(f"{key}.{k}", getattr(c, k))
-    check_range(f"{key}.heading", c.heading, -math.pi - 1e-6, math.pi + 1e-6)
-    check_range(f"{key}.base_height", c.base_height, 0.0)
+    check_range(f"{key}.heading", c.heading, lo_bound=-math.pi - 1e-6, hi_bound=math.pi + 1e-6)
+    check_range(f"{key}.base_height", c.base_height, lo_bound=0.0)
     check_positive(f"{key}.resampling_time_s", c.resampling_time_s)
     for k in ("standing_fraction", "turn_in_place_fraction"):
         check_fraction(f"{key}.{k}", getattr(c, k))
@@ -105,5 +106,7 @@ class VelocityCommand:
     def metrics(self, base_lin_vel_b: torch.Tensor, base_ang_vel_b: torch.Tensor) -> dict:
         """This step's mean tracking errors over all envs, for the training log."""
         err = self.vel - torch.cat([base_lin_vel_b[:, :2], base_ang_vel_b[:, 2:]], 1)
-        return {"Metrics/lin_vel_error_m_s": torch.linalg.norm(err[:, :2], dim=1).mean().item(),
-                "Metrics/ang_vel_error_rad_s": err[:, 2].abs().mean().item()}
+        return {
+            "Metrics/lin_vel_error_m_s": torch.linalg.norm(err[:, :2], dim=1).mean().item(),
+            "Metrics/ang_vel_error_rad_s": err[:, 2].abs().mean().item(),
+        }

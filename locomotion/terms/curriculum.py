@@ -6,6 +6,7 @@ asked for; envs that pass the top level go to a random level, so the hardest til
 in the mix. With random_tile_at_reset, every reset draws a fresh random tile instead
 (seed 001 section 4.4).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -36,7 +37,7 @@ def validate(cu: CurriculumCfg, key: str = "curriculum") -> None:
 
 
 class TerrainCurriculum:
-    def __init__(self, grid, cfg: CurriculumCfg, num_envs: int, gen: torch.Generator):
+    def __init__(self, grid, cfg: CurriculumCfg, *, num_envs: int, gen: torch.Generator):
         self.grid, self.cfg, self.gen = grid, cfg, gen
         self.num_rows, self.num_cols = grid.num_rows, grid.num_cols
         self.origins_w = torch.as_tensor(grid.origins_w, dtype=torch.float32)  # (R, C, 3)

@@ -23,12 +23,15 @@ class ResetCfg:
 
 
 def validate(r: ResetCfg, key: str = "task.reset") -> None:
-    for k in ("joint_pos_noise_rad", "joint_vel_noise_rad_s", "base_lin_vel_noise_m_s",
-              "base_ang_vel_noise_rad_s", "yaw_rad"):
+    for k in (
+        "joint_pos_noise_rad",
+        "joint_vel_noise_rad_s",
+        "base_lin_vel_noise_m_s",
+        "base_ang_vel_noise_rad_s",
+        "yaw_rad",
+    ):
         check_range(f"{key}.{k}", getattr(r, k))
     check_positive(f"{key}.spawn_spacing_m", r.spawn_spacing_m)
-
-
 
 
 def spawn_grid(num_envs: int, spacing_m: float) -> torch.Tensor:
@@ -47,12 +50,12 @@ def reset_robot(env, ids: torch.Tensor):
     qvel = torch.zeros(n, env.model.nv, dtype=torch.float64)
     b, v = info.base_qpos_adr, info.base_qvel_adr
     origin = env.spawn_origins_w[ids]
-    qpos[:, b:b + 3] = (origin + torch.tensor([0.0, 0.0, info.init_base_height_m])).double()
-    qpos[:, b + 3:b + 7] = lm.quat_from_yaw(_uniform(c.yaw_rad, n, g)).double()
+    qpos[:, b : b + 3] = (origin + torch.tensor([0.0, 0.0, info.init_base_height_m])).double()
+    qpos[:, b + 3 : b + 7] = lm.quat_from_yaw(_uniform(c.yaw_rad, n, g)).double()
     joint_pos = torch.as_tensor(info.default_joint_pos) + _uniform(c.joint_pos_noise_rad, (n, info.num_joints), g)
     lo, hi = torch.as_tensor(info.joint_limits).T
     qpos[:, info.qpos_adr] = torch.clamp(joint_pos.double(), lo, hi)
     qvel[:, info.qvel_adr] = _uniform(c.joint_vel_noise_rad_s, (n, info.num_joints), g).double()
-    qvel[:, v:v + 3] = _uniform(c.base_lin_vel_noise_m_s, (n, 3), g).double()
-    qvel[:, v + 3:v + 6] = _uniform(c.base_ang_vel_noise_rad_s, (n, 3), g).double()
+    qvel[:, v : v + 3] = _uniform(c.base_lin_vel_noise_m_s, (n, 3), g).double()
+    qvel[:, v + 3 : v + 6] = _uniform(c.base_ang_vel_noise_rad_s, (n, 3), g).double()
     return qpos, qvel

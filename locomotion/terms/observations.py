@@ -1,5 +1,9 @@
 """Observation terms: f(env, **params) -> (N, k) float32, or classes for the stateful ones (histories,
-height scans). Groups concatenate them (see ObservationManager)."""
+height scans). Groups concatenate them (see ObservationManager).
+
+Long: every observation term and the manager that assembles the groups, as rewards.py and
+terminations.py hold theirs: a term's name in a YAML file is a name in this one file.
+"""
 
 from __future__ import annotations
 
@@ -115,11 +119,11 @@ class height_scan_feet:  # noqa: N801  (a term's name is its config key)
 
     def __init__(self, env, rings=None):
         self.scanner = StarScanner(rings or DEFAULT_RINGS)
-        self._last = (None, None)  # (the EnvState scanned, its heights)
+        self._last: tuple[object, torch.Tensor | None] = (None, None)  # (the EnvState scanned, its heights)
 
     def __call__(self, env) -> torch.Tensor:
         state, heights = self._last
-        if state is not env.state:
+        if state is not env.state or heights is None:
             heights = self.scanner.scan(env.terrain, env.state.foot_pos_w, env.state.base_quat_w)
             self._last = (env.state, heights)
         return heights
@@ -129,12 +133,30 @@ class height_scan_feet_noisy:  # noqa: N801
     """The star scan through a real elevation map's noise (sensors/height_noise.py): what the student sees.
     Its per-foot offsets are redrawn when an episode starts."""
 
-    def __init__(self, env, rings=None, gaussian_std_m: float = 0.02, foot_offset_std_m: float = 0.03,
-                 outlier_prob: float = 0.02, outlier_m: float = 0.3, missing_prob: float = 0.05,
-                 fill_m: float = 0.0):
+    def __init__(
+        self,
+        env,
+        *,
+        rings=None,
+        gaussian_std_m: float = 0.02,
+        foot_offset_std_m: float = 0.03,
+        outlier_prob: float = 0.02,
+        outlier_m: float = 0.3,
+        missing_prob: float = 0.05,
+        fill_m: float = 0.0,
+    ):
         self.clean = env.obs_manager.instance(height_scan_feet, {} if rings is None else {"rings": rings})
-        self.noise = HeightNoise(env.num_envs, env.info.num_legs, env.gen, gaussian_std_m, foot_offset_std_m,
-                                 outlier_prob, outlier_m, missing_prob, fill_m)
+        self.noise = HeightNoise(
+            env.num_envs,
+            env.info.num_legs,
+            env.gen,
+            gaussian_std_m=gaussian_std_m,
+            foot_offset_std_m=foot_offset_std_m,
+            outlier_prob=outlier_prob,
+            outlier_m=outlier_m,
+            missing_prob=missing_prob,
+            fill_m=fill_m,
+        )
 
     def __call__(self, env) -> torch.Tensor:
         return self.noise.apply(self.clean(env))
@@ -146,8 +168,8 @@ class height_scan_feet_noisy:  # noqa: N801
 class height_scan_base:  # noqa: N801
     """Grid under the base (legged_gym's 17 x 11 over 1.6 x 1.0 m), ground minus base height (m)."""
 
-    def __init__(self, env, size_x_m: float = 1.6, size_y_m: float = 1.0, nx: int = 17, ny: int = 11):
-        self.scanner = GridScanner(size_x_m, size_y_m, nx, ny)
+    def __init__(self, env, *, size_x_m: float = 1.6, size_y_m: float = 1.0, nx: int = 17, ny: int = 11):
+        self.scanner = GridScanner(size_x_m=size_x_m, size_y_m=size_y_m, nx=nx, ny=ny)
 
     def __call__(self, env) -> torch.Tensor:
         return self.scanner.scan(env.terrain, env.state.base_pos_w, env.state.base_quat_w)
@@ -226,12 +248,35 @@ def randomized_params(env) -> torch.Tensor:
     return env.randomization.params
 
 
-TERMS = {f.__name__: f for f in (
-    joint_pos_rel_history, joint_vel_history, action_history, randomized_params,
-    height_scan_feet, height_scan_feet_noisy, height_scan_base, foot_normals, leg_contact,
-    base_lin_vel, base_ang_vel, projected_gravity, roll_pitch, base_height, velocity_command,
-    base_height_command, joint_pos, joint_pos_rel, joint_vel, last_action, cpg_phase, foot_contact,
-    foot_contact_forces, foot_air_time)}
+TERMS = {
+    f.__name__: f
+    for f in (
+        joint_pos_rel_history,
+        joint_vel_history,
+        action_history,
+        randomized_params,
+        height_scan_feet,
+        height_scan_feet_noisy,
+        height_scan_base,
+        foot_normals,
+        leg_contact,
+        base_lin_vel,
+        base_ang_vel,
+        projected_gravity,
+        roll_pitch,
+        base_height,
+        velocity_command,
+        base_height_command,
+        joint_pos,
+        joint_pos_rel,
+        joint_vel,
+        last_action,
+        cpg_phase,
+        foot_contact,
+        foot_contact_forces,
+        foot_air_time,
+    )
+}
 
 
 class ObservationManager:

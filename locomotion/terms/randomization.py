@@ -6,6 +6,7 @@ The drawn values are kept per env (`params`, the privileged `randomized_params` 
 friction coefficient, motor strength scale, added base mass (kg), base CoM offset (m, xyz),
 kp scale, kd scale.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -15,8 +16,16 @@ import torch
 from locomotion.errors import check_positive, check_range
 from locomotion.math import uniform as _uniform
 
-PARAM_NAMES = ("friction", "motor_strength", "added_base_mass_kg", "com_offset_x_m", "com_offset_y_m",
-               "com_offset_z_m", "kp_scale", "kd_scale")
+PARAM_NAMES = (
+    "friction",
+    "motor_strength",
+    "added_base_mass_kg",
+    "com_offset_x_m",
+    "com_offset_y_m",
+    "com_offset_z_m",
+    "kp_scale",
+    "kd_scale",
+)
 
 
 @dataclass
@@ -38,19 +47,29 @@ class RandomizationCfg:
 def validate(rz: RandomizationCfg, key: str = "randomization") -> None:
     """Each range on its own; the latency's bound (the decimation) is checked with the env."""
     for k in ("friction", "motor_strength", "kp_scale", "kd_scale"):
-        check_range(f"{key}.{k}", getattr(rz, k), 0.0)
+        check_range(f"{key}.{k}", getattr(rz, k), lo_bound=0.0)
     check_range(f"{key}.added_base_mass_kg", rz.added_base_mass_kg)
     check_range(f"{key}.com_offset_m", rz.com_offset_m)
-    check_range(f"{key}.action_latency_steps", rz.action_latency_steps, 0)
+    check_range(f"{key}.action_latency_steps", rz.action_latency_steps, lo_bound=0)
     if rz.push_interval_s is not None:
         check_positive(f"{key}.push_interval_s", rz.push_interval_s)
 
 
 def is_active(rz: RandomizationCfg) -> bool:
     """Any entry on."""
-    return any(getattr(rz, k) is not None for k in ("friction", "motor_strength", "added_base_mass_kg",
-                                                     "com_offset_m", "kp_scale", "kd_scale",
-                                                     "action_latency_steps", "push_interval_s"))
+    return any(
+        getattr(rz, k) is not None
+        for k in (
+            "friction",
+            "motor_strength",
+            "added_base_mass_kg",
+            "com_offset_m",
+            "kp_scale",
+            "kd_scale",
+            "action_latency_steps",
+            "push_interval_s",
+        )
+    )
 
 
 class DomainRandomization:
@@ -138,5 +157,5 @@ class DomainRandomization:
             return
         v = self.env.info.base_qvel_adr
         kick = self.cfg.push_velocity_m_s * (2 * torch.rand(len(due), 2, generator=self.env.gen) - 1)
-        self.env.sim.qvel[due, v:v + 2] += kick.double()
+        self.env.sim.qvel[due, v : v + 2] += kick.double()
         self.push_timer_s[due] = self.cfg.push_interval_s

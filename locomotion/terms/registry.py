@@ -60,6 +60,6 @@ def check_terms(key: str, terms: Mapping[str, Any], table: Mapping[str, Callable
 
 def build(env, func: Callable, params: Mapping[str, Any]) -> tuple[Callable, dict]:
     """(callable, params) for one configured term: a class term is instantiated with its params."""
-    if inspect.isclass(func):
+    if isinstance(func, type):  # inspect.isclass, in a form the type checker narrows
         return func(env, **params), {}
     return func, dict(params)

@@ -3,6 +3,7 @@
 legged_gym's velocity set first, then seed 000's set. Penalties are written as
 positive quantities; their weights in conf/task/*.yaml are negative.
 """
+
 from __future__ import annotations
 
 import math
@@ -77,15 +78,15 @@ def base_height_to_ref(env) -> torch.Tensor:
 
 # --- joints and actuators ---------------------------------------------------------------
 def torques(env) -> torch.Tensor:
-    return torch.sum(env.state.joint_torque ** 2, dim=1)
+    return torch.sum(env.state.joint_torque**2, dim=1)
 
 
 def dof_acc(env) -> torch.Tensor:
-    return torch.sum(env.state.joint_acc ** 2, dim=1)
+    return torch.sum(env.state.joint_acc**2, dim=1)
 
 
 def dof_vel(env) -> torch.Tensor:
-    return torch.sum(env.state.joint_vel ** 2, dim=1)
+    return torch.sum(env.state.joint_vel**2, dim=1)
 
 
 def action_rate(env) -> torch.Tensor:
@@ -114,7 +115,9 @@ def stand_still(env, command_threshold: float = 0.1) -> torch.Tensor:
 
 
 # --- feet and contacts ------------------------------------------------------------------
-def feet_air_time(env, target_s: float = 0.5, command_threshold: float = 0.1, include_yaw: bool = True) -> torch.Tensor:
+def feet_air_time(
+    env, *, target_s: float = 0.5, command_threshold: float = 0.1, include_yaw: bool = True
+) -> torch.Tensor:
     """sum over feet touching down this step of (swing time - target_s); only while commanded to move.
 
     With include_yaw, a turn-in-place command counts as moving (legged_gym gates on v_xy only,
@@ -154,10 +157,31 @@ def termination(env) -> torch.Tensor:
     return env.terminated.float()
 
 
-TERMS = {f.__name__: f for f in (
-    tracking_lin_vel, tracking_ang_vel, lin_vel_z, ang_vel_xy, orientation, roll_pitch, base_height,
-    base_height_to_ref, torques, dof_acc, dof_vel, action_rate, pose_similarity, dof_pos_limits,
-    stand_still, feet_air_time, feet_clearance, feet_stumble, collision, termination)}
+TERMS = {
+    f.__name__: f
+    for f in (
+        tracking_lin_vel,
+        tracking_ang_vel,
+        lin_vel_z,
+        ang_vel_xy,
+        orientation,
+        roll_pitch,
+        base_height,
+        base_height_to_ref,
+        torques,
+        dof_acc,
+        dof_vel,
+        action_rate,
+        pose_similarity,
+        dof_pos_limits,
+        stand_still,
+        feet_air_time,
+        feet_clearance,
+        feet_stumble,
+        collision,
+        termination,
+    )
+}
 
 
 class RewardManager:

@@ -28,7 +28,9 @@ def time_out(env) -> torch.Tensor:
     return env.episode_length_buf >= env.max_episode_length
 
 
-def bad_orientation(env, max_roll_rad: float = math.radians(23), max_pitch_rad: float = math.radians(30)) -> torch.Tensor:
+def bad_orientation(
+    env, max_roll_rad: float = math.radians(23), max_pitch_rad: float = math.radians(30)
+) -> torch.Tensor:
     """|roll| or |pitch| past its limit (seed 001 section 3.4: 23 and 30 degrees)."""
     rp = lm.roll_pitch_from_quat(env.state.base_quat_w)
     return (rp[:, 0].abs() > max_roll_rad) | (rp[:, 1].abs() > max_pitch_rad)
@@ -90,4 +92,4 @@ class TerminationManager:
         if not len(ids):
             return {}
         ended = self.hits[:, ids].float().mean(1).tolist()
-        return {f"Episode_Termination/{name}": frac for (name, *_), frac in zip(self.terms, ended)}
+        return {f"Episode_Termination/{name}": frac for (name, *_), frac in zip(self.terms, ended, strict=True)}

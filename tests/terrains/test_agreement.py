@@ -18,7 +18,7 @@ def test_height_at_matches_mj_ray(name):
     lo = np.array([grid.x0, grid.y0])
     xy = lo + rng.uniform(0, 1, size=(N_POINTS, 2)) * grid.size_m
     x, y = xy[:, 0], xy[:, 1]
-    z_mj, geom = ray_heights(model, data, x, y)
+    z_mj, geom = ray_heights(model, data, x_w=x, y_w=y)
     z = grid.height_at(x, y)
     keep = ~near_box_edges(grid, x, y, band=0.01)
     assert keep.mean() > 0.8
@@ -38,7 +38,7 @@ def test_plane_kind_matches():
     model, data = compile_grid(grid)
     assert model.ngeom == 1
     x = np.random.default_rng(0).uniform(0, 16, 100)
-    z, _ = ray_heights(model, data, x, x[::-1])
+    z, _ = ray_heights(model, data, x_w=x, y_w=x[::-1])
     np.testing.assert_allclose(z, 0.0, atol=1e-9)
     np.testing.assert_array_equal(grid.height_at(x, x), 0.0)
 
@@ -49,7 +49,7 @@ def test_batch_ray_equals_mj_ray_loop():
     model, data = compile_grid(grid)
     rng = np.random.default_rng(2)
     x, y = rng.uniform(0, 4, 300), rng.uniform(0, 8, 300)
-    zb, gb = ray_heights(model, data, x, y)
-    zl, gl = ray_heights(model, data, x, y, geomgroup=np.ones(6, np.uint8))  # forces mj_ray loop
+    zb, gb = ray_heights(model, data, x_w=x, y_w=y)
+    zl, gl = ray_heights(model, data, x_w=x, y_w=y, geomgroup=np.ones(6, np.uint8))  # forces mj_ray loop
     np.testing.assert_allclose(zb, zl, atol=1e-9)
     np.testing.assert_array_equal(gb, gl)

@@ -41,7 +41,7 @@ def test_riser_heights_and_vertical(stairs, row, source):
     if source == "height_at":
         z = grid.height_at(x, y)
     else:
-        z, _ = ray_heights(model, data, x, y)
+        z, _ = ray_heights(model, data, x_w=x, y_w=y)
     assert np.all(np.isfinite(z))
     sign = 1.0 if t == "pyramid_stairs" else -1.0
     k = np.round(sign * z / h)

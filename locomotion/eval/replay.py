@@ -1,0 +1,68 @@
+"""`replay`'s schema and job: a checkpoint's policy run for a while on a few envs, written as a rerun
+recording and/or an MP4 (the recorders: learn/replay.py)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from omegaconf import MISSING
+
+from locomotion.envcfg import TerrainSchema, validate_terrain
+from locomotion.errors import ConfigError, check_positive
+from locomotion.learn.checkpoints import require_file
+
+
+@dataclass
+class ReplayCfg:
+    checkpoint: str = MISSING
+    duration_s: float = 10.0
+    num_envs: int = 4
+    terrain: TerrainSchema | None = None  # `terrain=<conf/terrain/name>`; None: the checkpoint's own
+    command: list[float] | None = None  # fixed [vx, vy, yaw rate]; None: the task's resampled commands
+    rrd: bool = True
+    video: bool = False
+    video_width: int = 480
+    video_height: int = 320
+    out_dir: str | None = None  # default: the checkpoint's run dir
+    num_threads: int = 0
+    seed: int = 2
+
+
+def validate_replay(cfg) -> None:
+    require_file(cfg.checkpoint)
+    check_positive("duration_s", cfg.duration_s)
+    check_positive("num_envs", cfg.num_envs)
+    if cfg.command is not None and len(cfg.command) != 3:
+        raise ConfigError("command", f"expected [vx, vy, yaw_rate], got {list(cfg.command)}")
+    if cfg.terrain is not None:
+        validate_terrain(cfg.terrain)
+    if not (cfg.rrd or cfg.video):
+        raise ConfigError("rrd", "nothing to write: set rrd=true or video=true")
+
+
+def replay(cfg: ReplayCfg) -> dict:
+    """Run cfg.checkpoint's policy and write replay.rrd and/or replay.mp4; returns {kind: path}."""
+    from locomotion.env import LocomotionEnv
+    from locomotion.learn.policy import load_policy, run_config
+    from locomotion.learn.replay import RerunRecorder, VideoRecorder, rollout
+
+    train_cfg = run_config(cfg.checkpoint)
+    train_cfg.num_envs, train_cfg.seed, train_cfg.sim.num_threads = cfg.num_envs, cfg.seed, cfg.num_threads
+    if cfg.terrain is not None:
+        train_cfg.terrain = cfg.terrain
+    if cfg.command is not None:  # a fixed command means a fixed yaw rate too, not heading steering
+        train_cfg.task.commands.heading_command = False
+    env = LocomotionEnv(train_cfg)
+    policy = load_policy(cfg.checkpoint, env, train_cfg)
+    out = Path(cfg.out_dir or Path(cfg.checkpoint).parent)
+    recorders, paths = [], {}
+    if cfg.rrd:
+        recorders.append(RerunRecorder(env, out / "replay.rrd", num_envs=cfg.num_envs))
+        paths["rrd"] = str(out / "replay.rrd")
+    if cfg.video:
+        recorders.append(VideoRecorder(env, out / "replay.mp4", width=cfg.video_width, height=cfg.video_height))
+        paths["video"] = str(out / "replay.mp4")
+    steps = rollout(env, policy, cfg.duration_s, recorders=recorders, command=cfg.command)
+    paths["steps"] = steps
+    return paths
