@@ -156,7 +156,7 @@ class LocomotionEnv(VecEnv):
         dones = terminated | time_outs
         ids = torch.nonzero(dones).flatten()
         final_obs = self.obs_manager.compute(self) if self.return_final_obs and len(ids) else None
-        log = self._reset_envs(ids)
+        log = self._reset_envs(ids, faulted=fault[ids])
         log.update(self.termination_manager.log(ids))
         log.update(self.command.metrics(self.state.base_lin_vel_b, self.state.base_ang_vel_b))
         log.update({f"Faults/{cause}": float(n) for cause, n in self.fault_counts.items()})
@@ -191,16 +191,19 @@ class LocomotionEnv(VecEnv):
             self.state.base_quat_w[any_fault, 0] = 1.0
         return any_fault
 
-    def _reset_envs(self, ids: torch.Tensor) -> dict:
+    def _reset_envs(self, ids: torch.Tensor, faulted: torch.Tensor | None = None) -> dict:
+        """Restart envs ids; faulted (len(ids),) marks episodes a simulation fault ended: their state was
+        sanitized, so they take no curriculum step (their walked distance would be |tile origin|)."""
         log = {}
         if len(ids) == 0:
             return log
         log.update(self.reward_manager.reset(ids, self.cfg.task.episode_length_s))
         if self.curriculum is not None:
             if self._started:
-                walked = torch.linalg.norm(self.state.base_pos_w[ids, :2] - self.spawn_origins_w[ids, :2], dim=1)
-                asked = torch.linalg.norm(self.command.vel[ids, :2], dim=1) * self.cfg.task.episode_length_s
-                self.curriculum.update(ids, walked, asked)
+                done = ids if faulted is None else ids[~faulted]
+                walked = torch.linalg.norm(self.state.base_pos_w[done, :2] - self.spawn_origins_w[done, :2], dim=1)
+                asked = torch.linalg.norm(self.command.vel[done, :2], dim=1) * self.cfg.task.episode_length_s
+                self.curriculum.update(done, walked, asked)
             self.spawn_origins_w[ids] = self.curriculum.origin(ids)
             for t, lvl in self.curriculum.mean_level_by_type().items():
                 log[f"Curriculum/level_{t}"] = lvl

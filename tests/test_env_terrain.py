@@ -108,3 +108,18 @@ def test_skip_static_geoms_is_on_by_default_only_for_a_world_full_of_boxes():
     plane = LocomotionEnv(make_env_cfg(num_envs=1, **{"sim.num_threads": 1}))
     assert int(large.model.body_geomnum[0]) > 100 > int(small.model.body_geomnum[0])
     assert large.sim.skip_static and not small.sim.skip_static and not plane.sim.skip_static
+
+
+def test_a_faulted_episode_takes_no_curriculum_step():
+    """A fault sanitizes the state (base position 0) before the reset; measured from that, the robot would have
+    'walked' the length of its tile origin's position vector (> half a tile here) and been promoted."""
+    env = LocomotionEnv(make_env_cfg(terrain="stairs", num_envs=2, **SMALL_GRID, **{"curriculum.max_init_level": 1}))
+    cur = env.curriculum
+    before = cur.level.clone()  # below the top level: a promotion would show
+    origin = env.spawn_origins_w[0, :2]
+    assert torch.linalg.norm(origin) > 0.5 * env.terrain.tile_size_m  # the false distance would promote
+    env.sim.qvel[0, env.info.qvel_adr] = 1e4  # an unstable simulation (MuJoCo resets it: a fault, not motion)
+    _, _, done, extras = env.step(torch.zeros(2, 12))
+    assert done[0] and extras["time_outs"][0] and not done[1]
+    assert sum(v for k, v in extras["log"].items() if k.startswith("Faults/")) >= 1
+    assert torch.equal(cur.level, before)

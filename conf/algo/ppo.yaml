@@ -18,4 +18,6 @@ ppo:
   max_grad_norm: 1.0
   schedule: adaptive
   desired_kl: 0.01
-  use_mixed_precision: true   # bf16 autocast in the update
+  # bf16 autocast in the update where bf16 is native (AVX512-BF16/AMX CPUs, CUDA): about 2x faster there;
+  # emulated (AVX2-only CPUs) it is 17x slower than fp32 (docs/benchmarks.md section 1). true/false force it.
+  use_mixed_precision: auto

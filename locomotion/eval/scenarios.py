@@ -18,7 +18,6 @@ error and time to the goal. Training noise and domain randomization are off unle
 
 from __future__ import annotations
 
-import copy
 import dataclasses
 import math
 from dataclasses import dataclass
@@ -29,6 +28,7 @@ from omegaconf import OmegaConf
 
 from locomotion import math as lm
 from locomotion.env import LocomotionEnv
+from locomotion.eval.envs import eval_env
 from locomotion.envcfg import CONF_DIR, TerrainSchema, to_typed
 from locomotion.eval.config import STAIRS_UP_TIME_LIMIT_S, EvaluateCfg
 from locomotion.ground import ground_height_m
@@ -82,16 +82,16 @@ def _make_env(
     friction=None,
     height_noise_scale: float = 1.0,
 ) -> LocomotionEnv:
-    cfg = copy.deepcopy(train_cfg)
-    cfg.num_envs, cfg.seed, cfg.sim.num_threads = n, seed, threads
-    cfg.task.episode_length_s = duration_s + 1.0  # no time-out inside the window
-    cfg.task.commands.heading_command = False
-    cfg.randomization = RandomizationCfg(name="eval", friction=friction)
-    cfg.terrain = terrain_preset("flat") if terrain is None else terrain
-    env = LocomotionEnv(cfg)
-    env.set_observation_noise(False)
-    env.set_height_noise_scale(height_noise_scale)  # a student's scan noise stays on unless asked otherwise
-    return env
+    return eval_env(
+        train_cfg,
+        num_envs=n,
+        duration_s=duration_s,
+        seed=seed,
+        threads=threads,
+        height_noise_scale=height_noise_scale,
+        randomization=RandomizationCfg(name="eval", friction=friction),
+        terrain=terrain_preset("flat") if terrain is None else terrain,
+    )
 
 
 def _rollout(env, policy, yaw_target, *, speed_m_s, duration_s, settle_s=1.0, goal=None, on_step=None):

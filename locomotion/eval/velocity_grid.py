@@ -3,13 +3,12 @@ of tracking errors, fall rate, |torque|, cost of transport and per-foot air-time
 
 from __future__ import annotations
 
-import copy
 import math
 
 import numpy as np
 import torch
 
-from locomotion.env import LocomotionEnv
+from locomotion.eval.envs import eval_env
 from locomotion.learn.policy import reset_policy
 from locomotion.learn.ppo import TrainCfg
 
@@ -64,16 +63,15 @@ def evaluate_velocity_grid(
 ) -> dict:
     """Tracking errors, falls, torque, cost of transport and air time per command, robots that fell excluded
     from the metrics; training noise off, a student's height noise at height_noise_scale."""
-    cfg = copy.deepcopy(train_cfg)
     m = envs_per_command
-    cfg.num_envs = m * len(commands)
-    cfg.seed = seed
-    cfg.sim.num_threads = num_threads
-    cfg.task.episode_length_s = episode_length_s + 1.0  # no time-out inside the window
-    cfg.task.commands.heading_command = False
-    env = LocomotionEnv(cfg)
-    env.set_observation_noise(False)
-    env.set_height_noise_scale(height_noise_scale)  # a student's scan noise (no-op for a teacher)
+    env = eval_env(
+        train_cfg,
+        num_envs=m * len(commands),
+        duration_s=episode_length_s,
+        seed=seed,
+        threads=num_threads,
+        height_noise_scale=height_noise_scale,
+    )
     cmd = torch.tensor([c[1:] for c in commands], dtype=torch.float32).repeat_interleave(m, 0)
     env.command.set(cmd)
     obs = env.get_observations()

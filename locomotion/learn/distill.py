@@ -227,8 +227,7 @@ def distill(cfg: DictConfig, run_dir: Path) -> Path:
     teacher_cfg: TrainCfg = to_typed(checkpoint_train_cfg(dcfg.teacher, "teacher"))
     env, runner = build(dcfg, teacher_cfg, log_dir=str(run_dir))
     if dcfg.resume:
-        runner.load(dcfg.resume)
-        print(f"resumed from {dcfg.resume} at iteration {runner.current_learning_iteration}", flush=True)
+        runner.resume(dcfg.resume)
     else:
         runner.load(dcfg.teacher, load_cfg={"teacher": True, "iteration": False})
     from rsl_rl.algorithms import Distillation
@@ -244,14 +243,16 @@ def distill(cfg: DictConfig, run_dir: Path) -> Path:
     on_iteration(runner.current_learning_iteration)
     startup = time.time() - t_start
     print(f"run dir {run_dir} | student of {dcfg.teacher} | {env.num_envs} envs | start-up {startup:.1f} s", flush=True)
-    t_learn = time.time()
-    runner.learn_until(dcfg.max_iterations, None if dcfg.max_time_min is None else 60.0 * dcfg.max_time_min)
-    wall = time.time() - t_learn
-    print(f"distillation wall time {wall:.1f} s (start-up {startup:.1f} s excluded)", flush=True)
+    runner.learn_timed(
+        max_iterations=dcfg.max_iterations,
+        max_time_min=dcfg.max_time_min,
+        startup_s=startup,
+        label="distillation",
+        timing_file=run_dir / "timing.txt",
+    )
     if dcfg.export:
         out = run_dir / "exported"
         runner.export_policy_to_jit(str(out), "student.pt")
         runner.export_policy_to_onnx(str(out), "student.onnx")
         print(f"exported {out / 'student.pt'} and {out / 'student.onnx'}", flush=True)
-    (run_dir / "timing.txt").write_text(f"startup_s {startup:.2f}\ntrain_wall_s {wall:.2f}\n")
     return run_dir

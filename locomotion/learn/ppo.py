@@ -82,11 +82,34 @@ def validate_algo(a: AlgoCfg, samples_per_iteration: int) -> None:
     for k in a.ppo:
         if k not in PPO_KEYS:
             raise ConfigError(f"algo.ppo.{k}", f"unknown PPO setting; known: {', '.join(sorted(PPO_KEYS))}")
+    if a.ppo.get("use_mixed_precision", False) not in (True, False, "auto"):
+        raise ConfigError(
+            "algo.ppo.use_mixed_precision", f"expected true, false or auto, got {a.ppo['use_mixed_precision']!r}"
+        )
     for k in ("num_learning_epochs", "num_mini_batches", "learning_rate"):
         if k in a.ppo:
             check_positive(f"algo.ppo.{k}", a.ppo[k])
     if "num_mini_batches" in a.ppo and samples_per_iteration < a.ppo["num_mini_batches"]:
         raise ConfigError("algo.ppo.num_mini_batches", "more minibatches than samples per iteration")
+
+
+def native_bf16(device: str) -> bool:
+    """Whether bf16 autocast runs natively here: a CUDA device, or a CPU with AVX512-BF16 or AMX (read from
+    Linux's /proc/cpuinfo; elsewhere assumed not). Emulated bf16 is slow: the default update took 17 s in
+    bf16 against 1.0 s in fp32 on an AVX2-only AMD EPYC (docs/benchmarks.md section 1)."""
+    if device.startswith("cuda"):
+        return True
+    try:
+        flags = Path("/proc/cpuinfo").read_text()
+    except OSError:
+        return False
+    return any(f in flags.split() for f in ("avx512_bf16", "amx_bf16"))
+
+
+def mixed_precision(ppo: dict, device: str) -> bool:
+    """algo.ppo.use_mixed_precision: true, false, or auto (on where bf16 is native: native_bf16)."""
+    value = ppo.get("use_mixed_precision", False)
+    return native_bf16(device) if value == "auto" else bool(value)
 
 
 def check_checkpoint_robot(key: str, path: str, robot_name: str) -> None:
@@ -125,8 +148,13 @@ def checkpoint_train_cfg(path: str | Path, key: str = "checkpoint") -> DictConfi
 
 
 def rsl_rl_cfg(cfg: TrainCfg) -> dict:
-    """The plain dict rsl-rl wants, from our TrainCfg."""
+    """The plain dict rsl-rl wants, from our TrainCfg (use_mixed_precision: auto resolved for this machine)."""
     a = cfg.algo
+    ppo = (
+        {**a.ppo, "use_mixed_precision": mixed_precision(a.ppo, cfg.device)}
+        if "use_mixed_precision" in a.ppo
+        else dict(a.ppo)
+    )
     model = lambda dims: {
         "class_name": "MLPModel",
         "hidden_dims": list(dims),
@@ -143,7 +171,7 @@ def rsl_rl_cfg(cfg: TrainCfg) -> dict:
         "num_steps_per_env": int(a.num_steps_per_env),
         "save_interval": int(cfg.save_interval),
         "obs_groups": {"actor": ["policy"], "critic": ["critic"]},
-        "algorithm": {"class_name": "PPO", **dict(a.ppo)},
+        "algorithm": {"class_name": "PPO", **ppo},
         "actor": actor,
         "critic": model(a.critic_hidden_dims),
         "run_name": cfg.run_name,
@@ -176,8 +204,7 @@ def train(cfg: DictConfig, run_dir: Path) -> Path:
     )
     runner.video_every, runner.video_length_s = typed.video_every, typed.video_length_s
     if typed.resume:
-        runner.load(typed.resume)
-        print(f"resumed from {typed.resume} at iteration {runner.current_learning_iteration}", flush=True)
+        runner.resume(typed.resume)
     elif typed.init_from:
         runner.load(typed.init_from, load_cfg={"actor": True, "critic": True, "optimizer": False, "iteration": False})
         print(f"initialized weights from {typed.init_from}", flush=True)
@@ -186,13 +213,17 @@ def train(cfg: DictConfig, run_dir: Path) -> Path:
         print(f"process {rank}/{world}: {env.num_envs} envs, seed {typed.seed}", flush=True)
     print(
         f"run dir {run_dir} | {env.num_envs} envs x {typed.algo.num_steps_per_env} steps | "
-        f"{typed.max_iterations} iterations | start-up {startup:.1f} s",
+        f"{typed.max_iterations} iterations | update in {'bf16' if mixed_precision(typed.algo.ppo, typed.device) else 'fp32'}"
+        f" | start-up {startup:.1f} s",
         flush=True,
     )
-    t_learn = time.time()
-    runner.learn_until(typed.max_iterations, None if typed.max_time_min is None else 60.0 * typed.max_time_min)
-    wall = time.time() - t_learn
-    print(f"training wall time {wall:.1f} s (start-up {startup:.1f} s excluded)", flush=True)
+    runner.learn_timed(
+        max_iterations=typed.max_iterations,
+        max_time_min=typed.max_time_min,
+        startup_s=startup,
+        label="training",
+        timing_file=run_dir / "timing.txt" if rank == 0 else None,
+    )
     if typed.save_rank_weights:
         torch.save(runner.alg.get_policy().state_dict(), run_dir / f"rank{rank}_actor.pt")
     if rank != 0:
@@ -203,5 +234,4 @@ def train(cfg: DictConfig, run_dir: Path) -> Path:
         obs_dim = env.get_observations()["policy"].shape[-1]
         paths = export_policy(runner.alg.get_policy(), obs_dim, run_dir / "exported")
         print(f"exported {paths['torchscript']} and {paths['onnx']}", flush=True)
-    (run_dir / "timing.txt").write_text(f"startup_s {startup:.2f}\ntrain_wall_s {wall:.2f}\n")
     return run_dir

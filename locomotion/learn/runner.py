@@ -236,6 +236,24 @@ class Runner(OnPolicyRunner):
                 self.env.load_state_dict(infos["env_state"])
         return infos
 
+    def resume(self, path: str) -> None:
+        """Continue a run from its checkpoint: the next learn starts at the iteration after the saved one."""
+        self.load(path)
+        print(f"resumed from {path} at iteration {self.current_learning_iteration}", flush=True)
+
+    def learn_timed(
+        self, *, max_iterations: int, max_time_min: float | None, startup_s: float, label: str, timing_file=None
+    ) -> float:
+        """learn_until with the budget in minutes; prints the wall time (start-up excluded) and writes both
+        to timing_file (a run dir's timing.txt) when given. Returns the wall time (s)."""
+        t = time.time()
+        self.learn_until(max_iterations, None if max_time_min is None else 60.0 * max_time_min)
+        wall = time.time() - t
+        print(f"{label} wall time {wall:.1f} s (start-up {startup_s:.1f} s excluded)", flush=True)
+        if timing_file is not None:
+            Path(timing_file).write_text(f"startup_s {startup_s:.2f}\ntrain_wall_s {wall:.2f}\n")
+        return wall
+
     def learn_until(self, total_iterations: int, max_time_s: float | None = None) -> None:
         """Run until total_iterations are done (counting those a resumed checkpoint already did),
         or until max_time_s of wall-clock time has passed; either way the last iteration is saved."""

@@ -25,7 +25,20 @@ class _BeliefDecoder(MLPModel):
     reconstruction targets; `reconstruct()` decodes the latent of the last forward pass. A mixin placed
     before MLPModel or RNNModel (itself an MLPModel): the MRO is that of a plain mixin."""
 
-    def _add_decoder(self, obs, *, reconstruction_group: str, decoder_hidden_dims, activation: str):
+    # rsl-rl builds its models as cls(obs, obs_groups, obs_set, output_dim, **cfg): four positionals
+    def __init__(  # noqa: PLR0917
+        self,
+        obs,
+        obs_groups,
+        obs_set,
+        output_dim,
+        *,
+        reconstruction_group: str = "reconstruction",
+        decoder_hidden_dims=(256,),
+        activation: str = "elu",
+        **kwargs,
+    ):
+        super().__init__(obs, obs_groups, obs_set, output_dim, activation=activation, **kwargs)
         self.reconstruction_group = reconstruction_group
         self.reconstruction_dim = obs[reconstruction_group].shape[-1]
         self.decoder = MLP(self._get_latent_dim(), self.reconstruction_dim, list(decoder_hidden_dims), activation)
@@ -42,51 +55,9 @@ class _BeliefDecoder(MLPModel):
 class BeliefStudent(_BeliefDecoder, RNNModel):
     """GRU/LSTM belief encoder, action MLP and reconstruction decoder."""
 
-    # rsl-rl builds its models as cls(obs, obs_groups, obs_set, output_dim, **cfg): four positionals
-    def __init__(  # noqa: PLR0917
-        self,
-        obs,
-        obs_groups,
-        obs_set,
-        output_dim,
-        *,
-        reconstruction_group: str = "reconstruction",
-        decoder_hidden_dims=(256,),
-        activation: str = "elu",
-        **kwargs,
-    ):
-        super().__init__(obs, obs_groups, obs_set, output_dim, activation=activation, **kwargs)
-        self._add_decoder(
-            obs,
-            reconstruction_group=reconstruction_group,
-            decoder_hidden_dims=decoder_hidden_dims,
-            activation=activation,
-        )
-
 
 class BeliefStudentMLP(_BeliefDecoder, MLPModel):
     """The no-recurrence ablation: the same heads on the current observation only."""
-
-    # rsl-rl builds its models as cls(obs, obs_groups, obs_set, output_dim, **cfg): four positionals
-    def __init__(  # noqa: PLR0917
-        self,
-        obs,
-        obs_groups,
-        obs_set,
-        output_dim,
-        *,
-        reconstruction_group: str = "reconstruction",
-        decoder_hidden_dims=(256,),
-        activation: str = "elu",
-        **kwargs,
-    ):
-        super().__init__(obs, obs_groups, obs_set, output_dim, activation=activation, **kwargs)
-        self._add_decoder(
-            obs,
-            reconstruction_group=reconstruction_group,
-            decoder_hidden_dims=decoder_hidden_dims,
-            activation=activation,
-        )
 
 
 class BeliefDistillation(Distillation):

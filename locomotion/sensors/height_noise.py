@@ -11,13 +11,6 @@ from __future__ import annotations
 import torch
 
 
-def set_height_noise_scale(env, scale: float) -> None:
-    """Every HeightNoise of an env (a student's noisy scan) at this scale."""
-    for s in env.sensors.values():
-        if isinstance(s, HeightNoise):
-            s.scale = float(scale)
-
-
 class HeightNoise:
     def __init__(
         self,

@@ -13,6 +13,7 @@ import math
 import torch
 
 from locomotion import math as lm
+from locomotion.ground import ground_height_m as _ground
 
 DEFAULT_RINGS = ((0.08, 6), (0.16, 8), (0.26, 10), (0.36, 12), (0.48, 16))
 
@@ -40,13 +41,6 @@ def _yaw_rotate(offsets: torch.Tensor, yaw: torch.Tensor) -> torch.Tensor:
     c, s = torch.cos(yaw)[:, None], torch.sin(yaw)[:, None]
     x, y = offsets[:, 0][None], offsets[:, 1][None]
     return torch.stack([c * x - s * y, s * x + c * y], dim=-1)
-
-
-def _ground(terrain, xy: torch.Tensor) -> torch.Tensor:
-    if terrain is None:
-        return torch.zeros(xy.shape[:-1])
-    a = xy.numpy()
-    return torch.from_numpy(terrain.height_at(a[..., 0], a[..., 1])).float()
 
 
 class StarScanner:

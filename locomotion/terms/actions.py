@@ -79,8 +79,8 @@ class JointPositionAction(ActionTerm):
     physics_rate = False
 
     def __init__(self, cfg: ActionCfg, *, info: RobotInfo, num_envs: int, robot_cfg: RobotCfg, **_):
-        self.scale = float(cfg.scale if cfg.scale is not None else robot_cfg.action_scale)
-        self.clip = float(cfg.clip)
+        self.scale = cfg.scale if cfg.scale is not None else robot_cfg.action_scale
+        self.clip = cfg.clip
         self.info = info
         self.default = torch.as_tensor(info.default_joint_pos, dtype=torch.float32)
         self.actuator_ids = torch.as_tensor(info.actuator_ids)
@@ -177,7 +177,7 @@ class TaskSpaceAction(TorqueAction):
         self.default = torch.as_tensor(info.default_joint_pos, dtype=torch.float32)
         self.actuator_ids = torch.as_tensor(info.actuator_ids)
         self.limit_nm = torch.as_tensor(info.effort_limits, dtype=torch.float32)
-        self.kp, self.kd = float(cfg.cartesian_kp), float(cfg.cartesian_kd)
+        self.kp, self.kd = cfg.cartesian_kp, cfg.cartesian_kd
         self.gravity_compensation = cfg.cartesian_gravity_compensation
         self.box_lo, self.box_hi = foot_boxes(robot_cfg, self.kin, self.default)
         L = self.kin.num_legs
@@ -236,7 +236,7 @@ class TaskSpaceIKAction(TaskSpaceAction):
 
     def __init__(self, cfg: ActionCfg, *, info: RobotInfo, num_envs: int, robot_cfg: RobotCfg, model, **_):
         super().__init__(cfg, info=info, num_envs=num_envs, robot_cfg=robot_cfg, model=model)
-        self.iterations = int(cfg.ik_iterations)
+        self.iterations = cfg.ik_iterations
         self.limits = torch.as_tensor(info.joint_limits, dtype=torch.float32).clamp(-10, 10)
         self.q_target = self.default.expand(num_envs, -1).clone()
 
@@ -267,9 +267,9 @@ class CPGAction(TaskSpaceIKAction):
         self.dim = 4 * L
         self.action = torch.zeros(num_envs, self.dim)
         self.last_action = torch.zeros(num_envs, self.dim)
-        self.step_dt = float(step_dt)
-        self.f0, self.df = float(cfg.base_frequency_hz), float(cfg.max_frequency_offset_hz)
-        self.swing_m, self.residual_m = float(cfg.swing_height_m), float(cfg.residual_scale_m)
+        self.step_dt = step_dt
+        self.f0, self.df = cfg.base_frequency_hz, cfg.max_frequency_offset_hz
+        self.swing_m, self.residual_m = cfg.swing_height_m, cfg.residual_scale_m
         # a trot for 4 legs (diagonal pairs in phase), a tripod for 6 (alternate legs in phase)
         self.phase0 = torch.tensor([math.pi * ((leg + (leg // 2 if L == 4 else 0)) % 2) for leg in range(L)])
         self.phase = self.phase0.expand(num_envs, L).clone()

@@ -78,7 +78,7 @@ class VelocityCommand:
     def _turn_rates(self, n: int) -> torch.Tensor:
         """Yaw rates for in-place turns: |w| uniform in [min, largest |ang_vel_z|] (the min capped by it), with
         a random sign where the range has both signs, then kept inside the range."""
-        lo, hi = (float(v) for v in self.cfg.ang_vel_z)
+        lo, hi = self.cfg.ang_vel_z
         top = max(abs(lo), abs(hi))
         mag = _uniform([min(self.cfg.turn_in_place_min_rad_s, top), top], n, self.gen)
         w = torch.where(torch.rand(n, generator=self.gen) < 0.5, -mag, mag)
@@ -92,7 +92,7 @@ class VelocityCommand:
         if self.cfg.heading_command:
             err = lm.wrap_to_pi(self.heading_rad - lm.yaw_from_quat(base_quat_w))
             lo, hi = self.cfg.ang_vel_z
-            yaw_rate = torch.clamp(self.cfg.heading_stiffness * err, float(lo), float(hi))
+            yaw_rate = torch.clamp(self.cfg.heading_stiffness * err, lo, hi)
             self.vel[:, 2] = torch.where(self.standing, torch.zeros_like(yaw_rate), yaw_rate)
 
     def set(self, vel: torch.Tensor, base_height_m: torch.Tensor | None = None) -> None:
