@@ -35,7 +35,13 @@ def test_curriculum_moves_up_far_walkers_and_down_short_ones():
     cur.level[3] = cur.num_rows - 1
     cur.update(ids, walked, asked)
     assert cur.level[0] == 2 and cur.level[1] == 0 and cur.level[2] == 1
-    assert 0 <= cur.level[3] < cur.num_rows  # past the top: a random level
+    assert 0 <= cur.level[3] < cur.num_rows
+    levels = []
+    for _ in range(16):  # past the top: a random level (a clamp would leave every one at the top)
+        cur.level[:] = cur.num_rows - 1
+        cur.update(ids, torch.full((4,), 3.0), torch.full((4,), 4.0))
+        levels += cur.level.tolist()
+    assert set(levels) == set(range(cur.num_rows))
 
 
 def test_out_of_terrain_terminates():

@@ -56,7 +56,8 @@ def test_same_seed_same_losses_at_1_and_2_threads(tmp_path, key):
         finally:
             torch.set_num_threads(1)
     ra, rb = run("a", 1), run("b", 2)
-    for x, y in zip(ra, rb):
+    assert len(ra) == len(rb) == 3
+    for x, y in zip(ra, rb, strict=True):
         for k in ("value", "surrogate", "entropy", "mean_return"):
             assert x[k] == y[k], (k, x[k], y[k])
 
@@ -83,6 +84,12 @@ def test_any_valid_command_range_gives_finite_in_range_commands(vx, vy, wz, head
         assert all(torch.isfinite(v).all() for v in obs.values()) and torch.isfinite(rew).all()
     v = env.command.vel
     moving = ~env.command.standing
+    assert torch.all(v[~moving] == 0)  # standing envs are commanded nothing at all
     eps = 1e-5
-    assert torch.all((v[moving, 0] >= vx[0] - eps) & (v[moving, 0] <= vx[1] + eps) | (v[moving, 0] == 0))
-    assert torch.all((v[:, 2] >= wz[0] - eps) & (v[:, 2] <= wz[1] + eps) | (v[:, 2] == 0))
+
+    def inside(x, lo_hi):
+        return (x >= lo_hi[0] - eps) & (x <= lo_hi[1] + eps)
+
+    xy_zeroed = (v[:, 0] == 0) & (v[:, 1] == 0)  # the small-command rule zeroes vx and vy together
+    assert torch.all((inside(v[:, 0], vx) & inside(v[:, 1], vy) | xy_zeroed)[moving])
+    assert torch.all(inside(v[moving, 2], wz))  # sampled, or steered to a heading and clamped into the range

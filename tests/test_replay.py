@@ -60,24 +60,18 @@ def test_rrd_has_the_scene_and_the_simulators_base_position(checkpoint, tmp_path
     np.testing.assert_allclose(np.asarray(last).reshape(3), final_base, atol=1e-6)  # stored as float32
 
 
-def test_headless_mp4_has_the_expected_frames_and_size(checkpoint, tmp_path):
-    pytest.importorskip("imageio_ffmpeg")
+def test_headless_mp4_has_the_expected_frames_and_size(checkpoint, tmp_path, needs_rendering):
     import imageio.v3 as iio
-    os.environ.setdefault("MUJOCO_GL", "egl")
     from locomotion.learn.replay import VideoRecorder, rollout
     env, policy = _env_and_policy(checkpoint, 1)
-    try:
-        video = VideoRecorder(env, tmp_path / "r.mp4", width=320, height=240)
-    except Exception as e:  # no OpenGL at all on this machine
-        pytest.skip(f"offscreen rendering unavailable: {e}")
+    video = VideoRecorder(env, tmp_path / "r.mp4", width=320, height=240)
     rollout(env, policy, 0.4, recorders=[video])
     frames = iio.imread(tmp_path / "r.mp4")
     assert frames.shape == (20, 240, 320, 3)
     assert frames.std() > 5  # not a blank image
 
 
-def test_train_records_a_video_every_k_iterations(tmp_path):
-    pytest.importorskip("imageio_ffmpeg")
+def test_train_records_a_video_every_k_iterations(tmp_path, needs_rendering):
     import imageio.v3 as iio
     run = tmp_path / "run"
     cmd = [sys.executable, "-m", "locomotion.apps.train", "num_envs=8", "algo.num_steps_per_env=5", "max_iterations=4",
@@ -86,8 +80,6 @@ def test_train_records_a_video_every_k_iterations(tmp_path):
     p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=180,
                        env=dict(os.environ, MUJOCO_GL=os.environ.get("MUJOCO_GL", "egl")))
     assert p.returncode == 0, p.stderr[-2000:]
-    if "video disabled" in p.stdout:
-        pytest.skip("offscreen rendering unavailable")
     videos = sorted((run / "videos").glob("it_*.mp4"))
     assert [v.name for v in videos] == ["it_00002.mp4"]  # iteration 4 is the last: nothing left to record
     assert iio.imread(videos[0]).shape[0] == 5

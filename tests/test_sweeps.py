@@ -70,10 +70,14 @@ def test_optuna_sweep_of_2_trials(tmp_path):
 def test_two_process_gloo_training_ends_with_identical_weights(tmp_path):
     run = tmp_path / "ddp"
     env = dict(os.environ, OMP_NUM_THREADS="1")
-    _run([sys.executable, "-m", "torch.distributed.run", "--nproc_per_node=2", "--master_port=29561",
+    import socket
+    with socket.socket() as s:  # a free port on this machine, not a fixed one another run may hold
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    _run([sys.executable, "-m", "torch.distributed.run", "--nproc_per_node=2", f"--master_port={port}",
           "-m", "locomotion.apps.train", *TINY, "max_iterations=2", "sim.num_threads=1", "save_rank_weights=true",
           f"hydra.run.dir={run}"], env=env)
     a, b = torch.load(run / "rank0_actor.pt"), torch.load(run / "rank1_actor.pt")
     assert set(a) == set(b) and all(torch.equal(a[k], b[k]) for k in a)
-    cfg0 = (run / "config.yaml").read_text()
-    assert "seed: 0" in cfg0  # rank 0 logs; rank 1 ran with seed 1 on its own envs
+    from omegaconf import OmegaConf
+    assert OmegaConf.load(run / "config.yaml").seed == 0  # rank 0 logs; rank 1 ran with seed 1 on its own envs

@@ -1,4 +1,3 @@
-import time
 
 import pytest
 
@@ -65,9 +64,12 @@ def test_kind():
 
 
 def test_grid_too_large_refused_before_allocating():
-    t = time.perf_counter()
+    import tracemalloc
+    tracemalloc.start()
     msg = bad("num_rows/num_cols", num_rows=200, num_cols=400, horizontal_scale_m=0.05)
-    assert time.perf_counter() - t < 0.5
+    _, peak = tracemalloc.get_traced_memory()
+    tracemalloc.stop()
+    assert peak < 50e6  # the grid's arrays would be tens of GB: refused from the estimate, nothing allocated
     assert "GB" in msg
 
 
