@@ -51,5 +51,10 @@ def test_scan_on_a_plane_is_minus_foot_height_and_sees_a_stair():
     foot = env.state.foot_pos_w
     h = s.scan(env.terrain, foot, env.state.base_quat_w).reshape(4, 4, 52)
     xy = s.points_w(foot, env.state.base_quat_w).numpy()
-    ground = env.terrain.height_at(xy[..., 0], xy[..., 1])
-    np.testing.assert_allclose(h.numpy(), ground - foot[..., None, 2].numpy(), atol=1e-5)
+    # the ground as MuJoCo's own collision geometry has it (rays straight down), not the terrain's height query
+    # that the scanner itself calls
+    from terrains import ray_heights
+    ground, geom = ray_heights(env.model, x_w=xy[..., 0], y_w=xy[..., 1])
+    assert (env.model.geom_bodyid[geom] == 0).all()  # every ray hit the terrain, none the robot
+    np.testing.assert_allclose(h.numpy(), ground - foot[..., None, 2].numpy(), atol=1e-3)
+    assert np.ptp(ground) > 0.05  # the samples straddle a riser: the check sees more than one level

@@ -34,7 +34,7 @@ def test_randomized_fields_are_drawn_per_env_within_range_and_used_by_mujoco():
 
 def test_latency_delays_the_new_targets_by_whole_substeps():
     env = LocomotionEnv(make_env_cfg(num_envs=2, **{"sim.num_threads": 1, "randomization.action_latency_steps": [0, 0],
-                                                     "task.reset.joint_vel_noise_rad_s": [0, 0]}))
+                                                     "task.reset.joint_vel_noise_rad_s": [0, 0], "task.reset.joint_pos_noise_rad": [0, 0]}))
     env.randomization.latency_steps[:] = torch.tensor([0, 3])
     a = torch.zeros(2, 12)
     a[:, 2] = 2.0  # a large knee step
@@ -45,13 +45,21 @@ def test_latency_delays_the_new_targets_by_whole_substeps():
 
 
 def test_pushes_kick_the_base_at_their_interval():
-    env = LocomotionEnv(make_env_cfg(num_envs=8, **{"sim.num_threads": 1, "randomization.push_interval_s": 0.1,
-                                                     "randomization.push_velocity_m_s": 1.0}))
-    speeds = []
-    for _ in range(6):
-        env.step(torch.zeros(8, 12))
-        speeds.append(torch.linalg.norm(env.state.base_lin_vel_w[:, :2], dim=1).max().item())
-    assert max(speeds) > 0.3
+    still = {"sim.num_threads": 1, "task.reset.base_lin_vel_noise_m_s": [0, 0],
+             "task.reset.base_ang_vel_noise_rad_s": [0, 0], "task.reset.joint_vel_noise_rad_s": [0, 0], "task.reset.joint_pos_noise_rad": [0, 0]}
+
+    def speeds(**push):
+        env = LocomotionEnv(make_env_cfg(num_envs=8, **still, **push))
+        out = []
+        for _ in range(8):
+            env.step(torch.zeros(8, 12))
+            out.append(torch.linalg.norm(env.state.base_lin_vel_w[:, :2], dim=1).max().item())
+        return out
+
+    calm = speeds()
+    pushed = speeds(**{"randomization.push_interval_s": 0.1, "randomization.push_velocity_m_s": 1.0})
+    assert pushed[:4] == calm[:4]  # the same motion until the first interval (0.1 s = 5 policy steps) is over
+    assert max(pushed[4:6]) > max(calm[4:6]) + 0.3  # then the kick, against the unpushed baseline
 
 
 def test_history_terms_hold_the_last_steps_newest_first():
