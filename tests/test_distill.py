@@ -1,6 +1,7 @@
 """The DAgger student: its height-noise model, the teacher-layout check, a smoke distillation with
 resume and evaluation, and the exported recurrent student in ONNX Runtime."""
 import json
+import math
 import subprocess
 import sys
 from pathlib import Path
@@ -102,7 +103,7 @@ def test_distill_trains_resumes_evaluates_and_exports_a_recurrent_student(teache
     run = tmp_path / "run"
     p = _distill(run, teacher, "max_iterations=2", "save_interval=1", "noise_curriculum_iterations=2")
     assert p.returncode == 0, p.stderr[-3000:]
-    assert "it 2/2" in p.stdout
+    assert [r.split(",")[0] for r in (run / "metrics.csv").read_text().splitlines()[1:]] == ["1", "2"]
     header = (run / "metrics.csv").read_text().splitlines()[0].split(",")
     for col in ("behavior", "privileged", "heights", "heights_rmse_m"):
         assert col in header
@@ -112,7 +113,8 @@ def test_distill_trains_resumes_evaluates_and_exports_a_recurrent_student(teache
 
     p = _distill(tmp_path / "resumed", teacher, f"resume={run}/model_1.pt", "max_iterations=3")
     assert p.returncode == 0, p.stderr[-3000:]
-    assert "resumed from" in p.stdout and "it 3/3" in p.stdout
+    resumed = (tmp_path / "resumed" / "metrics.csv").read_text().splitlines()[1:]
+    assert [r.split(",")[0] for r in resumed] == ["3"]  # continued at the iteration after the checkpoint
 
     out = tmp_path / "eval.json"
     cmd = [sys.executable, "-m", "locomotion.apps.evaluate", f"checkpoint={run}/model_1.pt", "scenario=stairs_up",
@@ -120,7 +122,11 @@ def test_distill_trains_resumes_evaluates_and_exports_a_recurrent_student(teache
            "num_threads=1", f"output_json={out}"]
     p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=180)
     assert p.returncode == 0, p.stderr[-2000:]
-    assert json.loads(out.read_text())["rows"][0]["row"] == "step_12cm"
+    result = json.loads(out.read_text())
+    assert result["time_limit_s"] == 1.0 and [r["envs"] for r in result["rows"]] == [2]
+    row = result["rows"][0]
+    assert row["success_rate"] in (0.0, 0.5, 1.0) and row["success_rate"] + row["fall_rate"] <= 1.0
+    assert math.isnan(row["time_to_goal_s"]) or row["time_to_goal_s"] <= 1.0  # within the limit or not at all
 
     from locomotion.learn.policy import load_policy, run_config
 

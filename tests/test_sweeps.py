@@ -29,15 +29,21 @@ def test_joblib_multirun_and_sweep_summary(tmp_path):
 
 
 def test_a_reward_term_the_preset_leaves_out_is_switched_on_and_swept_from_the_command_line(tmp_path):
-    import yaml
     sweep = tmp_path / "terms"
     _run([sys.executable, "-m", "locomotion.apps.train", "-m", *TINY, "+task.rewards.stand_still.weight=-0.5,-2",
           "+task.rewards.feet_stumble.params.ratio=3", f"hydra.sweep.dir={sweep}", "sim.num_threads=1"])
+    from omegaconf import OmegaConf
+
+    from locomotion.env import LocomotionEnv
+    from locomotion.learn.ppo import TrainCfg
     for job, weight in (("0", -0.5), ("1", -2.0)):
-        rewards = yaml.safe_load((sweep / job / "config.yaml").read_text())["task"]["rewards"]
-        assert rewards["stand_still"]["weight"] == weight
-        assert rewards["feet_stumble"] == {"func": "", "weight": 0.0, "params": {"ratio": 3}}
-        assert rewards["tracking_lin_vel"]["weight"] == 1.0  # the preset's terms are all still there
+        cfg = OmegaConf.merge(OmegaConf.structured(TrainCfg), OmegaConf.load(sweep / job / "config.yaml"))
+        cfg.num_envs, cfg.sim.num_threads = 2, 1
+        active = {name: w for name, _, w, *_ in LocomotionEnv(cfg).reward_manager.terms}
+        assert active["stand_still"] == weight  # the term the preset leaves out is on, at the swept weight
+        assert "feet_stumble" not in active  # params alone (weight 0) switch nothing on
+        assert active["tracking_lin_vel"] == 1.0  # the preset's terms are all still there
+        assert cfg.task.rewards.feet_stumble.params == {"ratio": 3}
 
 
 def test_new_observation_and_termination_terms_get_their_defaults_and_keep_the_preset():

@@ -1,4 +1,6 @@
 """CI smoke training: train 2 iterations, evaluate and export the result; kill and resume."""
+import csv
+import math
 import json
 import os
 import signal
@@ -24,7 +26,8 @@ def test_smoke_train_evaluate_export(tmp_path):
     run = tmp_path / "run"
     p = _train(run, "max_iterations=2", "save_interval=1")
     assert p.returncode == 0, p.stderr[-2000:]
-    assert "it 2/2" in p.stdout and "steps/s" in p.stdout and "ETA" in p.stdout
+    rows = list(csv.DictReader(open(run / "metrics.csv")))
+    assert [int(r["iteration"]) for r in rows] == [1, 2] and all(float(r["steps_per_s"]) > 0 for r in rows)
     for f in ("config.yaml", "metrics.csv", "model_0.pt", "model_1.pt", "exported/policy.pt", "exported/policy.onnx"):
         assert (run / f).exists(), f
     assert list(run.glob("events.out.tfevents.*"))
@@ -34,11 +37,12 @@ def test_smoke_train_evaluate_export(tmp_path):
            "episode_length_s=1.0", "settle_s=0.2", "num_threads=1", f"output_json={out}"]
     p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=180)
     assert p.returncode == 0, p.stderr[-2000:]
-    assert "| stand |" in p.stdout and "summary" in p.stdout
     result = json.loads(out.read_text())
-    assert len(result["rows"]) == 10
-    for r in result["rows"]:
-        assert 0.0 <= r["fall_rate"] <= 1.0 and len(r["air_time_fraction"]) == 4
+    assert [r["command"] for r in result["rows"]][:3] == ["stand", "forward_0.5", "forward_1.0"]
+    falls = [r["fall_rate"] for r in result["rows"]]
+    assert all(f in (0.0, 0.5, 1.0) for f in falls)  # 2 robots per command
+    assert result["summary"]["fall_rate"] == pytest.approx(sum(falls) / len(falls))  # equal rows: the mean
+    assert result["summary"]["envs"] == 20 and all(len(r["air_time_fraction"]) == 4 for r in result["rows"])
 
 
 def test_onnx_and_torchscript_agree_with_the_trained_policy(tmp_path):
@@ -77,7 +81,8 @@ def test_killed_training_resumes_from_its_last_checkpoint(tmp_path):
         for ckpt in run.glob("model_*.pt"):
             d = torch.load(ckpt, weights_only=False)
             assert {"actor_state_dict", "optimizer_state_dict", "iter", "infos"} <= set(d)
-        assert not list(run.glob(".*.tmp*")) or True  # a temp file may be left by the kill; never a torn model_*.pt
+        # a kill mid-save may leave the temporary file; it never carries a checkpoint's name
+        assert all(t.name.startswith(".model_") and ".pt.tmp" in t.name for t in run.glob(".*tmp*"))
     last = max(run.glob("model_*.pt"), key=lambda p: int(p.stem.split("_")[1]))
     it = torch.load(last, weights_only=False)["iter"]
     resumed = tmp_path / "resumed"
@@ -105,3 +110,20 @@ def test_velocity_grid_fits_the_trained_command_range():
     slow_turns = dict((n, v) for n, *v in velocity_grid(cfg([-1.0, 1.0], [-0.5, 0.5])))
     assert slow_turns["turn_right_0.5"] == [0.0, 0.0, -0.5]
     assert dict((n, v) for n, *v in velocity_grid(cfg([-1, 1], [-1, 1]), lin_scale=0.5))["forward_0.5"] == [0.5, 0, 0]
+
+
+def test_velocity_grid_counts_falls_and_averages_the_survivors():
+    """A flailing policy falls: every fall is counted per command, the summary is the mean over equal rows,
+    and the metrics of a command whose robots all fell are NaN, not a number computed from fallen robots."""
+    from locomotion.envcfg import load_env_cfg, make_env_cfg
+    from locomotion.eval.velocity_grid import VELOCITY_GRID, evaluate_velocity_grid
+    cfg = load_env_cfg(make_env_cfg(num_envs=1, **{"sim.num_threads": 1}))
+    gen = torch.Generator().manual_seed(0)
+    flail = lambda obs: 1.0 * torch.randn(obs["policy"].shape[0], 12, generator=gen)  # some fall, some stand
+    result = evaluate_velocity_grid(flail, cfg, envs_per_command=4, episode_length_s=3.0, settle_s=0.2,
+                                    num_threads=1, commands=VELOCITY_GRID[:4])
+    falls = [r["fall_rate"] for r in result["rows"]]
+    assert 0 < sum(falls) < len(falls) and all(f in (0.0, 0.25, 0.5, 0.75, 1.0) for f in falls)
+    assert result["summary"]["fall_rate"] == pytest.approx(sum(falls) / len(falls))
+    for r in result["rows"]:
+        assert math.isnan(r["lin_vel_error_m_s"]) == (r["fall_rate"] == 1.0)
