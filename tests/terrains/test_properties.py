@@ -2,6 +2,7 @@
 the bounds each type declares for its parameters."""
 
 import numpy as np
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -14,14 +15,9 @@ pos = lambda lo, hi: st.floats(lo, hi, allow_nan=False, allow_infinity=False)
 
 
 def run(name, d, seed, over):
-    cfg_err = None
-    try:
-        TerrainConfig(tile_size_m=4.0, border_m=0.0, params={name: over}).validate()
-    except ValueError as e:  # invalid combos must be rejected cleanly, not crash later
-        cfg_err = e
-    if cfg_err is not None:
-        assert "params." + name in str(cfg_err)
-        return
+    """The strategies below draw valid parameters only, so every example builds a tile and checks it
+    (invalid ones: test_invalid_parameters_are_refused_naming_the_type)."""
+    TerrainConfig(tile_size_m=4.0, border_m=0.0, params={name: over}).validate()
     p = resolve_params(name, over, CFG)
     g = TERRAIN_TYPES[name].fn(d, np.random.default_rng(seed), p)
     n = int(round(4.0 / 0.1))
@@ -46,10 +42,8 @@ common = dict(d=pos(0, 1), seed=st.integers(0, 2**31))
 @given(**common, amp=pos(0, 0.5), freq=pos(0.5, 30), oct=st.integers(1, 5), gain=pos(0, 1),
        lac=pos(1, 3))
 def test_fractal(d, seed, amp, freq, oct, gain, lac):
-    out = run("fractal", d, seed, dict(amplitude_m=amp, frequency=freq, octaves=oct, gain=gain, lacunarity=lac))
-    if out:
-        g, p = out
-        assert np.abs(g.heightmap).max() <= amp * d + 1e-12
+    g, _ = run("fractal", d, seed, dict(amplitude_m=amp, frequency=freq, octaves=oct, gain=gain, lacunarity=lac))
+    assert np.abs(g.heightmap).max() <= amp * d + 1e-12
 
 
 @SETTINGS
@@ -60,20 +54,32 @@ def test_random_uniform(d, seed, h, step, cell):
 
 @SETTINGS
 @given(**common, kind=st.sampled_from(["pyramid_stairs", "pyramid_stairs_inverted"]),
-       hmin=pos(-0.05, 0.2), hmax=pos(0, 0.4), w=pos(0.05, 1.0), plat=pos(0, 3.0))
-def test_stairs(d, seed, kind, hmin, hmax, w, plat):
-    run(kind, d, seed, dict(step_height_min_m=hmin, step_height_max_m=hmax, step_width_m=w, platform_size_m=plat))
+       hmin=pos(0, 0.2), extra=pos(0, 0.2), w=pos(0.05, 0.8), plat=pos(0, 2.0))  # plat + 2 w < the 4 m tile
+def test_stairs(d, seed, kind, hmin, extra, w, plat):
+    run(kind, d, seed, dict(step_height_min_m=hmin, step_height_max_m=hmin + extra, step_width_m=w,
+                            platform_size_m=plat))
 
 
 @SETTINGS
 @given(**common, kind=st.sampled_from(["pyramid_slope", "pyramid_slope_inverted"]),
-       smax=pos(0, 1.0), plat=pos(0, 3.9))
+       smax=pos(0, 1.0), plat=pos(0, 3.8))  # smaller than the 4 m tile, snapped to its 0.1 m grid
 def test_slopes(d, seed, kind, smax, plat):
     run(kind, d, seed, dict(slope_min=0.0, slope_max=smax, platform_size_m=plat))
 
 
 @SETTINGS
-@given(**common, nb=st.integers(0, 40), smin=pos(0.05, 1.0), smax=pos(0.05, 2.0), hmax=pos(0, 0.5))
-def test_blocks(d, seed, nb, smin, smax, hmax):
-    run("discrete_blocks", d, seed, dict(num_blocks=nb, block_size_min_m=smin, block_size_max_m=smax,
+@given(**common, nb=st.integers(0, 40), smin=pos(0.05, 1.0), extra=pos(0, 1.0), hmax=pos(0.02, 0.5))
+def test_blocks(d, seed, nb, smin, extra, hmax):
+    run("discrete_blocks", d, seed, dict(num_blocks=nb, block_size_min_m=smin, block_size_max_m=smin + extra,
                                          block_height_min_m=0.02, block_height_max_m=hmax))
+
+
+@pytest.mark.parametrize("name,over", [
+    ("pyramid_stairs", {"step_height_min_m": -0.05}),
+    ("pyramid_stairs", {"step_height_min_m": 0.2, "step_height_max_m": 0.1}),
+    ("discrete_blocks", {"block_size_min_m": 1.0, "block_size_max_m": 0.5}),
+    ("discrete_blocks", {"block_height_min_m": 0.1, "block_height_max_m": 0.05}),
+])
+def test_invalid_parameters_are_refused_naming_the_type(name, over):
+    with pytest.raises(ValueError, match=rf"params\.{name}"):
+        TerrainConfig(tile_size_m=4.0, border_m=0.0, params={name: over}).validate()
