@@ -163,3 +163,51 @@ def test_termination_penalty_is_added_after_the_clip(env_cfg):
     assert rew[0] == 0.0 and rew[2] == 0.0
     assert rew[1] == pytest.approx(-100.0 * env.step_dt)
     assert env.reward_manager.last_step["termination"][1] == pytest.approx(-100.0 * env.step_dt)
+
+
+def test_dof_vel_is_the_squared_joint_speed(env):
+    env.state.joint_vel[:] = torch.arange(12, dtype=torch.float32) * 0.5
+    assert torch.allclose(R.dof_vel(env), torch.full((4,), sum((0.5 * j) ** 2 for j in range(12))))
+
+
+def test_stand_still_penalizes_the_pose_error_only_under_a_zero_command(env):
+    s, a = env.state, env.action_term
+    s.joint_pos[:] = a.default
+    s.joint_pos[:, 2] += 0.3  # one joint 0.3 rad off the homing pose, another -0.1
+    s.joint_pos[:, 5] -= 0.1
+    env.command.vel[:] = 0.0
+    env.command.vel[3] = torch.tensor([0.5, 0.0, 0.0])  # env 3 is asked to walk
+    out = R.stand_still(env, command_threshold=0.1)
+    assert torch.allclose(out[:3], torch.full((3,), 0.4), atol=1e-6) and out[3] == 0.0
+    env.command.vel[:] = torch.tensor([0.05, 0.0, 0.0])  # below the threshold counts as standing
+    assert torch.allclose(R.stand_still(env), torch.full((4,), 0.4), atol=1e-6)
+
+
+def test_feet_air_time_counts_a_turn_in_place_as_moving_only_with_include_yaw(env):
+    at = env.air_time
+    at.first_contact[:] = False
+    at.first_contact[:, 1] = True
+    at.last_air_time_s[:] = 0.8
+    env.command.vel[:] = torch.tensor([0.0, 0.0, 1.0])  # turn on the spot
+    assert torch.allclose(R.feet_air_time(env, target_s=0.5), torch.full((4,), 0.3), atol=1e-6)
+    assert torch.allclose(R.feet_air_time(env, target_s=0.5, include_yaw=False), torch.zeros(4))
+
+
+def test_feet_clearance_is_measured_from_the_ground_under_the_foot(env_cfg):
+    """On stairs a foot 10 cm above a 12 cm step is 10 cm clear, not 22."""
+    from locomotion.eval import scenarios
+    from locomotion.envcfg import load_env_cfg
+    cfg = load_env_cfg(env_cfg(num_envs=1))
+    t = scenarios._tile_cfg(cfg, "pyramid_stairs", 0.0, params={"step_height_min_m": 0.12, "step_height_max_m": 0.12})
+    env = scenarios._make_env(cfg, 1, t, duration_s=1.0, seed=0, threads=1)
+    env.command.vel[:] = torch.tensor([0.5, 0.0, 0.0])
+    s = env.state
+    centre = torch.as_tensor(env.terrain.origins_w[0, 0, :2], dtype=torch.float32)
+    top = float(env.terrain.height_at(centre[:1].numpy(), centre[1:].numpy())[0])
+    assert top > 0.2  # the top platform, several 12 cm steps up
+    s.foot_contact[:] = True
+    s.foot_contact[0, 0] = False
+    s.foot_pos_w[0, 0, :2] = centre
+    s.foot_pos_w[0, 0, 2] = top + env.cfg.robot.foot_radius_m + 0.06
+    out = R.feet_clearance(env, target_m=0.12)
+    assert out[0] == pytest.approx(0.5 / 4, abs=1e-4)  # 6 of 12 cm, one foot of four
