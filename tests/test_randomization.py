@@ -24,6 +24,8 @@ def test_randomized_fields_are_drawn_per_env_within_range_and_used_by_mujoco():
         assert np.isclose(m.actuator_forcerange[a, 1], env.model.actuator_forcerange[a, 1] * p[i, 1].item())
         assert np.isclose(m.actuator_gainprm[a, 0], env.info.kp[0] * p[i, 6].item())
         assert np.isclose(m.actuator_biasprm[a, 1], -m.actuator_gainprm[a, 0])
+        assert np.isclose(m.actuator_biasprm[a, 2], env.model.actuator_biasprm[a, 2] * p[i, 7].item())  # -kd
+        np.testing.assert_allclose(m.body_ipos[b], env.model.body_ipos[b] + p[i, 3:6].numpy(), atol=1e-7)
     # the heavier robot presses harder on the ground: the physics reads the per-sim mass
     for _ in range(60):
         env.step(torch.zeros(16, 12))
@@ -87,3 +89,14 @@ def test_physical_parameters_are_redrawn_when_an_env_resets():
     m = env.sim.batch.get_model(1)
     assert np.isclose(m.geom_friction[0, 0], after[1, 0].item())
     assert np.isclose(m.body_mass[env.info.base_body_id], env.model.body_mass[env.info.base_body_id] + after[1, 2].item())
+
+
+def test_a_motor_strength_of_half_halves_the_saturated_torque():
+    tau = []
+    for strength in (1.0, 0.5):
+        env = LocomotionEnv(make_env_cfg(num_envs=2, **{"sim.num_threads": 1,
+                                                         "randomization.motor_strength": [strength, strength]}))
+        env.step(torch.full((2, 12), 50.0))  # targets 12.5 rad off: every actuator saturates
+        tau.append(env.state.joint_torque.abs().amax(0))
+    assert torch.all(tau[0] > 0)
+    assert torch.allclose(tau[1], 0.5 * tau[0], rtol=1e-5)
