@@ -129,3 +129,40 @@ def test_a_faulted_episode_takes_no_curriculum_step():
     assert done[0] and extras["time_outs"][0] and not done[1]
     assert sum(v for k, v in extras["log"].items() if k.startswith("Faults/")) >= 1
     assert torch.equal(cur.level, before)
+
+
+def test_a_real_episode_end_promotes_a_far_walker_and_demotes_a_stayer():
+    env = LocomotionEnv(make_env_cfg(terrain="stairs", num_envs=2, **SMALL_GRID, **{"curriculum.max_init_level": 1}))
+    cur = env.curriculum
+    cur.level[:] = 1
+    env.command.set(torch.tensor([[1.0, 0.0, 0.0], [1.0, 0.0, 0.0]]))  # 1 m/s asked: 20 m per episode
+    b = env.info.base_qpos_adr
+    env.sim.qpos[0, b] += 2.5  # env 0 "walked" 2.5 m (> half the 4 m tile); env 1 stays where it spawned
+    env.sim.batch.forward()
+    env.episode_length_buf[:] = env.max_episode_length - 1  # both episodes time out on this step
+    _, _, done, extras = env.step(torch.zeros(2, 12))
+    assert done.all() and extras["time_outs"].all()
+    assert cur.level.tolist() == [2, 0]
+
+
+def test_levels_clamp_at_zero_start_below_max_init_level_and_round_trip_a_checkpoint():
+    env = LocomotionEnv(make_env_cfg(terrain="stairs", num_envs=64, **SMALL_GRID, **{"curriculum.max_init_level": 1}))
+    cur = env.curriculum
+    assert set(cur.level.tolist()) == {0, 1}  # drawn in [0, max_init_level]
+    ids = torch.arange(64)
+    cur.level[:] = 0
+    cur.update(ids, torch.zeros(64), torch.full((64,), 4.0))  # everyone fell short: level 0 stays 0
+    assert (cur.level == 0).all()
+    cur.level[:] = torch.arange(64) % 4
+    saved = env.state_dict()
+    cur.level[:] = 3
+    env.load_state_dict(saved)
+    assert torch.equal(cur.level, torch.arange(64) % 4)
+
+
+def test_without_a_curriculum_levels_never_move():
+    env = LocomotionEnv(make_env_cfg(terrain="stairs", num_envs=4, **SMALL_GRID, **{"terrain.curriculum": False}))
+    cur = env.curriculum
+    before = cur.level.clone()
+    cur.update(torch.arange(4), torch.full((4,), 3.0), torch.full((4,), 4.0))  # far enough to go up
+    assert torch.equal(cur.level, before)
