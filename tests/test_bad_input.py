@@ -43,19 +43,46 @@ BAD_OVERRIDES = [
 ]
 
 
+def _prechecked(overrides, tmp_path):
+    """The CLI's own precheck, in-process: (exit code, stderr lines)."""
+    from locomotion.apps._cli import precheck
+    from locomotion.learn.ppo import validate_train
+    from locomotion.schemas import expand_term_overrides, register_schemas
+    register_schemas()
+    with pytest.raises(SystemExit) as e:
+        precheck("train", expand_term_overrides(overrides), validate_train)
+        raise SystemExit(0)  # the precheck passed: no error to see
+    return e.value.code
+
+
 @pytest.mark.parametrize("overrides,key", BAD_OVERRIDES)
-def test_bad_cli_override_exits_2_with_one_line(overrides, key, tmp_path):
+def test_bad_override_exits_2_with_one_line_before_anything_is_built(overrides, key, tmp_path, capsys):
     (tmp_path / "a_file").write_text("not a directory")
     overrides = [o.replace("{tmp}", str(tmp_path)) for o in overrides]
     if not any(o.startswith("hydra.run.dir=") for o in overrides):
         overrides.append(f"hydra.run.dir={tmp_path}/run")
-    p = subprocess.run(TRAIN + overrides, cwd=ROOT, capture_output=True, text=True, timeout=120)
-    assert p.returncode == 2, p.stderr
-    lines = [l for l in p.stderr.strip().splitlines() if l.strip()]
-    assert len(lines) == 1, p.stderr
+    assert _prechecked(overrides, tmp_path) == 2
+    lines = [line for line in capsys.readouterr().err.strip().splitlines() if line.strip()]
+    assert len(lines) == 1, lines
     assert lines[0].startswith("error:") and key in lines[0], lines[0]
     assert not (tmp_path / "run").exists()  # nothing was built
-    assert "Traceback" not in p.stderr
+
+
+def test_a_good_override_passes_the_precheck(tmp_path, capsys):
+    assert _prechecked(["num_envs=64", f"hydra.run.dir={tmp_path}/run"], tmp_path) == 0
+    assert capsys.readouterr().err == ""
+
+
+@pytest.mark.parametrize("overrides,key", [(["task.rewards.tracking_lin_vel.wieght=1.0"], "wieght"),
+                                           (["sim.decimation=0"], "sim.decimation")])
+def test_the_command_line_exits_2_with_one_line(overrides, key, tmp_path):
+    """Two of the cases above through a real `train` process: what a user sees."""
+    p = subprocess.run(TRAIN + overrides + [f"hydra.run.dir={tmp_path}/run"], cwd=ROOT, capture_output=True,
+                       text=True, timeout=120)
+    assert p.returncode == 2, p.stderr
+    lines = [line for line in p.stderr.strip().splitlines() if line.strip()]
+    assert len(lines) == 1 and lines[0].startswith("error:") and key in lines[0], p.stderr
+    assert "Traceback" not in p.stderr and not (tmp_path / "run").exists()
 
 
 def test_checkpoint_of_another_robot_is_refused(tmp_path):
