@@ -140,7 +140,8 @@ def test_distill_trains_resumes_evaluates_and_exports_a_recurrent_student(teache
         clean = obs["reconstruction"][:, env.obs_manager.term_slices("reconstruction")["height_scan_feet"]]
         assert torch.equal(seen, clean) == (scale == 0.0)
 
-    # the exported student against torch over a 100-step rollout, hidden state carried by the caller
+    # the exported student against torch over a 100-step rollout, hidden state carried by the caller, across an
+    # episode reset at step 50: the deployment resets its memory (ONNX: h = 0, TorchScript: reset()) as torch does
     from locomotion.env import LocomotionEnv
     cfg = run_config(run / "model_1.pt")
     cfg.num_envs, cfg.sim.num_threads = 1, 1
@@ -151,8 +152,18 @@ def test_distill_trains_resumes_evaluates_and_exports_a_recurrent_student(teache
     h = np.zeros((1, 1, 256), dtype=np.float32)
     obs = env.get_observations()
     with torch.inference_mode():
-        for _ in range(100):
+        for k in range(100):
+            if k == 50:
+                env.place(torch.arange(1), torch.zeros(1, 2), torch.zeros(1))  # a new episode
+                obs = env.get_observations()
+                policy.reset()
+                ts.reset()
+                h = np.zeros_like(h)
+                fresh = policy(obs).clone()
+                policy.reset()
             ref = policy(obs)
+            if k == 50:
+                torch.testing.assert_close(ref, fresh)  # the memory of the first episode is gone
             a_onnx, h = sess.run(["actions", "h_out"], {"obs": obs["policy"].numpy(), "h_in": h})
             np.testing.assert_allclose(a_onnx, ref.numpy(), rtol=1e-4, atol=1e-4)
             np.testing.assert_allclose(ts(obs["policy"]).numpy(), ref.numpy(), rtol=1e-4, atol=1e-4)
