@@ -38,3 +38,17 @@ def needs_rendering():
     why = offscreen_rendering()
     if why is not None:
         pytest.skip(f"no offscreen rendering on this machine ({why})")
+
+
+@pytest.fixture(scope="session")
+def tiny_run(tmp_path_factory):
+    """One tiny default training (flat Go1, 1 iteration of 8 envs x 4 steps, exported) shared by every test that
+    needs a checkpoint of the default task: <run>/model_0.pt and <run>/exported/policy.{pt,onnx}."""
+    from locomotion.learn.ppo import train
+    from locomotion.schemas import make_train_cfg
+    run = tmp_path_factory.mktemp("tiny") / "run"
+    cfg = make_train_cfg(["num_envs=8", "algo.num_steps_per_env=4", "max_iterations=1", "max_time_min=null",
+                          "sim.num_threads=1", "torch_threads=1"])
+    train(cfg, run)
+    torch.set_num_threads(1)
+    return run

@@ -98,6 +98,7 @@ def test_a_teacher_group_that_differs_from_the_teachers_inputs_is_refused(teache
     assert not (tmp_path / "run").exists()
 
 
+@pytest.mark.slow
 def test_distill_trains_resumes_evaluates_and_exports_a_recurrent_student(teacher, tmp_path):
     import onnxruntime as ort
     run = tmp_path / "run"

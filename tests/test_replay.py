@@ -11,14 +11,9 @@ import torch
 ROOT = Path(__file__).resolve().parents[1]
 
 
-@pytest.fixture(scope="module")
-def checkpoint(tmp_path_factory):
-    run = tmp_path_factory.mktemp("replay") / "run"
-    cmd = [sys.executable, "-m", "locomotion.apps.train", "num_envs=8", "algo.num_steps_per_env=4", "max_iterations=1",
-           "sim.num_threads=1", "torch_threads=1", "export=false", f"hydra.run.dir={run}"]
-    p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=180)
-    assert p.returncode == 0, p.stderr[-2000:]
-    return run / "model_0.pt"
+@pytest.fixture
+def checkpoint(tiny_run):
+    return tiny_run / "model_0.pt"
 
 
 def _env_and_policy(checkpoint, k):
@@ -71,6 +66,7 @@ def test_headless_mp4_has_the_expected_frames_and_size(checkpoint, tmp_path, nee
     assert frames.std() > 5  # not a blank image
 
 
+@pytest.mark.slow
 def test_train_records_a_video_every_k_iterations(tmp_path, needs_rendering):
     import imageio.v3 as iio
     run = tmp_path / "run"
@@ -83,3 +79,26 @@ def test_train_records_a_video_every_k_iterations(tmp_path, needs_rendering):
     videos = sorted((run / "videos").glob("it_*.mp4"))
     assert [v.name for v in videos] == ["it_00002.mp4"]  # iteration 4 is the last: nothing left to record
     assert iio.imread(videos[0]).shape[0] == 5
+
+
+def test_the_replay_job_writes_an_rrd_of_the_asked_length_on_the_asked_terrain(checkpoint, tmp_path):
+    from locomotion.eval.replay import ReplayCfg, replay
+    from locomotion.eval.scenarios import terrain_preset
+    stairs = terrain_preset("stairs")
+    stairs.num_rows, stairs.num_cols = 2, 2
+    paths = replay(ReplayCfg(checkpoint=str(checkpoint), duration_s=0.5, num_envs=2, terrain=stairs,
+                             command=[0.5, 0.0, 0.0], out_dir=str(tmp_path), num_threads=1))
+    assert paths["steps"] == 25 and paths["rrd"] == str(tmp_path / "replay.rrd")
+    assert (tmp_path / "replay.rrd").stat().st_size > 10_000
+
+
+def test_the_terrain_job_exports_the_composed_preset(tmp_path):
+    from locomotion.envcfg import to_typed
+    from locomotion.schemas import compose
+    from locomotion.terrain_export import export
+    cfg = to_typed(compose("terrain_export", ["terrain=stairs", "terrain.num_rows=1", "terrain.num_cols=1",
+                                              "formats=[obj]", "previews=false", f"out_dir={tmp_path}"]))
+    paths = export(cfg, "unused")
+    assert set(paths) == {"obj"} and Path(paths["obj"]).parent == tmp_path
+    text = open(paths["obj"]).read()
+    assert text.count("\nv ") > 100 and text.count("\nf ") > 100  # a mesh, not an empty file

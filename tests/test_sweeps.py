@@ -17,6 +17,7 @@ def _run(cmd, timeout=300, env=None):
     return p
 
 
+@pytest.mark.slow
 def test_joblib_multirun_and_sweep_summary(tmp_path):
     sweep = tmp_path / "sweep"
     _run([sys.executable, "-m", "locomotion.apps.train", "-m", *TINY, "seed=0,1", "hydra/launcher=joblib",
@@ -28,6 +29,7 @@ def test_joblib_multirun_and_sweep_summary(tmp_path):
     assert (sweep / "summary.csv").is_file() and (sweep / "curves.png").stat().st_size > 1000
 
 
+@pytest.mark.slow
 def test_a_reward_term_the_preset_leaves_out_is_switched_on_and_swept_from_the_command_line(tmp_path):
     sweep = tmp_path / "terms"
     _run([sys.executable, "-m", "locomotion.apps.train", "-m", *TINY, "+task.rewards.stand_still.weight=-0.5,-2",
@@ -64,6 +66,7 @@ def test_make_env_cfg_switches_on_a_term_the_preset_leaves_out():
         make_env_cfg(**{"task.rewards.stand_still.wieght": -0.5})
 
 
+@pytest.mark.slow
 def test_optuna_sweep_of_2_trials(tmp_path):
     sweep = tmp_path / "optuna"
     p = _run([sys.executable, "-m", "locomotion.apps.train", "-m", *TINY, "+experiment=optuna_ppo",
@@ -73,6 +76,7 @@ def test_optuna_sweep_of_2_trials(tmp_path):
     assert (sweep / "0" / "eval_velocity_grid.json").is_file() and (sweep / "1" / "eval_velocity_grid.json").is_file()
 
 
+@pytest.mark.slow
 def test_two_process_gloo_training_ends_with_identical_weights(tmp_path):
     run = tmp_path / "ddp"
     env = dict(os.environ, OMP_NUM_THREADS="1")

@@ -22,6 +22,7 @@ def _train(run_dir, *extra, timeout=180):
     return subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=timeout)
 
 
+@pytest.mark.slow
 def test_smoke_train_evaluate_export(tmp_path):
     run = tmp_path / "run"
     p = _train(run, "max_iterations=2", "save_interval=1")
@@ -45,12 +46,11 @@ def test_smoke_train_evaluate_export(tmp_path):
     assert result["summary"]["envs"] == 20 and all(len(r["air_time_fraction"]) == 4 for r in result["rows"])
 
 
-def test_onnx_and_torchscript_agree_with_the_trained_policy(tmp_path):
+def test_onnx_and_torchscript_agree_with_the_trained_policy(tiny_run):
     import onnxruntime as ort
     from locomotion.learn.policy import load_policy, run_config
     from locomotion.env import LocomotionEnv
-    run = tmp_path / "run"
-    assert _train(run, "max_iterations=1").returncode == 0
+    run = tiny_run
     cfg = run_config(run / "model_0.pt")
     cfg.num_envs, cfg.sim.num_threads = 2, 1
     policy = load_policy(run / "model_0.pt", LocomotionEnv(cfg), cfg)
@@ -65,6 +65,7 @@ def test_onnx_and_torchscript_agree_with_the_trained_policy(tmp_path):
     np.testing.assert_allclose(onnx_out, ref, rtol=1e-4, atol=1e-4)
 
 
+@pytest.mark.slow
 def test_killed_training_resumes_from_its_last_checkpoint(tmp_path):
     run = tmp_path / "run"
     cmd = [sys.executable, "-m", "locomotion.apps.train", *SMALL, "max_iterations=400", "save_interval=2",
