@@ -20,13 +20,20 @@ def _run(cmd, timeout=300, env=None):
 @pytest.mark.slow
 def test_joblib_multirun_and_sweep_summary(tmp_path):
     sweep = tmp_path / "sweep"
-    _run([sys.executable, "-m", "locomotion.apps.train", "-m", *TINY, "seed=0,1", "hydra/launcher=joblib",
+    two_iterations = [o if o != "max_iterations=1" else "max_iterations=2" for o in TINY]  # first != last row
+    _run([sys.executable, "-m", "locomotion.apps.train", "-m", *two_iterations, "seed=0,1", "hydra/launcher=joblib",
           "hydra.launcher.n_jobs=2", f"hydra.sweep.dir={sweep}"])
     assert (sweep / "0" / "metrics.csv").is_file() and (sweep / "1" / "metrics.csv").is_file()
-    p = _run([sys.executable, "-m", "locomotion.apps.sweep_summary", str(sweep)])
-    table = [l for l in p.stdout.splitlines() if l.startswith("| ") and "seed=" in l]
-    assert len(table) == 2 and any("seed=0" in l for l in table) and any("seed=1" in l for l in table)
-    assert (sweep / "summary.csv").is_file() and (sweep / "curves.png").stat().st_size > 1000
+    _run([sys.executable, "-m", "locomotion.apps.sweep_summary", str(sweep)])
+    import csv
+    rows = {r["job"]: r for r in csv.DictReader(open(sweep / "summary.csv"))}
+    assert set(rows) == {"0", "1"}
+    assert "seed=0" in rows["0"]["overrides"] and "seed=1" in rows["1"]["overrides"]
+    for job, r in rows.items():  # each job's row carries its own run's last metrics.csv row
+        last = list(csv.DictReader(open(sweep / job / "metrics.csv")))[-1]
+        assert float(r["iterations"]) == float(last["iteration"])
+        assert float(r["mean_return"]) == pytest.approx(float(last["mean_return"]), nan_ok=True)
+    assert (sweep / "curves.png").stat().st_size > 1000
 
 
 @pytest.mark.slow
