@@ -291,6 +291,7 @@ class ObservationManager:
         self.groups_cfg = groups_cfg
         self.groups = {}  # name -> (terms, noise, lo, hi, scale); the vectors are built on first compute
         self.instances = {}  # (term, params) -> the class term's one instance
+        self._updating, self._resetting = [], []  # the instances with update / reset, found once at build
         self.noise_enabled = True
         self._env = None
 
@@ -319,20 +320,20 @@ class ObservationManager:
                 scale += [t.scale] * k
             vec = lambda x: torch.tensor(x, dtype=torch.float32)
             self.groups[gname] = (terms, vec(noise), vec(lo), vec(hi), vec(scale))
+        self._updating = [t for t in self.instances.values() if hasattr(t, "update")]
+        self._resetting = [t for t in self.instances.values() if hasattr(t, "reset")]
 
     def update(self, env, reset_ids: torch.Tensor) -> None:
         """Once per step, after the resets and before compute: class terms with state advance (histories)."""
         if not self.groups:
             self._build(env)
-        for term in self.instances.values():
-            if hasattr(term, "update"):
-                term.update(env, reset_ids)
+        for term in self._updating:
+            term.update(env, reset_ids)
 
     def reset(self, ids: torch.Tensor) -> None:
         """Per-episode state of the class terms (the height noise's offsets) for envs ids."""
-        for term in self.instances.values():
-            if hasattr(term, "reset"):
-                term.reset(ids)
+        for term in self._resetting:
+            term.reset(ids)
 
     def compute(self, env) -> dict:
         if not self.groups:

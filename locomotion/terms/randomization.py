@@ -105,10 +105,6 @@ class DomainRandomization:
         self.latency_steps = torch.zeros(n, dtype=torch.long)
         self.push_timer_s = torch.zeros(n)
 
-    @property
-    def active(self) -> bool:
-        return bool(self._fields) or self.cfg.action_latency_steps is not None or self.cfg.push_interval_s is not None
-
     def reset(self, ids: torch.Tensor) -> None:
         """Draw new physical parameters for envs ids and write them into their per-sim model fields."""
         if len(ids) == 0:
