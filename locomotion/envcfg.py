@@ -14,7 +14,7 @@ from omegaconf import Container, DictConfig, OmegaConf
 
 from locomotion import robot as robot_mod
 from locomotion import sim as sim_mod
-from locomotion.errors import ConfigError, check_positive, check_range
+from locomotion.errors import check_bounds, ConfigError, check_positive, check_range
 from locomotion.robot import RobotCfg
 from locomotion.sim import SimCfg
 from locomotion.terms import actions, commands, curriculum, events, observations, randomization, rewards
@@ -95,6 +95,7 @@ def validate_terrain(terrain) -> None:
 def validate_env(cfg) -> None:
     """Checks a composed EnvCfg-shaped config (robot=custom's mapping merged in first); raises ConfigError
     on the first bad key. Each part checks itself; the rules here span two parts."""
+    check_bounds(cfg)
     check_positive("num_envs", cfg.num_envs)
     robot_mod.resolve_robot(cfg)
     sim_mod.validate(cfg.sim)

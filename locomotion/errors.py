@@ -1,9 +1,11 @@
-"""ConfigError and the small range checks every schema's `validate` uses (a leaf: imports nothing of ours)."""
+"""ConfigError, the bounds a schema field declares (`bounded`, `check_bounds`) and the small range checks
+every schema's `validate` uses (a leaf: imports nothing of ours)."""
 
 from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from dataclasses import dataclass, field, fields, is_dataclass
 
 
 class ConfigError(ValueError):
@@ -44,3 +46,80 @@ def check_fraction(key: str, value: float) -> None:
 def check_choice(key: str, value: str, known: Sequence[str], *, what: str = "") -> None:
     if value not in known:
         raise ConfigError(key, f"unknown {what + ' ' if what else ''}{value!r}; known: {', '.join(known)}")
+
+
+@dataclass(frozen=True)
+class Bound:
+    """The values a numeric setting allows, declared once: beside its schema field (`bounded`) or in a
+    table for settings passed on to a library (PPO_BOUNDS). `check_bounds` enforces both kinds."""
+
+    lo: float = -math.inf
+    hi: float = math.inf
+    lo_open: bool = False  # lo itself excluded
+    integer: bool = False
+
+    def __str__(self) -> str:
+        what = "an integer" if self.integer else "a number"
+        lo = f"{'>' if self.lo_open else '>='} {self.lo:g}" if self.lo > -math.inf else ""
+        if self.hi == math.inf:
+            return f"{what} {lo}".strip() if lo else f"a finite {what[2:]}"
+        return f"{what} in {'(' if self.lo_open else '['}{self.lo:g}, {self.hi:g}]"
+
+    def check(self, key: str, value) -> None:
+        if value is None:  # "off", where the field's type allows None
+            return
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ConfigError(key, f"must be {self}, got {value!r}")
+        v = float(value)
+        inside = self.lo < v if self.lo_open else self.lo <= v
+        if not (math.isfinite(v) and inside and v <= self.hi and (not self.integer or v.is_integer())):
+            raise ConfigError(key, f"must be {self}, got {value}")
+
+
+PROBABILITY = Bound(0.0, 1.0)  # probabilities, discount factors, fractions of a whole
+POSITIVE = Bound(0.0, lo_open=True)  # rates, durations, scales
+NON_NEGATIVE = Bound(0.0)  # coefficients where 0 switches a term off
+COUNT = Bound(1, integer=True)
+COUNT_OR_ZERO = Bound(0, integer=True)  # 0 means "never" or "all"
+
+
+def bounded(default, bound: Bound):
+    """A dataclass field whose allowed values `check_bounds` enforces."""
+    return field(default=default, metadata={"bound": bound})
+
+
+def check_bounds(node, key: str = "") -> None:
+    """Every `bounded` field of a (structured) config inside its bound, and no NaN or infinity anywhere."""
+    from omegaconf import DictConfig, ListConfig, OmegaConf
+
+    prefix = f"{key}." if key else ""
+    if isinstance(node, DictConfig):
+        kind = OmegaConf.get_type(node)
+        bounds = (
+            {f.name: f.metadata["bound"] for f in fields(kind) if "bound" in f.metadata} if is_dataclass(kind) else {}
+        )
+        for name in node:
+            name = str(name)
+            if OmegaConf.is_missing(node, name):
+                continue
+            value = node[name]
+            if name in bounds:
+                bounds[name].check(prefix + name, value)
+            check_bounds(value, prefix + name)
+    elif isinstance(node, ListConfig):
+        for i, value in enumerate(node):
+            check_bounds(value, f"{key}[{i}]")
+    elif is_dataclass(node) and not isinstance(node, type):
+        for f in fields(node):
+            value = getattr(node, f.name)
+            if "bound" in f.metadata:
+                f.metadata["bound"].check(prefix + f.name, value)
+            check_bounds(value, prefix + f.name)
+    elif isinstance(node, dict):
+        for name, value in node.items():
+            check_bounds(value, f"{prefix}{name}")
+    elif isinstance(node, (list, tuple)):
+        for i, value in enumerate(node):
+            check_bounds(value, f"{key}[{i}]")
+    elif isinstance(node, float) and not math.isfinite(node):
+        raise ConfigError(key, f"must be finite, got {node}")

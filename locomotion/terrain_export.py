@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from locomotion.envcfg import TerrainSchema, terrain_config, validate_terrain
-from locomotion.errors import ConfigError
+from locomotion.errors import ConfigError, check_bounds
 
 FORMATS = ("obj", "stl", "glb")
 
@@ -20,6 +20,7 @@ class TerrainExportCfg:
 
 
 def validate(cfg) -> None:
+    check_bounds(cfg)
     for f in cfg.formats:
         if f not in FORMATS:
             raise ConfigError("formats", f"unknown format {f!r}; known: {', '.join(FORMATS)}")

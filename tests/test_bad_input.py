@@ -40,6 +40,16 @@ BAD_OVERRIDES = [
     (["max_iterations=0"], "max_iterations"),
     (["hydra.run.dir={tmp}/a_file/run"], "hydra.run.dir"),  # under a regular file: unwritable even for root
     (["sim.timestep_s=-0.005"], "sim.timestep_s"),
+    # learner settings, each against its declared bound (locomotion/errors.py Bound)
+    (["algo.ppo.gamma=1.5"], "algo.ppo.gamma: must be a number in [0, 1], got 1.5"),
+    (["algo.ppo.lam=-0.1"], "algo.ppo.lam: must be a number in [0, 1]"),
+    (["algo.ppo.learning_rate=0"], "algo.ppo.learning_rate: must be a number > 0"),
+    (["algo.ppo.entropy_coef=nan"], "algo.ppo.entropy_coef"),
+    (["algo.ppo.num_learning_epochs=2.5"], "algo.ppo.num_learning_epochs: must be an integer >= 1"),
+    (["algo.ppo.schedule=cosine"], "algo.ppo.schedule: unknown 'cosine'; known: adaptive, fixed"),
+    (["algo.init_noise_std=inf"], "algo.init_noise_std"),
+    (["+algo.ppo.not_a_ppo_key=1"], "algo.ppo.not_a_ppo_key: not a setting of rsl_rl's PPO"),
+    (["task.commands.lin_vel_x=[0,.nan]"], "task.commands.lin_vel_x"),
 ]
 
 

@@ -9,30 +9,29 @@ from pathlib import Path
 from omegaconf import MISSING
 
 from locomotion.envcfg import TerrainSchema, validate_terrain
-from locomotion.errors import ConfigError, check_positive
+from locomotion.errors import COUNT, COUNT_OR_ZERO, POSITIVE, Bound, ConfigError, bounded, check_bounds
 from locomotion.learn.checkpoints import require_file
 
 
 @dataclass
 class ReplayCfg:
     checkpoint: str = MISSING
-    duration_s: float = 10.0
-    num_envs: int = 4
+    duration_s: float = bounded(10.0, POSITIVE)
+    num_envs: int = bounded(4, COUNT)
     terrain: TerrainSchema | None = None  # `terrain=<conf/terrain/name>`; None: the checkpoint's own
     command: list[float] | None = None  # fixed [vx, vy, yaw rate]; None: the task's resampled commands
     rrd: bool = True
     video: bool = False
-    video_width: int = 480
-    video_height: int = 320
+    video_width: int = bounded(480, Bound(16, 4096, integer=True))
+    video_height: int = bounded(320, Bound(16, 4096, integer=True))
     out_dir: str | None = None  # default: the checkpoint's run dir
-    num_threads: int = 0
+    num_threads: int = bounded(0, COUNT_OR_ZERO)  # physics threads (0: all cores)
     seed: int = 2
 
 
 def validate_replay(cfg) -> None:
+    check_bounds(cfg)
     require_file(cfg.checkpoint)
-    check_positive("duration_s", cfg.duration_s)
-    check_positive("num_envs", cfg.num_envs)
     if cfg.command is not None and len(cfg.command) != 3:
         raise ConfigError("command", f"expected [vx, vy, yaw_rate], got {list(cfg.command)}")
     if cfg.terrain is not None:

@@ -17,7 +17,17 @@ import torch
 from omegaconf import MISSING, DictConfig, OmegaConf
 
 from locomotion.envcfg import to_plain_dict, to_typed
-from locomotion.errors import ConfigError, check_choice, check_fraction, check_positive
+from locomotion.errors import (
+    COUNT,
+    COUNT_OR_ZERO,
+    NON_NEGATIVE,
+    POSITIVE,
+    PROBABILITY,
+    ConfigError,
+    bounded,
+    check_bounds,
+    check_choice,
+)
 from locomotion.learn import checkpoints
 from locomotion.learn.ppo import TrainCfg, checkpoint_train_cfg, rsl_rl_cfg
 from locomotion.terms import observations
@@ -30,27 +40,27 @@ class StudentCfg:
 
     recurrent: bool = True  # GRU/LSTM belief encoder; false: the MLP ablation
     rnn_type: str = "gru"
-    rnn_hidden_dim: int = 256
-    rnn_num_layers: int = 1
+    rnn_hidden_dim: int = bounded(256, COUNT)
+    rnn_num_layers: int = bounded(1, COUNT)
     hidden_dims: list[int] = field(default_factory=lambda: [256, 128])  # action head
     decoder_hidden_dims: list[int] = field(default_factory=lambda: [256])  # reconstruction head
     activation: str = "elu"
     obs_normalization: bool = True
-    init_noise_std: float = 0.1  # the student's exploration noise while it collects data
+    init_noise_std: float = bounded(0.1, POSITIVE)  # the student's exploration noise while it collects data
 
 
 @dataclass
 class DistillAlgoCfg:
-    num_steps_per_env: int = 24
-    num_learning_epochs: int = 5
-    gradient_length: int = 8  # BPTT window (steps); must divide num_steps_per_env * num_learning_epochs
-    learning_rate: float = 1.0e-3
-    max_grad_norm: float = 1.0
+    num_steps_per_env: int = bounded(24, COUNT)
+    num_learning_epochs: int = bounded(5, COUNT)
+    gradient_length: int = bounded(8, COUNT)  # BPTT window (steps); must divide num_steps_per_env * num_learning_epochs
+    learning_rate: float = bounded(1.0e-3, POSITIVE)
+    max_grad_norm: float = bounded(1.0, POSITIVE)
     loss_type: str = "mse"
-    privileged_loss_coef: float = 0.5  # seed 004 eq. 5.1
-    heights_loss_coef: float = 0.5
-    beta: float = 0.0  # DAgger mixing: probability of executing the teacher's action (0: off)
-    beta_decay: float = 0.95  # beta *= beta_decay after every update
+    privileged_loss_coef: float = bounded(0.5, NON_NEGATIVE)  # seed 004 eq. 5.1
+    heights_loss_coef: float = bounded(0.5, NON_NEGATIVE)
+    beta: float = bounded(0.0, PROBABILITY)  # DAgger mixing: probability of executing the teacher's action (0: off)
+    beta_decay: float = bounded(0.95, PROBABILITY)  # beta *= beta_decay after every update
     use_mixed_precision: bool = False
 
 
@@ -61,16 +71,18 @@ class DistillCfg:
     heights_term: str = "height_scan_feet"  # the reconstruction group's term that holds the clean heights
     student: StudentCfg = field(default_factory=StudentCfg)
     algo: DistillAlgoCfg = field(default_factory=DistillAlgoCfg)
-    noise_scale_start: float = 0.0  # height-noise curriculum: scale from this ...
-    noise_curriculum_iterations: int = 100  # ... to 1 over this many iterations (0: full noise at once)
-    num_envs: int = 1024
+    noise_scale_start: float = bounded(0.0, PROBABILITY)  # height-noise curriculum: scale from this ...
+    noise_curriculum_iterations: int = bounded(
+        100, COUNT_OR_ZERO
+    )  # ... to 1 over this many iterations (0: full noise at once)
+    num_envs: int = bounded(1024, COUNT)
     seed: int = 0
-    max_iterations: int = 100000
-    max_time_min: float | None = 45.0
-    save_interval: int = 50
+    max_iterations: int = bounded(100000, COUNT)
+    max_time_min: float | None = bounded(45.0, POSITIVE)
+    save_interval: int = bounded(50, COUNT)
     resume: str | None = None
-    torch_threads: int = 2
-    num_threads: int = 0  # physics threads (0: all cores)
+    torch_threads: int = bounded(2, COUNT)
+    num_threads: int = bounded(0, COUNT_OR_ZERO)  # physics threads (0: all cores)
     run_name: str = ""
     export: bool = True
 
@@ -108,6 +120,7 @@ def check_teacher_layout(student_teacher_group, teacher_policy_group) -> None:
 
 
 def validate_distill(cfg) -> None:
+    check_bounds(cfg)
     teacher = checkpoints.stored_config(cfg.teacher, "teacher")
     if not teacher or "task" not in teacher:
         raise ConfigError("teacher", f"{cfg.teacher} carries no training config (not a `train` checkpoint?)")
@@ -115,28 +128,15 @@ def validate_distill(cfg) -> None:
     if cfg.heights_term not in cfg.observations.reconstruction.terms:
         raise ConfigError("heights_term", f"{cfg.heights_term!r} is not a term of observations.reconstruction")
     check_teacher_layout(cfg.observations.teacher, teacher["task"]["observations"]["policy"])
-    check_positive("num_envs", cfg.num_envs)
-    check_positive("max_iterations", cfg.max_iterations)
-    if cfg.max_time_min is not None:
-        check_positive("max_time_min", cfg.max_time_min)
-    check_positive("save_interval", cfg.save_interval)
-    check_positive("noise_curriculum_iterations", cfg.noise_curriculum_iterations, allow_zero=True)
-    check_fraction("noise_scale_start", cfg.noise_scale_start)
     a = cfg.algo
-    for k in ("num_steps_per_env", "num_learning_epochs", "gradient_length", "learning_rate"):
-        check_positive(f"algo.{k}", a[k])
     if (a.num_steps_per_env * a.num_learning_epochs) % a.gradient_length:
         raise ConfigError(
             "algo.gradient_length",
             f"{a.gradient_length} must divide num_steps_per_env x "
             f"num_learning_epochs = {a.num_steps_per_env * a.num_learning_epochs}",
         )
-    for k in ("privileged_loss_coef", "heights_loss_coef"):
-        check_positive(f"algo.{k}", a[k], allow_zero=True)
-    check_fraction("algo.beta", a.beta)
     check_choice("algo.loss_type", a.loss_type, ("mse", "huber"))
     check_choice("student.rnn_type", cfg.student.rnn_type, ("gru", "lstm"))
-    check_positive("student.init_noise_std", cfg.student.init_noise_std)
     if cfg.resume is not None:
         checkpoints.require_file(cfg.resume, "resume")
 

@@ -6,6 +6,7 @@ save_interval iterations (and at the end), exported/ policies and timing.txt.
 
 from __future__ import annotations
 
+import inspect
 import os
 import time
 from dataclasses import dataclass, field
@@ -16,79 +17,95 @@ import torch
 from omegaconf import DictConfig, OmegaConf
 
 from locomotion.envcfg import EnvCfg, to_plain_dict, to_typed, validate_env
-from locomotion.errors import ConfigError, check_positive
+from locomotion.errors import (
+    COUNT,
+    COUNT_OR_ZERO,
+    NON_NEGATIVE,
+    POSITIVE,
+    PROBABILITY,
+    ConfigError,
+    bounded,
+    check_choice,
+)
 from locomotion.learn import checkpoints
 
 
 @dataclass
 class AlgoCfg:
-    """rsl-rl PPO settings (conf/algo/ppo.yaml). Keys under `ppo` go to rsl_rl.algorithms.PPO verbatim."""
+    """rsl-rl PPO settings (conf/algo/ppo.yaml). Keys under `ppo` go to rsl_rl.algorithms.PPO verbatim:
+    any keyword of its constructor (checked against its signature), numbers inside PPO_BOUNDS."""
 
     name: str = "ppo"
-    num_steps_per_env: int = 24
+    num_steps_per_env: int = bounded(24, COUNT)
     actor_hidden_dims: list[int] = field(default_factory=lambda: [256, 128, 64])
     critic_hidden_dims: list[int] = field(default_factory=lambda: [256, 128, 64])
     activation: str = "elu"
     obs_normalization: bool = True
-    init_noise_std: float = 1.0
+    init_noise_std: float = bounded(1.0, POSITIVE)
     ppo: dict[str, Any] = field(default_factory=dict)
 
 
 @dataclass
 class TrainCfg(EnvCfg):
     algo: AlgoCfg = field(default_factory=AlgoCfg)
-    max_iterations: int = 200
-    max_time_min: float | None = None  # also stop (and save) after this much wall-clock training
-    save_interval: int = 50  # checkpoint every K iterations (and at the end)
+    max_iterations: int = bounded(200, COUNT)
+    max_time_min: float | None = bounded(None, POSITIVE)  # also stop (and save) after this much wall-clock training
+    save_interval: int = bounded(50, COUNT)  # checkpoint every K iterations (and at the end)
     resume: str | None = None  # checkpoint to continue from (iteration, optimizer, normalizer, RNG, curriculum)
     init_from: str | None = None  # checkpoint whose actor/critic (and normalizers) start a new run
-    torch_threads: int = 2
+    torch_threads: int = bounded(2, COUNT)
     device: str = "cpu"
     run_name: str = ""
     export: bool = True  # TorchScript + ONNX of the final policy into <run>/exported
     evaluate_at_end: bool = False  # run `evaluate` on the final checkpoint; train returns its metric (sweeps)
     sweep_metric: str = "lin_vel_error_m_s"  # the evaluate summary key a sweep optimizes
-    video_every: int = 0  # every K iterations, record env 0 for video_length_s into <run>/videos/ (0: never)
-    video_length_s: float = 4.0
+    video_every: int = bounded(0, COUNT_OR_ZERO)  # every K iterations, record env 0 for video_length_s (0: never)
+    video_length_s: float = bounded(4.0, POSITIVE)
     save_rank_weights: bool = False  # torchrun: every process writes rank<r>_actor.pt at the end (to check sync)
 
 
-PPO_KEYS = {
-    "num_learning_epochs",
-    "num_mini_batches",
-    "clip_param",
-    "gamma",
-    "lam",
-    "value_loss_coef",
-    "entropy_coef",
-    "learning_rate",
-    "max_grad_norm",
-    "optimizer",
-    "use_clipped_value_loss",
-    "schedule",
-    "desired_kl",
-    "normalize_advantage_per_mini_batch",
-    "use_mixed_precision",
+# rsl-rl's PPO keywords that are ours to pass or not settable from a config
+_PPO_NOT_SETTABLE = {"self", "actor", "critic", "storage", "device", "multi_gpu_cfg"}
+PPO_BOUNDS = {
+    "num_learning_epochs": COUNT,
+    "num_mini_batches": COUNT,
+    "clip_param": POSITIVE,
+    "gamma": PROBABILITY,
+    "lam": PROBABILITY,
+    "value_loss_coef": NON_NEGATIVE,
+    "entropy_coef": NON_NEGATIVE,
+    "learning_rate": POSITIVE,
+    "max_grad_norm": POSITIVE,
+    "desired_kl": POSITIVE,
+    "grad_reduce_bucket_mb": POSITIVE,
 }
+PPO_CHOICES = {"schedule": ("adaptive", "fixed"), "optimizer": ("adam", "adamw", "sgd", "rmsprop")}
+
+
+def ppo_keys() -> list[str]:
+    """The keywords rsl_rl.algorithms.PPO takes from a config (its constructor's signature)."""
+    from rsl_rl.algorithms import PPO
+
+    return [k for k in inspect.signature(PPO.__init__).parameters if k not in _PPO_NOT_SETTABLE]
 
 
 def validate_algo(a: AlgoCfg, samples_per_iteration: int) -> None:
-    check_positive("algo.num_steps_per_env", a.num_steps_per_env)
-    check_positive("algo.init_noise_std", a.init_noise_std)
     for k in ("actor_hidden_dims", "critic_hidden_dims"):
         dims = getattr(a, k)
         if not dims or any(int(h) <= 0 for h in dims):
             raise ConfigError(f"algo.{k}", f"must be a non-empty list of positive sizes, got {list(dims)}")
-    for k in a.ppo:
-        if k not in PPO_KEYS:
-            raise ConfigError(f"algo.ppo.{k}", f"unknown PPO setting; known: {', '.join(sorted(PPO_KEYS))}")
+    known = ppo_keys()
+    for k, value in a.ppo.items():
+        if k not in known:
+            raise ConfigError(f"algo.ppo.{k}", f"not a setting of rsl_rl's PPO; known: {', '.join(sorted(known))}")
+        if k in PPO_BOUNDS:
+            PPO_BOUNDS[k].check(f"algo.ppo.{k}", value)
+        if k in PPO_CHOICES:
+            check_choice(f"algo.ppo.{k}", value, PPO_CHOICES[k])
     if a.ppo.get("use_mixed_precision", False) not in (True, False, "auto"):
         raise ConfigError(
             "algo.ppo.use_mixed_precision", f"expected true, false or auto, got {a.ppo['use_mixed_precision']!r}"
         )
-    for k in ("num_learning_epochs", "num_mini_batches", "learning_rate"):
-        if k in a.ppo:
-            check_positive(f"algo.ppo.{k}", a.ppo[k])
     if "num_mini_batches" in a.ppo and samples_per_iteration < a.ppo["num_mini_batches"]:
         raise ConfigError("algo.ppo.num_mini_batches", "more minibatches than samples per iteration")
 
@@ -124,13 +141,6 @@ def check_checkpoint_robot(key: str, path: str, robot_name: str) -> None:
 def validate_train(cfg) -> None:
     validate_env(cfg)
     validate_algo(cfg.algo, cfg.num_envs * cfg.algo.num_steps_per_env)
-    check_positive("max_iterations", cfg.max_iterations)
-    if cfg.max_time_min is not None:
-        check_positive("max_time_min", cfg.max_time_min)
-    check_positive("save_interval", cfg.save_interval)
-    check_positive("torch_threads", cfg.torch_threads)
-    check_positive("video_every", cfg.video_every, allow_zero=True)
-    check_positive("video_length_s", cfg.video_length_s)
     if cfg.device != "cpu" and not cfg.device.startswith("cuda"):
         raise ConfigError("device", f"expected 'cpu' or 'cuda[:i]', got {cfg.device!r}")
     if cfg.resume is not None and cfg.init_from is not None:
