@@ -25,6 +25,6 @@ hydra:
     dir: outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}_${task.name}_${robot.name}
   sweep:
     dir: multirun/${now:%Y-%m-%d}/${now:%H-%M-%S}
-    subdir: ${hydra.job.num}
+    subdir: ${job_dirname:${hydra.job.num},${hydra.job.override_dirname}}  # 0_algo.ppo.learning_rate=0.0003,seed=1
   job:
     chdir: false

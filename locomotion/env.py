@@ -18,7 +18,8 @@ from locomotion.envcfg import EnvCfg, load_env_cfg, terrain_config
 from locomotion.ground import ground_height_m
 from locomotion.robot import build_scene
 from locomotion.sensors.contact import FootAirTime
-from locomotion.sim import BatchSim
+from locomotion.memory import check_fits
+from locomotion.sim import BatchSim, resolve_skip_static
 from locomotion.state import EnvState
 from locomotion.terms import actions, events
 from locomotion.terms.commands import VelocityCommand
@@ -59,10 +60,13 @@ class LocomotionEnv(VecEnv):
             from terrains import TerrainGrid
 
             grid = self.terrain = TerrainGrid(terrain_config(cfg.terrain))
-            self.curriculum = TerrainCurriculum(grid, cfg.curriculum, num_envs=self.num_envs, gen=self.gen)
             ground = lambda spec: grid.add_to_spec(spec, friction=[1.0, 0.005, 0.0001])
 
         self.model, self.info = build_scene(cfg.robot, cfg.sim, add_ground=ground)
+        # before any per-env buffer: a num_envs that cannot fit is one line, not a bad_alloc minutes later
+        check_fits(self.model, self.num_envs, persistent=resolve_skip_static(self.model, cfg.sim.skip_static_geoms))
+        if self.terrain is not None:
+            self.curriculum = TerrainCurriculum(self.terrain, cfg.curriculum, num_envs=self.num_envs, gen=self.gen)
         self.decimation = cfg.sim.decimation
         self.step_dt = self.decimation * cfg.sim.timestep_s  # policy period (s)
         t = cfg.task

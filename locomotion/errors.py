@@ -123,3 +123,8 @@ def check_bounds(node, key: str = "") -> None:
             check_bounds(value, f"{key}[{i}]")
     elif isinstance(node, float) and not math.isfinite(node):
         raise ConfigError(key, f"must be finite, got {node}")
+
+
+class RunError(RuntimeError):
+    """A run that cannot go on for a reason outside its config (disk full, run dir in use); str() is one
+    line that says what is intact and how to continue. The CLI prints it and exits 1."""

@@ -2,8 +2,9 @@
 
 `build_scene` loads the robot's MJCF into an MjSpec, adds the ground, the
 simulation options, the contact sensors the terms read, and the PD gains from
-the robot config, then compiles once. `RobotInfo` holds the resolved indices
-(qpos/qvel addresses, actuators, bodies) every term uses.
+the robot config (on every joint's actuator, made a position one), then compiles
+once. `RobotInfo` holds the resolved indices (qpos/qvel addresses, actuators,
+bodies) every term uses.
 """
 
 from __future__ import annotations
@@ -20,6 +21,8 @@ from omegaconf import MISSING, DictConfig, OmegaConf
 from locomotion.errors import ConfigError, check_positive, check_range
 
 ROBOTS_DIR = Path(__file__).resolve().parent.parent / "robots"
+JOINT_TRN = (int(mujoco.mjtTrn.mjTRN_JOINT), int(mujoco.mjtTrn.mjTRN_JOINTINPARENT))  # ints: model arrays hold them
+FILTERS = (mujoco.mjtDyn.mjDYN_NONE, mujoco.mjtDyn.mjDYN_FILTER, mujoco.mjtDyn.mjDYN_FILTEREXACT)  # ctrl stays a target
 
 
 @dataclass
@@ -102,10 +105,6 @@ def resolve_mjcf(path: str) -> Path:
     return p
 
 
-def _names(spec_list) -> List[str]:
-    return [x.name for x in spec_list if x.name]
-
-
 def _require(key: str, wanted: Sequence[str], have: Sequence[str], *, what: str):
     missing = [n for n in wanted if n not in have]
     if missing:
@@ -184,11 +183,31 @@ def _complete_description(spec: mujoco.MjSpec, robot_cfg) -> None:
         a = spec.add_actuator(name=j, target=j, trntype=mujoco.mjtTrn.mjTRN_JOINT)
         a.set_to_position(kp=1.0)  # gains are set from robot.kp/kd below
         if robot_cfg.effort_limit_nm is not None:
-            a.forcelimited = True
-            a.forcerange = [-float(robot_cfg.effort_limit_nm), float(robot_cfg.effort_limit_nm)]
+            a.forcelimited, a.forcerange = True, [-float(robot_cfg.effort_limit_nm), float(robot_cfg.effort_limit_nm)]
     for g in spec.geoms:
         if g.contype or g.conaffinity:
             g.contype, g.conaffinity = 1, 0
+
+
+def _limited(flag, lo_hi) -> bool:
+    return flag != mujoco.mjtLimited.mjLIMITED_FALSE and lo_hi[0] < lo_hi[1]
+
+
+def _make_position_actuator(a, kp: float, kd: float) -> None:
+    """force = kp (ctrl - q) - kd qdot. A <motor>, <velocity>, <general> or geared joint actuator becomes a <position>
+    with gear 1: its ctrlrange, a torque or velocity range, no longer bounds the target; its joint torque bound, gear
+    x forcerange (for a motor without one, gear x gain x ctrlrange), stays as forcerange, so effort limits survive."""
+    fixed, affine = a.gaintype == mujoco.mjtGain.mjGAIN_FIXED, a.biastype == mujoco.mjtBias.mjBIAS_AFFINE
+    if not (fixed and affine and a.biasprm[1] != 0 and a.dyntype in FILTERS and a.gear[0] == 1):
+        motor = fixed and a.biastype == mujoco.mjtBias.mjBIAS_NONE and a.dyntype == mujoco.mjtDyn.mjDYN_NONE
+        if motor and not _limited(a.forcelimited, a.forcerange) and _limited(a.ctrllimited, a.ctrlrange):
+            a.forcelimited, a.forcerange = mujoco.mjtLimited.mjLIMITED_TRUE, a.gainprm[0] * a.ctrlrange
+        a.forcerange = np.sort(a.gear[0] * a.forcerange)
+        a.set_to_position(kp=1.0)  # dynamics none: no activation (an <intvelocity>'s integrated target) remains
+        off = mujoco.mjtLimited.mjLIMITED_FALSE
+        a.gear, a.ctrllimited, a.actlimited = [1.0, 0, 0, 0, 0, 0], off, off
+    a.gainprm[0] = kp
+    a.biasprm[:3] = [0.0, -kp, -kd]
 
 
 def build_scene(robot_cfg: RobotCfg, sim_cfg, add_ground: Optional[Callable[[mujoco.MjSpec], object]] = None):
@@ -201,14 +220,11 @@ def build_scene(robot_cfg: RobotCfg, sim_cfg, add_ground: Optional[Callable[[muj
 
     if path.suffix.lower() == ".urdf" or not any(a.name for a in spec.actuators):
         _complete_description(spec, robot_cfg)
-    bodies = _names(spec.bodies)
+    bodies = [b.name for b in spec.bodies if b.name]
     joints = [j.name for j in spec.joints if j.name and j.type != mujoco.mjtJoint.mjJNT_FREE]
     _require("robot.base_body", [robot_cfg.base_body], bodies, what="body")
-    _require("robot.foot_bodies", list(robot_cfg.foot_bodies), bodies, what="body")
-    _require("robot.thigh_bodies", list(robot_cfg.thigh_bodies), bodies, what="body")
-    _require("robot.calf_bodies", list(robot_cfg.calf_bodies), bodies, what="body")
-    _require("robot.termination_contact_bodies", list(robot_cfg.termination_contact_bodies), bodies, what="body")
-    _require("robot.penalized_contact_bodies", list(robot_cfg.penalized_contact_bodies), bodies, what="body")
+    for k in ("foot_bodies", "thigh_bodies", "calf_bodies", "termination_contact_bodies", "penalized_contact_bodies"):
+        _require(f"robot.{k}", list(getattr(robot_cfg, k)), bodies, what="body")
     _require("robot.joint_names", list(robot_cfg.joint_names), joints, what="joint")
 
     opt = spec.option
@@ -216,20 +232,12 @@ def build_scene(robot_cfg: RobotCfg, sim_cfg, add_ground: Optional[Callable[[muj
     opt.iterations = sim_cfg.solver_iterations
     opt.ls_iterations = sim_cfg.ls_iterations
     opt.cone = mujoco.mjtCone.mjCONE_PYRAMIDAL  # elliptic cones cost 6-10x on heightfields
-    light = spec.worldbody.add_light()  # for videos; physics ignores it
-    light.type = mujoco.mjtLightType.mjLIGHT_DIRECTIONAL
-    light.dir = [0.3, 0.3, -1.0]
-    light.pos = [0, 0, 5]
-    light.diffuse = [0.8, 0.8, 0.8]
+    light = dict(type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL, dir=[0.3, 0.3, -1.0], pos=[0, 0, 5], diffuse=[0.8] * 3)
+    spec.worldbody.add_light(**light)  # for videos; physics ignores it
     # the robot's geoms have conaffinity 0; the ground must accept them
     if add_ground is None:
-        g = spec.worldbody.add_geom()
-        g.name = "ground"
-        g.type = mujoco.mjtGeom.mjGEOM_PLANE
-        g.size = [0, 0, 0.05]
-        g.contype, g.conaffinity = 1, 1
-        g.friction = [1.0, 0.005, 0.0001]
-        g.rgba = [0.45, 0.5, 0.55, 1.0]
+        plane = dict(type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0, 0, 0.05], friction=[1.0, 0.005, 0.0001])
+        spec.worldbody.add_geom(name="ground", contype=1, conaffinity=1, rgba=[0.45, 0.5, 0.55, 1.0], **plane)
     else:
         add_ground(spec)
 
@@ -244,35 +252,27 @@ def build_scene(robot_cfg: RobotCfg, sim_cfg, add_ground: Optional[Callable[[muj
     kp = match_joint_values("robot.kp", robot_cfg.kp, jn)
     kd = match_joint_values("robot.kd", robot_cfg.kd, jn)
     default_q = match_joint_values("robot.default_joint_pos", robot_cfg.default_joint_pos, jn)
-    actuated = {a.target: a for a in spec.actuators}
+    actuated = {a.target: a for a in spec.actuators if a.trntype in JOINT_TRN}
     missing = [j for j in jn if j not in actuated]
     if missing:
-        raise ConfigError("robot.joint_names", f"joint(s) {', '.join(missing)} have no actuator in {path.name}")
+        trn = [f"{a.name!r} ({a.trntype.name[6:].lower()})" for a in spec.actuators if a.trntype not in JOINT_TRN]
+        why = f"; only joint actuators map to PD targets, not {', '.join(trn)}" if trn else ""
+        raise ConfigError("robot.joint_names", f"joint(s) {', '.join(missing)} have no actuator in {path.name}{why}")
     for j, p, d in zip(jn, kp, kd, strict=True):
-        a = actuated[j]  # a position actuator: force = kp (ctrl - q) - kd qdot
-        a.gainprm[0] = p
-        a.biasprm[:3] = [0.0, -p, -d]
+        _make_position_actuator(actuated[j], p, d)
 
     model = spec.compile()
-
-    def jid(n):
-        return mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, n)
-
-    def bid(n):
-        return mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, n)
 
     def sadr(n):
         return model.sensor_adr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, n)]
 
-    jids = np.array([jid(n) for n in jn])
-    act_of_joint = {model.actuator_trnid[a, 0]: a for a in range(model.nu)}
-    base = bid(robot_cfg.base_body)
+    jids = np.array([model.joint(n).id for n in jn])
+    act_of_joint = {model.actuator_trnid[a, 0]: a for a in range(model.nu) if model.actuator_trntype[a] in JOINT_TRN}
+    base = model.body(robot_cfg.base_body).id
     if model.body_jntnum[base] < 1 or model.jnt_type[model.body_jntadr[base]] != mujoco.mjtJoint.mjJNT_FREE:
         raise ConfigError("robot.base_body", f"{robot_cfg.base_body!r} has no free joint")
     free = model.body_jntadr[base]
-    limits = model.jnt_range[jids].copy()
-    limited = model.jnt_limited[jids].astype(bool)
-    limits[~limited] = [-np.inf, np.inf]
+    limits = np.where(model.jnt_limited[jids, None].astype(bool), model.jnt_range[jids], [-np.inf, np.inf])
     effort = np.abs(model.actuator_forcerange[[act_of_joint[j] for j in jids], 1])
     effort[effort == 0] = np.inf
     info = RobotInfo(
@@ -288,7 +288,7 @@ def build_scene(robot_cfg: RobotCfg, sim_cfg, add_ground: Optional[Callable[[muj
         base_body_id=base,
         base_qpos_adr=int(model.jnt_qposadr[free]),
         base_qvel_adr=int(model.jnt_dofadr[free]),
-        foot_body_ids=np.array([bid(b) for b in robot_cfg.foot_bodies]),
+        foot_body_ids=np.array([model.body(b).id for b in robot_cfg.foot_bodies]),
         foot_sensor_adr=np.array([sadr(f"contact_{b}") for b in robot_cfg.foot_bodies]),
         termination_sensor_adr=np.array([sadr(f"term_{b}") for b in robot_cfg.termination_contact_bodies], dtype=int),
         penalized_sensor_adr=np.array([sadr(f"pen_{b}") for b in robot_cfg.penalized_contact_bodies], dtype=int),

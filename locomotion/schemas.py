@@ -7,9 +7,11 @@ command line would (tests, benchmarks, notebooks):
 
 from __future__ import annotations
 
+import hashlib
 import re
 
 from hydra.core.config_store import ConfigStore
+from omegaconf import OmegaConf
 
 from locomotion.envcfg import CONF_DIR, TERM_KEY
 from locomotion.eval.config import EvaluateCfg
@@ -17,6 +19,27 @@ from locomotion.learn.distill import DistillCfg
 from locomotion.learn.ppo import TrainCfg
 from locomotion.eval.replay import ReplayCfg
 from locomotion.terrain_export import TerrainExportCfg
+
+
+def job_dirname(num: int, overrides: str) -> str:
+    """A multirun job's dir (conf/train.yaml hydra.sweep.subdir): its number and overrides, floats to 4
+    significant digits, '/' as '-', cut to 120 characters (with a hash of the whole) for the file system."""
+    parts = []
+    for item in overrides.split(","):
+        key, eq, value = item.partition("=")
+        try:
+            value = value if float(value).is_integer() else f"{float(value):.4g}"
+        except ValueError:
+            pass
+        parts.append(f"{key}{eq}{value}".replace("/", "-"))
+    name = f"{num}_{','.join(parts)}" if overrides else str(num)
+    if len(name) > 120:
+        name = f"{name[:110]}~{hashlib.sha1(name.encode()).hexdigest()[:8]}"
+    return name
+
+
+# at import: a joblib worker resolves its job dir after unpickling the app, which imports this module
+OmegaConf.register_new_resolver("job_dirname", job_dirname, replace=True)
 
 SCHEMAS = {
     "train": TrainCfg,

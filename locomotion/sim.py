@@ -17,6 +17,7 @@ import numpy as np
 import torch
 
 from locomotion.errors import check_positive
+from locomotion.memory import check_fits
 
 
 @dataclass
@@ -61,6 +62,10 @@ def _as_tensor(a: np.ndarray) -> torch.Tensor:
 AUTO_SKIP_STATIC_GEOMS = 100  # skip_static=None turns it on above this many geoms on the world body
 
 
+def resolve_skip_static(model: mujoco.MjModel, skip_static: Optional[bool]) -> bool:
+    return int(model.body_geomnum[0]) > AUTO_SKIP_STATIC_GEOMS if skip_static is None else bool(skip_static)
+
+
 class BatchSim:
     def __init__(
         self, model: mujoco.MjModel, num_envs: int, *, num_threads: int = 0, skip_static: Optional[bool] = None
@@ -69,14 +74,14 @@ class BatchSim:
         world's static geoms (the terrain's boxes) in kinematics; every moving tree is set never to sleep, so
         the trajectories are bit-identical. It costs about 0.9 MB of memory per env. None: on when the world
         body has more than AUTO_SKIP_STATIC_GEOMS geoms (the rough grid has ~2,900 boxes)."""
-        if skip_static is None:
-            skip_static = int(model.body_geomnum[0]) > AUTO_SKIP_STATIC_GEOMS
+        skip_static = resolve_skip_static(model, skip_static)
         self.model = model
         self.num_envs = num_envs
         self.skip_static = bool(skip_static)
         if skip_static:
             model.opt.enableflags |= int(mujoco.mjtEnableBit.mjENBL_SLEEP)
             model.tree_sleep_policy[:] = int(mujoco.mjtSleepPolicy.mjSLEEP_NEVER)
+        check_fits(model, num_envs, persistent=self.skip_static)  # a one-line ConfigError, not a bad_alloc
         self.batch = mujoco.batch.Batch(model, num_envs, num_threads, persistent=skip_static)
         b = self.batch
         self.qpos = torch.from_numpy(b.bind("qpos"))  # (N, nq) live

@@ -71,13 +71,12 @@ def _as_index(a):
     return torch.from_numpy(a)
 
 
-_INDEX_CACHE = {}
-
-
 def _indices(info: RobotInfo) -> dict:
-    key = id(info)
-    if key not in _INDEX_CACHE:
-        _INDEX_CACHE[key] = {
+    """Built once per RobotInfo and kept on it: a cache keyed by id(info) handed a RobotInfo allocated at a freed
+    one's address (several robots are built in one process) the old robot's indices."""
+    cached = vars(info)
+    if "_state_indices" not in cached:
+        cached["_state_indices"] = {
             "qpos": _as_index(info.qpos_adr),
             "qvel": _as_index(info.qvel_adr),
             "act": _as_index(info.actuator_ids),
@@ -86,4 +85,4 @@ def _indices(info: RobotInfo) -> dict:
             "term": _as_index(info.termination_sensor_adr),
             "pen": _as_index(info.penalized_sensor_adr),
         }
-    return _INDEX_CACHE[key]
+    return cached["_state_indices"]

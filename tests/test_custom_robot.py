@@ -3,6 +3,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import mujoco
+import numpy as np
 import pytest
 import torch
 
@@ -112,3 +114,88 @@ def test_a_typo_in_the_mapping_names_the_key(robot_files):
     mapping.write_text(MAPPING.replace("kd:", "kdd:"))
     with pytest.raises(ConfigError, match=r"^robot.mapping: .*kdd"):
         LocomotionEnv(custom_cfg(urdf, mapping))
+
+
+def tiny_mjcf(actuator: str, extra: str = "") -> str:
+    """tiny_urdf's quadruped in MJCF, named actuators (so none are added) from `actuator`, formatted per joint j."""
+    legs = {"fl": (0.15, 0.1), "fr": (0.15, -0.1), "hl": (-0.15, 0.1), "hr": (-0.15, -0.1)}
+    inertial = '<inertial pos="0 0 {1}" mass="{0}" diaginertia="{2} {2} {2}"/>'
+    body = [
+        '<mujoco model="tiny"><compiler angle="radian"/><default><joint axis="0 1 0"/><geom contype="1" conaffinity="0"/></default>',
+        f'<worldbody><body name="base" pos="0 0 0.4"><freejoint/>{inertial.format(4.0, 0, 0.04)}'
+        '<geom type="box" size="0.2 0.1 0.04"/>',
+    ]
+    for n, (x, y) in legs.items():
+        body += [
+            f'<body name="{n}_thigh" pos="{x} {y} 0"><joint name="{n}_hip" range="-1.5 1.5"/>',
+            f'{inertial.format(0.5, -0.1, 0.002)}<geom type="cylinder" size="0.02 0.09" pos="0 0 -0.1"/>',
+            f'<body name="{n}_shin" pos="0 0 -0.2"><joint name="{n}_knee" range="-2.5 0"/>',
+            f'{inertial.format(0.2, -0.1, 0.001)}<body name="{n}_foot" pos="0 0 -0.2">',
+            f'{inertial.format(0.05, 0, 1e-5)}<geom size="0.02"/></body></body></body>',
+        ]
+    joints = [f"{n}_{j}" for n in legs for j in ("hip", "knee")]
+    acts = "".join(actuator.format(j=j) for j in joints)
+    return "\n".join(body + ["</body></worldbody>", extra, f"<actuator>{acts}</actuator></mujoco>"])
+
+
+POSITION = '<position name="{j}" joint="{j}" forcerange="-20 20"/>'
+OTHERS = {  # each bounds the joint torque at 20 N m; their ctrlrange is a torque or velocity range, not a target's
+    "motor": '<motor name="{j}" joint="{j}" gear="10" ctrlrange="-2 2"/>',
+    "velocity": '<velocity name="{j}" joint="{j}" kv="1" ctrlrange="-0.2 0.2" forcerange="-20 20"/>',
+    "intvelocity": '<intvelocity name="{j}" joint="{j}" kp="5" actrange="-3 3" forcerange="-20 20"/>',
+}
+
+
+def mjcf_env(tmp_path, actuator: str, *, name: str = "tiny"):
+    (tmp_path / f"{name}.xml").write_text(tiny_mjcf(actuator))
+    (tmp_path / "tiny.yaml").write_text(MAPPING)
+    return LocomotionEnv(custom_cfg(tmp_path / f"{name}.xml", tmp_path / "tiny.yaml"))
+
+
+@pytest.mark.parametrize("kind", list(OTHERS))
+def test_a_joint_actuator_of_another_kind_becomes_the_position_one_and_stands_like_it(tmp_path, kind):
+    """Before, the gains went into gainprm/biasprm whatever the gain and bias types: a motor pushed a constant
+    gear x kp x target torque with no feedback and lost its footing, an intvelocity integrated the targets and sank,
+    a velocity's ctrlrange clamped them."""
+    envs = [mjcf_env(tmp_path, POSITION, name="pos"), mjcf_env(tmp_path, OTHERS[kind])]
+    for env in envs:
+        for _ in range(100):
+            _, _, _, ex = env.step(torch.zeros(2, 8))
+            assert not ex["terminated"].any()
+        s = env.state
+        assert s.foot_contact.all() and s.base_pos_w[:, 2].mean().item() == pytest.approx(0.36, abs=0.02)
+        assert torch.allclose(s.joint_pos, torch.as_tensor(env.info.default_joint_pos).float(), atol=0.1)  # kp 30 sags
+        assert list(env.info.effort_limits) == [20.0] * 8
+    assert torch.allclose(envs[0].state.joint_pos, envs[1].state.joint_pos, atol=1e-6)  # the same PD
+
+
+def test_a_converted_motor_applies_kp_target_error_minus_kd_velocity(tmp_path):
+    env = mjcf_env(tmp_path, OTHERS["motor"])
+    m, info = env.model, env.info
+    d = mujoco.MjData(m)
+    d.qpos[info.base_qpos_adr + 2] = 0.4
+    d.qpos[info.qpos_adr] = info.default_joint_pos
+    d.ctrl[info.actuator_ids] = info.default_joint_pos + 0.1  # a target the ctrlrange (-2, 2) would not clamp anyway
+    for _ in range(50):
+        mujoco.mj_step(m, d)
+    mujoco.mj_forward(m, d)
+    q, qd = d.qpos[info.qpos_adr], d.qvel[info.qvel_adr]
+    pd_nm = info.kp * (d.ctrl[info.actuator_ids] - q) - info.kd * qd
+    assert np.abs(qd).max() > 0.05 and np.abs(pd_nm).max() < 20  # moving (the kd term counts), under the limit
+    np.testing.assert_allclose(d.actuator_force[info.actuator_ids], pd_nm, rtol=1e-9, atol=1e-9)
+    assert list(m.actuator_gear[info.actuator_ids, 0]) == [1.0] * 8 and not m.actuator_ctrllimited.any()
+
+
+def test_a_tendon_actuator_on_a_mapped_joint_is_refused_in_one_line(tmp_path):
+    tendon = '<tendon><fixed name="fl_knee_t"><joint joint="fl_knee" coef="1"/></fixed></tendon>'
+    motors = tiny_mjcf(OTHERS["motor"], tendon).replace(
+        '<motor name="fl_knee" joint="fl_knee"', '<motor name="fl_knee_t" tendon="fl_knee_t"'
+    )
+    (tmp_path / "tiny.xml").write_text(motors)
+    (tmp_path / "tiny.yaml").write_text(MAPPING)
+    with pytest.raises(ConfigError) as e:
+        LocomotionEnv(custom_cfg(tmp_path / "tiny.xml", tmp_path / "tiny.yaml"))
+    assert str(e.value) == (
+        "robot.joint_names: joint(s) fl_knee have no actuator in tiny.xml; only joint actuators "
+        "map to PD targets, not 'fl_knee_t' (tendon)"
+    )

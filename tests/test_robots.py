@@ -48,3 +48,32 @@ def test_hexapod_scanner_gives_6_x_52_heights_and_its_feet_carry_its_weight():
     f = obs["critic"][:, sl["foot_contact_forces"]].reshape(2, 6, 3)
     assert f[..., 2].sum(1) == pytest.approx([env.info.total_mass_kg * 9.81] * 2, rel=0.05)
     assert env.air_time.air_time_s.shape == (2, 6)
+
+
+def test_state_indices_belong_to_the_robot_info_passed_even_where_an_address_is_reused(monkeypatch):
+    """The cache was keyed by id(info) and kept no reference: a later RobotInfo at a freed one's address got the old
+    robot's indices. id() made constant reproduces that reuse for every info, deterministically."""
+    import gc
+
+    from locomotion import state
+    from locomotion.robot import build_scene, resolve_robot
+
+    def info_of(robot):
+        cfg = make_env_cfg(robot=robot, num_envs=1)
+        resolve_robot(cfg)
+        return build_scene(cfg.robot, cfg.sim)[1]
+
+    def check(info):
+        idx = state._indices(info)
+        for key, adr in (("qpos", info.qpos_adr), ("qvel", info.qvel_adr), ("act", info.actuator_ids),
+                         ("feet", info.foot_body_ids)):
+            assert torch.arange(100)[idx[key]].tolist() == list(adr), key
+        assert idx["foot"][:, 0].tolist() == list(info.foot_sensor_adr)
+
+    monkeypatch.setattr(state, "id", lambda _: 0, raising=False)  # every info at one address
+    go1 = info_of("go1")
+    check(go1)
+    del go1
+    gc.collect()
+    check(info_of("hexapod"))  # 18 joints, 6 feet: go1's 12 and 4 would be wrong
+    check(info_of("go1"))

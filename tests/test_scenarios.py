@@ -86,10 +86,8 @@ def test_friction_rows_set_every_contact_friction():
 
 @pytest.mark.parametrize("key,value", [("step_heights_m", []), ("frictions", [0.0]), ("difficulties", [1.5]),
                                        ("scenario", "stairs"), ("height_noise_scale", -0.5)])
-def test_bad_scenario_settings_name_the_key(tmp_path, key, value):
-    ck = tmp_path / "model_1.pt"
-    ck.write_bytes(b"")
-    cfg = OmegaConf.structured(EvaluateCfg(checkpoint=str(ck)))
+def test_bad_scenario_settings_name_the_key(tiny_run, key, value):
+    cfg = OmegaConf.structured(EvaluateCfg(checkpoint=str(tiny_run / "model_0.pt")))
     cfg[key] = value
     with pytest.raises(ConfigError, match=f"^{key}:"):
         validate_evaluate(cfg)

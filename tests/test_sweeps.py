@@ -17,20 +17,31 @@ def _run(cmd, timeout=300, env=None):
     return p
 
 
+def _job_dirs(sweep: Path) -> dict[int, Path]:
+    """Job dirs are named <num>_<overrides> (hydra.sweep.subdir)."""
+    return {int(p.name.split("_", 1)[0]): p for p in sweep.iterdir() if (p / ".hydra").is_dir()}
+
+
 @pytest.mark.slow
-def test_joblib_multirun_and_sweep_summary(tmp_path):
+def test_joblib_multirun_with_a_bad_job_and_sweep_summary(tmp_path):
+    """Three jobs, the middle one invalid (gamma 1.5): the other two train, the bad one is recorded as failed."""
     sweep = tmp_path / "sweep"
     two_iterations = [o if o != "max_iterations=1" else "max_iterations=2" for o in TINY]  # first != last row
-    _run([sys.executable, "-m", "locomotion.apps.train", "-m", *two_iterations, "seed=0,1", "hydra/launcher=joblib",
-          "hydra.launcher.n_jobs=2", f"hydra.sweep.dir={sweep}"])
-    assert (sweep / "0" / "metrics.csv").is_file() and (sweep / "1" / "metrics.csv").is_file()
+    p = _run([sys.executable, "-m", "locomotion.apps.train", "-m", *two_iterations, "algo.ppo.gamma=0.99,1.5,0.98",
+              "hydra/launcher=joblib", "hydra.launcher.n_jobs=2", f"hydra.sweep.dir={sweep}"])
+    assert "error: job 1 failed: algo.ppo.gamma: must be a number in [0, 1], got 1.5" in p.stderr
+    jobs = _job_dirs(sweep)
+    assert "algo.ppo.gamma=0.98" in jobs[2].name  # named by its overrides
+    assert (jobs[0] / "metrics.csv").is_file() and (jobs[2] / "metrics.csv").is_file()
+    assert not (jobs[1] / "metrics.csv").exists() and (jobs[1] / "failed.txt").read_text().startswith("algo.ppo.gamma")
     _run([sys.executable, "-m", "locomotion.apps.sweep_summary", str(sweep)])
     import csv
     rows = {r["job"]: r for r in csv.DictReader(open(sweep / "summary.csv"))}
-    assert set(rows) == {"0", "1"}
-    assert "seed=0" in rows["0"]["overrides"] and "seed=1" in rows["1"]["overrides"]
-    for job, r in rows.items():  # each job's row carries its own run's last metrics.csv row
-        last = list(csv.DictReader(open(sweep / job / "metrics.csv")))[-1]
+    assert set(rows) == {j.name for j in jobs.values()}
+    assert rows[jobs[1].name]["failed"].startswith("algo.ppo.gamma") and list(rows)[-1] == jobs[1].name  # last
+    for i in (0, 2):  # each job's row carries its own run's last metrics.csv row
+        r, last = rows[jobs[i].name], list(csv.DictReader(open(jobs[i] / "metrics.csv")))[-1]
+        assert r["failed"] == "" and ("algo.ppo.gamma=0.99" if i == 0 else "algo.ppo.gamma=0.98") in r["overrides"]
         assert float(r["iterations"]) == float(last["iteration"])
         assert float(r["mean_return"]) == pytest.approx(float(last["mean_return"]), nan_ok=True)
     assert (sweep / "curves.png").stat().st_size > 1000
@@ -80,7 +91,8 @@ def test_optuna_sweep_of_2_trials(tmp_path):
               "hydra.sweeper.n_trials=2", f"hydra.sweep.dir={sweep}", "sim.num_threads=1"], timeout=400)
     assert "evaluate: lin_vel_error_m_s" in p.stdout
     assert (sweep / "optimization_results.yaml").is_file()
-    assert (sweep / "0" / "eval_velocity_grid.json").is_file() and (sweep / "1" / "eval_velocity_grid.json").is_file()
+    jobs = _job_dirs(sweep)
+    assert (jobs[0] / "eval_velocity_grid.json").is_file() and (jobs[1] / "eval_velocity_grid.json").is_file()
 
 
 @pytest.mark.slow

@@ -2,22 +2,29 @@
 
 An app is `run(config_name, job, validate)`: a single run is composed and validated once here, before
 Hydra sets up its run dir; a multirun's jobs are validated each in its own process, before its simulation.
+A ConfigError exits 2 and a RunError 1, each with one line; in a multirun a failing job is recorded as
+failed (failed.txt in its dir) and the other jobs go on.
 """
 
 from __future__ import annotations
 
+import math
 import sys
+import traceback
 from collections.abc import Callable
+from typing import NoReturn
 from pathlib import Path
 
 import hydra
 from omegaconf import DictConfig
 
 from locomotion.envcfg import CONF_DIR
-from locomotion.errors import ConfigError
+from locomotion.errors import ConfigError, RunError
 from locomotion.schemas import expand_term_overrides, register_schemas
 
-USAGE_EXIT = 2
+USAGE_EXIT = 2  # a bad config, found before any work
+RUN_EXIT = 1  # a run stopped by its surroundings (disk full, run dir in use): RunError
+FAILED_FILE = "failed.txt"  # in a multirun job's dir: the one-line reason it failed
 
 
 def one_line(exc: BaseException) -> str:
@@ -39,9 +46,21 @@ def one_line(exc: BaseException) -> str:
     return "; ".join(msgs) or type(exc).__name__
 
 
-def fail(message: str) -> None:
+def fail(message: str, code: int = USAGE_EXIT) -> NoReturn:
     print(f"error: {message}", file=sys.stderr, flush=True)
-    sys.exit(USAGE_EXIT)
+    sys.exit(code)
+
+
+def job_failed(message: str, details: str = "") -> float:
+    """A multirun job that failed: its one line on stderr and in <job dir>/failed.txt (sweep-summary lists
+    it), and NaN to the sweeper (Optuna records a failed trial; the basic sweeper goes on)."""
+    from hydra.core.hydra_config import HydraConfig
+
+    out = Path(HydraConfig.get().runtime.output_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / FAILED_FILE).write_text(message + "\n" + details)
+    print(f"error: job {HydraConfig.get().job.num} failed: {message}", file=sys.stderr, flush=True)
+    return math.nan
 
 
 def check_writable_dir(key: str, path: str) -> None:
@@ -95,15 +114,21 @@ def run(
         precheck(config_name, argv, validate)
 
     def checked(cfg: DictConfig):
-        if checked_here:
-            if prepare is not None:
-                prepare(cfg)
-        else:
-            try:
+        try:
+            if checked_here:
+                if prepare is not None:
+                    prepare(cfg)
+            else:
                 validate(cfg)  # multirun jobs are checked here, each before its own simulation
-            except ConfigError as e:
-                fail(str(e))
-        return job(cfg)
+            return job(cfg)
+        except (ConfigError, RunError) as e:
+            if multirun:
+                return job_failed(str(e))
+            fail(str(e), code=USAGE_EXIT if isinstance(e, ConfigError) else RUN_EXIT)
+        except Exception as e:
+            if multirun:  # one bad trial must not end the sweep: recorded, the sweep goes on
+                return job_failed(one_line(e), traceback.format_exc())
+            raise
 
     hydra.main(config_path=str(CONF_DIR), config_name=config_name, version_base="1.3")(checked)()
 

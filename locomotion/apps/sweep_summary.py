@@ -15,6 +15,8 @@ from pathlib import Path
 
 import yaml
 
+from locomotion.apps._cli import FAILED_FILE
+
 KEYS = [
     ("eval_lin_vel_error_m_s", "eval lin err (m/s)"),
     ("eval_yaw_rate_error_rad_s", "eval yaw err (rad/s)"),
@@ -27,11 +29,14 @@ KEYS = [
 
 
 def read_job(job: Path) -> dict | None:
-    metrics = job / "metrics.csv"
-    if not metrics.is_file():
-        return None
+    metrics, failed = job / "metrics.csv", job / FAILED_FILE
     ov_file = job / ".hydra" / "overrides.yaml"
     overrides = yaml.safe_load(ov_file.read_text()) if ov_file.is_file() else []
+    if failed.is_file():
+        why = failed.read_text().splitlines()[0] if failed.read_text() else "failed"
+        return {"job": job.name, "overrides": " ".join(overrides or []) or "(defaults)", "dir": str(job), "failed": why}
+    if not metrics.is_file():
+        return None
     rows = list(csv.DictReader(open(metrics)))
     last = rows[-1] if rows else {}
     num = lambda v: float(v) if v not in (None, "") else math.nan
@@ -63,9 +68,11 @@ def rank_key(j: dict):
 
 
 def summarize(sweep_dir: str | Path) -> list[dict]:
-    sweep = Path(sweep_dir)
-    jobs = [j for j in (read_job(p) for p in sorted(sweep.iterdir()) if p.is_dir()) if j]
-    jobs.sort(key=rank_key)
+    """Every job under sweep_dir (a dir holding .hydra/, at any depth: an override value with a '/' nests
+    its job dir), ranked; failed jobs last."""
+    job_dirs = sorted({p.parent.parent for p in Path(sweep_dir).rglob(".hydra/overrides.yaml")})
+    jobs = [j for j in (read_job(p) for p in job_dirs) if j]
+    jobs.sort(key=lambda j: ("failed" in j, rank_key(j)))
     return jobs
 
 
@@ -79,6 +86,8 @@ def to_markdown(jobs) -> str:
             cells.append(
                 "-" if isinstance(v, float) and math.isnan(v) else (f"{v:.3f}" if isinstance(v, float) else str(v))
             )
+        if "failed" in j:
+            cells = [f"failed: {j['failed']}"] + [""] * (len(KEYS) - 1)
         lines.append(f"| {i} | {j['job']} | {j['overrides']} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
@@ -100,12 +109,13 @@ def main(argv=None) -> int:
     print(md)
     (sweep / "summary.md").write_text(md + "\n")
     with open(sweep / "summary.csv", "w", newline="") as f:
-        w = csv.DictWriter(f, ["job", "overrides", *[k for k, _ in KEYS], "dir"], extrasaction="ignore")
+        w = csv.DictWriter(f, ["job", "overrides", *[k for k, _ in KEYS], "failed", "dir"], extrasaction="ignore")
         w.writeheader()
         w.writerows(jobs)
     from locomotion.learn.plots import plot_runs
 
-    plot_runs([j["dir"] for j in jobs], sweep / "curves.png", labels=[j["overrides"] for j in jobs])
+    done = [j for j in jobs if "failed" not in j]
+    plot_runs([j["dir"] for j in done], sweep / "curves.png", labels=[j["overrides"] for j in done])
     print(f"wrote {sweep / 'summary.md'}, {sweep / 'summary.csv'}, {sweep / 'curves.png'}")
     return 0
 

@@ -60,7 +60,7 @@ _ROW_BOUNDS = {
 
 def validate_evaluate(cfg) -> None:
     check_bounds(cfg)
-    checkpoints.require_file(cfg.checkpoint)
+    checkpoints.run_config_node(cfg.checkpoint)  # readable, ours, and carries the config of its run
     check_choice("scenario", cfg.scenario, SCENARIOS, what="scenario")
     if cfg.settle_s >= cfg.episode_length_s:
         raise ConfigError("settle_s", f"must be shorter than episode_length_s ({cfg.episode_length_s})")

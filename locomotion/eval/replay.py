@@ -10,7 +10,7 @@ from omegaconf import MISSING
 
 from locomotion.envcfg import TerrainSchema, validate_terrain
 from locomotion.errors import COUNT, COUNT_OR_ZERO, POSITIVE, Bound, ConfigError, bounded, check_bounds
-from locomotion.learn.checkpoints import require_file
+from locomotion.learn.checkpoints import run_config_node
 
 
 @dataclass
@@ -31,7 +31,7 @@ class ReplayCfg:
 
 def validate_replay(cfg) -> None:
     check_bounds(cfg)
-    require_file(cfg.checkpoint)
+    run_config_node(cfg.checkpoint)  # readable, ours, and carries the config of its run
     if cfg.command is not None and len(cfg.command) != 3:
         raise ConfigError("command", f"expected [vx, vy, yaw_rate], got {list(cfg.command)}")
     if cfg.terrain is not None:

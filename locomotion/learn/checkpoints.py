@@ -1,30 +1,61 @@
 """Reading and writing our checkpoints: the one place that calls torch.load on them.
 
-A checkpoint is rsl-rl's dict (model and optimizer state, `iter`) plus `infos`: the resolved config of
-the run (`config`), the RNG state, the env's schedule (`env_state`), and for a student its distillation
-settings and its teacher's config.
+A checkpoint is rsl-rl's dict (model and optimizer state, `iter`) plus `infos`: the format version, the
+resolved config of the run (`config`), the RNG state, the env's schedule (`env_state`), and for a student
+its distillation settings and its teacher's config. Every reader (resume, init_from, evaluate, replay,
+distill teacher=) goes through `read_checkpoint`, which refuses a missing, truncated, corrupt, foreign or
+newer-format file with one line naming the key and the file.
 """
 
 from __future__ import annotations
 
+import fcntl
 import os
+import random
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
+import numpy as np
 import torch
 from omegaconf import DictConfig, OmegaConf
 
-from locomotion.errors import ConfigError
+from locomotion.errors import ConfigError, RunError
+
+FORMAT_VERSION = 1  # infos["format_version"]; a reader refuses a newer one
+MODEL_KEYS = ("actor_state_dict", "student_state_dict")  # a train checkpoint has the first, a student the second
 
 
 def atomic_save(obj, path: str | Path) -> None:
-    """Write to a temporary file in the same directory, fsync, then rename over the target."""
+    """Write to a temporary file in the same directory, fsync, then rename over the target. On failure
+    (disk full, directory gone unwritable) the temporary file is removed and the target is untouched."""
     path = Path(path)
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    with open(tmp, "wb") as f:
-        torch.save(obj, f)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
+    try:
+        with open(tmp, "wb") as f:
+            torch.save(obj, f)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+
+
+def rng_state(env) -> dict:
+    return {
+        "torch": torch.get_rng_state(),
+        "numpy": np.random.get_state(),
+        "python": random.getstate(),
+        "env": env.gen.get_state(),
+    }
+
+
+def set_rng_state(env, s: dict) -> None:
+    torch.set_rng_state(s["torch"])
+    np.random.set_state(s["numpy"])
+    random.setstate(s["python"])
+    env.gen.set_state(s["env"])
 
 
 def require_file(path: str | Path, key: str = "checkpoint") -> None:
@@ -33,14 +64,17 @@ def require_file(path: str | Path, key: str = "checkpoint") -> None:
 
 
 def read_checkpoint(path: str | Path, key: str = "checkpoint") -> dict:
-    """The checkpoint's dict; a missing or unreadable file is a ConfigError on `key`."""
+    """The checkpoint's dict; anything but one of our checkpoints is a ConfigError on `key`."""
     require_file(path, key)
     try:
         d = torch.load(str(path), map_location="cpu", weights_only=False)
     except Exception as e:
-        raise ConfigError(key, f"cannot read {path}: {str(e).splitlines()[0]}") from None
-    if not isinstance(d, dict):
-        raise ConfigError(key, f"{path} is not one of our checkpoints (a {type(d).__name__})")
+        raise ConfigError(key, f"cannot read {path} (truncated or corrupt?): {str(e).splitlines()[0]}") from None
+    if not isinstance(d, dict) or not any(k in d for k in MODEL_KEYS) or "iter" not in d:
+        raise ConfigError(key, f"{path} is not one of our checkpoints (no {' or '.join(MODEL_KEYS)} and iter)")
+    version = (d.get("infos") or {}).get("format_version", 1)
+    if not isinstance(version, int) or version > FORMAT_VERSION:
+        raise ConfigError(key, f"{path} has checkpoint format {version}; this version reads up to {FORMAT_VERSION}")
     return d
 
 
@@ -54,6 +88,31 @@ def run_config_node(path: str | Path, key: str = "checkpoint") -> DictConfig:
     stored = stored_config(path, key)
     if stored:
         return OmegaConf.create(stored)
-    node = OmegaConf.load(Path(path).parent / "config.yaml")
-    assert isinstance(node, DictConfig), f"{Path(path).parent / 'config.yaml'} is not a mapping"
+    yaml_path = Path(path).parent / "config.yaml"
+    if not yaml_path.is_file():
+        raise ConfigError(key, f"{path} carries no config and there is no {yaml_path} beside it")
+    node = OmegaConf.load(yaml_path)
+    if not isinstance(node, DictConfig):
+        raise ConfigError(key, f"{yaml_path} is not a mapping")
     return node
+
+
+@contextmanager
+def run_dir_lock(run_dir: Path) -> Iterator[None]:
+    """Held while a run writes into run_dir: a second run pointed at the same dir is refused in one line.
+    An advisory lock (flock) on run_dir/.lock, released by the OS when the process dies."""
+    lock = open(run_dir / ".lock", "a+")
+    try:
+        fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        lock.seek(0)
+        holder = lock.read().strip() or "another process"
+        lock.close()
+        raise RunError(f"{run_dir} is in use by another run ({holder}); give this one its own hydra.run.dir") from None
+    lock.truncate(0)
+    lock.write(f"pid {os.getpid()}\n")
+    lock.flush()
+    try:
+        yield
+    finally:
+        lock.close()

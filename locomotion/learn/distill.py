@@ -90,35 +90,6 @@ class DistillCfg:
 STUDENT_GROUPS = ("policy", "teacher", "reconstruction")  # policy: the student's own inputs
 
 
-def _layout(group) -> list:
-    """What fixes a group's columns: term names, functions, params, scales and clips (not noise)."""
-    g = to_plain_dict(group) if OmegaConf.is_config(group) else dict(group)
-    return [
-        (name, t.get("func") or name, t.get("params") or {}, float(t.get("scale", 1.0)), t.get("clip"))
-        for name, t in g["terms"].items()
-    ]
-
-
-def check_teacher_layout(student_teacher_group, teacher_policy_group) -> None:
-    """The `teacher` group must feed the teacher exactly the columns it was trained on."""
-    mine, theirs = _layout(student_teacher_group), _layout(teacher_policy_group)
-    if mine == theirs:
-        return
-    for i, (a, b) in enumerate(zip(mine, theirs, strict=False)):  # a length mismatch is reported below
-        if a != b:
-            raise ConfigError(
-                f"observations.teacher.terms.{a[0]}",
-                f"term {i} differs from the teacher's policy observation {b[0]!r} "
-                f"(func, params, scale, clip {b[1:]} vs {a[1:]})",
-            )
-    longer, n = ("student config", len(mine)) if len(mine) > len(theirs) else ("teacher", len(theirs))
-    raise ConfigError(
-        "observations.teacher.terms",
-        f"{len(mine)} terms, the teacher's policy group has {len(theirs)} "
-        f"(first unmatched in the {longer}: term {min(len(mine), len(theirs))} of {n})",
-    )
-
-
 def validate_distill(cfg) -> None:
     check_bounds(cfg)
     teacher = checkpoints.stored_config(cfg.teacher, "teacher")
@@ -127,7 +98,12 @@ def validate_distill(cfg) -> None:
     observations.validate(cfg.observations, "observations", required=STUDENT_GROUPS)
     if cfg.heights_term not in cfg.observations.reconstruction.terms:
         raise ConfigError("heights_term", f"{cfg.heights_term!r} is not a term of observations.reconstruction")
-    check_teacher_layout(cfg.observations.teacher, teacher["task"]["observations"]["policy"])
+    observations.check_same_layout(
+        "observations.teacher",
+        cfg.observations.teacher,
+        teacher["task"]["observations"]["policy"],
+        whose="the teacher's policy",
+    )
     a = cfg.algo
     if (a.num_steps_per_env * a.num_learning_epochs) % a.gradient_length:
         raise ConfigError(
@@ -138,7 +114,7 @@ def validate_distill(cfg) -> None:
     check_choice("algo.loss_type", a.loss_type, ("mse", "huber"))
     check_choice("student.rnn_type", cfg.student.rnn_type, ("gru", "lstm"))
     if cfg.resume is not None:
-        checkpoints.require_file(cfg.resume, "resume")
+        checkpoints.read_checkpoint(cfg.resume, "resume")
 
 
 def student_env_cfg(dcfg: DistillCfg, teacher_cfg: TrainCfg) -> TrainCfg:
@@ -219,7 +195,11 @@ def build(dcfg: DistillCfg, teacher_cfg: TrainCfg, log_dir=None):
 
 
 def distill(cfg: DictConfig, run_dir: Path) -> Path:
-    t_start = time.time()
+    with checkpoints.run_dir_lock(run_dir):
+        return _distill(cfg, run_dir, time.time())
+
+
+def _distill(cfg: DictConfig, run_dir: Path, t_start: float) -> Path:
     torch.manual_seed(cfg.seed)
     torch.set_num_threads(int(cfg.torch_threads))
     OmegaConf.save(cfg, run_dir / "config.yaml", resolve=True)
@@ -229,6 +209,7 @@ def distill(cfg: DictConfig, run_dir: Path) -> Path:
     if dcfg.resume:
         runner.resume(dcfg.resume)
     else:
+        runner.checkpoint_key = "teacher"
         runner.load(dcfg.teacher, load_cfg={"teacher": True, "iteration": False})
     from rsl_rl.algorithms import Distillation
 

@@ -6,6 +6,7 @@ save_interval iterations (and at the end), exported/ policies and timing.txt.
 
 from __future__ import annotations
 
+import contextlib
 import inspect
 import os
 import time
@@ -28,6 +29,7 @@ from locomotion.errors import (
     check_choice,
 )
 from locomotion.learn import checkpoints
+from locomotion.terms import observations
 
 
 @dataclass
@@ -129,13 +131,30 @@ def mixed_precision(ppo: dict, device: str) -> bool:
     return native_bf16(device) if value == "auto" else bool(value)
 
 
-def check_checkpoint_robot(key: str, path: str, robot_name: str) -> None:
-    """A checkpoint to resume or start from was trained on this robot."""
+def check_checkpoint_fits(key: str, path: str, cfg) -> None:
+    """A checkpoint to resume or start from was trained on this robot, with this action term and the same
+    observation columns for the actor and the critic (else its weights would not fit, or mean other things)."""
     other = checkpoints.stored_config(path, key)
-    if other and other.get("robot", {}).get("name") not in (None, robot_name):
+    if not other:
+        return  # an older checkpoint without its config: its weights are checked when loaded
+    if other.get("robot", {}).get("name") not in (None, cfg.robot.name):
         raise ConfigError(
-            key, f"checkpoint was trained on robot {other['robot']['name']!r}, this run is robot {robot_name!r}"
+            key, f"checkpoint was trained on robot {other['robot']['name']!r}, this run is robot {cfg.robot.name!r}"
         )
+    task = other.get("task", {})
+    if task.get("actions", {}).get("kind") not in (None, cfg.task.actions.kind):
+        raise ConfigError(
+            key, f"checkpoint drives actions {task['actions']['kind']!r}, this run {cfg.task.actions.kind!r}"
+        )
+    for group in ("policy", "critic"):
+        theirs = task.get("observations", {}).get(group)
+        if theirs is not None and group in cfg.task.observations:
+            observations.check_same_layout(
+                f"task.observations.{group}",
+                cfg.task.observations[group],
+                theirs,
+                whose=f"the {key} checkpoint's {group}",
+            )
 
 
 def validate_train(cfg) -> None:
@@ -147,7 +166,7 @@ def validate_train(cfg) -> None:
         raise ConfigError("init_from", "give resume (continue a run) or init_from (start from its weights), not both")
     for key in ("resume", "init_from"):
         if cfg[key] is not None:
-            check_checkpoint_robot(key, cfg[key], cfg.robot.name)
+            check_checkpoint_fits(key, cfg[key], cfg)
 
 
 def checkpoint_train_cfg(path: str | Path, key: str = "checkpoint") -> DictConfig:
@@ -190,13 +209,19 @@ def rsl_rl_cfg(cfg: TrainCfg) -> dict:
 
 
 def train(cfg: DictConfig, run_dir: Path) -> Path:
-    """PPO on cfg (validated, per-job thread split applied); checkpoints and exports into run_dir."""
-    from locomotion.env import LocomotionEnv
-    from locomotion.learn.runner import Runner
-
+    """PPO on cfg (validated, per-job thread split applied); checkpoints and exports into run_dir, which
+    this run holds (checkpoints.run_dir_lock) until it ends."""
     t_start = time.time()
     run_dir.mkdir(parents=True, exist_ok=True)
     rank, world = int(os.environ.get("RANK", "0")), int(os.environ.get("WORLD_SIZE", "1"))
+    with checkpoints.run_dir_lock(run_dir) if rank == 0 else contextlib.nullcontext():
+        return _train(cfg, run_dir, rank, world, t_start)
+
+
+def _train(cfg: DictConfig, run_dir: Path, rank: int, world: int, t_start: float) -> Path:  # noqa: PLR0917
+    from locomotion.env import LocomotionEnv
+    from locomotion.learn.runner import Runner
+
     if world > 1:  # torchrun: one env batch per process, each with its own seed
         cfg.seed = int(cfg.seed) + rank
     torch.manual_seed(cfg.seed)
@@ -216,6 +241,7 @@ def train(cfg: DictConfig, run_dir: Path) -> Path:
     if typed.resume:
         runner.resume(typed.resume)
     elif typed.init_from:
+        runner.checkpoint_key = "init_from"
         runner.load(typed.init_from, load_cfg={"actor": True, "critic": True, "optimizer": False, "iteration": False})
         print(f"initialized weights from {typed.init_from}", flush=True)
     startup = time.time() - t_start

@@ -9,35 +9,18 @@ import contextlib
 import csv
 import io
 import os
-import random
 import time
 from pathlib import Path
 from typing import TYPE_CHECKING, Callable
 
 import numpy as np
-import torch
 from rsl_rl.runners import OnPolicyRunner
 
-from locomotion.learn.checkpoints import atomic_save
+from locomotion.errors import ConfigError, RunError
+from locomotion.learn import checkpoints
 
 if TYPE_CHECKING:
     from locomotion.env import LocomotionEnv
-
-
-def rng_state(env) -> dict:
-    return {
-        "torch": torch.get_rng_state(),
-        "numpy": np.random.get_state(),
-        "python": random.getstate(),
-        "env": env.gen.get_state(),
-    }
-
-
-def set_rng_state(env, s: dict) -> None:
-    torch.set_rng_state(s["torch"])
-    np.random.set_state(s["numpy"])
-    random.setstate(s["python"])
-    env.gen.set_state(s["env"])
 
 
 class _TimeUp(Exception):
@@ -68,6 +51,8 @@ class Runner(OnPolicyRunner):
         self.deadline: float | None = None  # time.time() after which training stops (max_time_min)
         self.video_every = 0  # record a video every this many iterations (0: never)...
         self.video_length_s = 0.0  # ... of this many seconds
+        self.checkpoint_key = "checkpoint"  # the setting a loaded file came from, for error messages
+        self.last_checkpoint: str | None = None  # the newest checkpoint this runner wrote
         self._t0 = None
         self._rows = []
         self._rsl_log = self.logger.log
@@ -193,6 +178,15 @@ class Runner(OnPolicyRunner):
             return
         path = Path(self.logger.log_dir) / "metrics.csv"
         self._rows.append(row)
+        try:
+            self._append_row(path)
+        except OSError as e:
+            raise RunError(
+                f"cannot write {path}: {e.strerror or e}; the last checkpoint {self.last_checkpoint} is intact"
+            ) from e
+
+    def _append_row(self, path: Path) -> None:
+        row = self._rows[-1]
         keys = list(dict.fromkeys(k for r in self._rows for k in r))
         new = not path.exists()
         if not new:
@@ -218,27 +212,46 @@ class Runner(OnPolicyRunner):
         saved["infos"] = {
             **self.extra_infos,
             **(infos or {}),
-            "rng": rng_state(self.env),
+            "format_version": checkpoints.FORMAT_VERSION,
+            "rng": checkpoints.rng_state(self.env),
             "config": self.resolved_cfg,
             "env_state": self.env.state_dict() if hasattr(self.env, "state_dict") else None,
         }
-        atomic_save(saved, path)
+        try:
+            checkpoints.atomic_save(saved, path)
+        except OSError as e:
+            last = f"{self.last_checkpoint} is intact: resume={self.last_checkpoint}" if self.last_checkpoint else ""
+            raise RunError(
+                f"cannot write checkpoint {path}: {e.strerror or e}; {last or 'no earlier checkpoint'}"
+            ) from e
+        self.last_checkpoint = path
 
     # OnPolicyRunner.load's signature, which this overrides
     def load(self, path: str, load_cfg: dict | None = None, strict: bool = True, map_location=None) -> dict:  # noqa: PLR0917
-        """Load a checkpoint; the next learn() continues with the iteration after the saved one."""
-        infos = super().load(path, load_cfg=load_cfg, strict=strict, map_location=map_location) or {}
+        """Load a checkpoint (through checkpoints.read_checkpoint); the next learn() continues with the
+        iteration after the saved one. Weights that do not fit this run's networks are a ConfigError."""
+        loaded = checkpoints.read_checkpoint(path, self.checkpoint_key)
+        try:
+            load_iteration = self.alg.load(loaded, load_cfg, strict)
+        except (RuntimeError, KeyError) as e:  # state_dict size mismatch, missing keys
+            why = str(e).splitlines()[0] if str(e) else repr(e)
+            raise ConfigError(self.checkpoint_key, f"{path} does not fit this run's networks: {why}") from None
+        if load_iteration:
+            self.current_learning_iteration = loaded["iter"]
+        infos = loaded.get("infos") or {}
         if load_cfg is None or load_cfg.get("iteration", False):  # resuming training, not just loading a policy
             self.current_learning_iteration += 1
             if infos.get("rng") is not None:
-                set_rng_state(self.env, infos["rng"])
+                checkpoints.set_rng_state(self.env, infos["rng"])
             if infos.get("env_state") is not None and hasattr(self.env, "load_state_dict"):
                 self.env.load_state_dict(infos["env_state"])
         return infos
 
     def resume(self, path: str) -> None:
         """Continue a run from its checkpoint: the next learn starts at the iteration after the saved one."""
+        self.checkpoint_key = "resume"
         self.load(path)
+        self.last_checkpoint = path
         print(f"resumed from {path} at iteration {self.current_learning_iteration}", flush=True)
 
     def learn_timed(

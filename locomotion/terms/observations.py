@@ -35,6 +35,38 @@ class ObsGroupCfg:
     terms: dict[str, ObsTermCfg] = field(default_factory=dict)
 
 
+def group_layout(group) -> list:
+    """What fixes a group's columns: term names, functions, params, scales and clips (not noise)."""
+    from omegaconf import OmegaConf
+
+    g = OmegaConf.to_container(group, resolve=True) if OmegaConf.is_config(group) else group
+    g = vars(g) if not isinstance(g, dict) else g
+    terms = {n: (t if isinstance(t, dict) else vars(t)) for n, t in g["terms"].items()}
+    return [
+        (name, t.get("func") or name, t.get("params") or {}, float(t.get("scale", 1.0)), t.get("clip"))
+        for name, t in terms.items()
+    ]
+
+
+def check_same_layout(key: str, mine, theirs, *, whose: str) -> None:
+    """Group `mine` (at key) must give a network exactly the columns of group `theirs` (a checkpoint's)."""
+    a_all, b_all = group_layout(mine), group_layout(theirs)
+    if a_all == b_all:
+        return
+    for i, (a, b) in enumerate(zip(a_all, b_all, strict=False)):  # a length mismatch is reported below
+        if a != b:
+            raise ConfigError(
+                f"{key}.terms.{a[0]}",
+                f"term {i} differs from {whose} observation {b[0]!r} (func, params, scale, clip {b[1:]} vs {a[1:]})",
+            )
+    longer, n = ("config", len(a_all)) if len(a_all) > len(b_all) else (whose.removeprefix("the "), len(b_all))
+    raise ConfigError(
+        f"{key}.terms",
+        f"{len(a_all)} terms, {whose} group has {len(b_all)} "
+        f"(first unmatched in the {longer}: term {min(len(a_all), len(b_all))} of {n})",
+    )
+
+
 def validate(groups: dict[str, ObsGroupCfg], key: str = "task.observations", required=("policy",)) -> None:
     for g in required:
         if g not in groups:
