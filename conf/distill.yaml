@@ -7,6 +7,7 @@
 # Robot, terrain, task (commands, rewards, terminations) and randomization come from the teacher's run.
 defaults:
   - distill_schema
+  - override hydra/job_logging: locomotion
   - _self_
 
 observations:
@@ -55,4 +56,5 @@ hydra:
   run:
     dir: outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}_distill
   job:
+    name: distill  # the log file: <run dir>/distill.log
     chdir: false

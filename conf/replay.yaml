@@ -2,10 +2,12 @@
 defaults:
   - replay_schema
   - terrain: null
+  - override hydra/job_logging: locomotion
   - _self_
 hydra:
   run:
     dir: outputs/replay/${now:%Y-%m-%d_%H-%M-%S}
   output_subdir: null
   job:
+    name: replay  # the log file: <run dir>/replay.log
     chdir: false

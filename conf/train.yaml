@@ -9,6 +9,7 @@ defaults:
   - terrain: flat
   - algo: ppo
   - randomization: none
+  - override hydra/job_logging: locomotion
   - _self_
 
 num_envs: 1024
@@ -27,4 +28,5 @@ hydra:
     dir: multirun/${now:%Y-%m-%d}/${now:%H-%M-%S}
     subdir: ${job_dirname:${hydra.job.num},${hydra.job.override_dirname}}  # 0_algo.ppo.learning_rate=0.0003,seed=1
   job:
+    name: train  # the log file: <run dir>/train.log
     chdir: false

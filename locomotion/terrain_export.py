@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from locomotion.envcfg import TerrainSchema, terrain_config, validate_terrain
-from locomotion.errors import ConfigError, check_bounds
+from locomotion.errors import Bound, ConfigError, bounded, check_bounds
 
 FORMATS = ("obj", "stl", "glb")
 
@@ -17,6 +17,7 @@ class TerrainExportCfg:
     name: str = "terrain"
     formats: list[str] = field(default_factory=lambda: ["obj", "stl", "glb"])
     previews: bool = True
+    verbose: int = bounded(1, Bound(0, 2, integer=True))  # 0: warnings only, 1: progress, 2: debug
 
 
 def validate(cfg) -> None:

@@ -8,6 +8,7 @@ failed (failed.txt in its dir) and the other jobs go on.
 
 from __future__ import annotations
 
+import logging
 import math
 import sys
 import traceback
@@ -24,6 +25,7 @@ from locomotion.schemas import expand_term_overrides, register_schemas
 
 USAGE_EXIT = 2  # a bad config, found before any work
 RUN_EXIT = 1  # a run stopped by its surroundings (disk full, run dir in use): RunError
+VERBOSITY = {0: logging.WARNING, 1: logging.INFO, 2: logging.DEBUG}  # the apps' `verbose=`
 FAILED_FILE = "failed.txt"  # in a multirun job's dir: the one-line reason it failed
 
 
@@ -114,6 +116,7 @@ def run(
         precheck(config_name, argv, validate)
 
     def checked(cfg: DictConfig):
+        logging.getLogger("locomotion").setLevel(VERBOSITY.get(cfg.get("verbose", 1), logging.INFO))
         try:
             if checked_here:
                 if prepare is not None:

@@ -6,11 +6,15 @@ and optionally replay.mp4 (locomotion/eval/replay.py).
 
 from __future__ import annotations
 
+import logging
+
 from omegaconf import DictConfig
 
 from locomotion.apps._cli import run
 from locomotion.envcfg import to_typed
 from locomotion.eval.replay import validate_replay
+
+log = logging.getLogger(__name__)
 
 
 def replay(cfg: DictConfig) -> dict:
@@ -19,9 +23,9 @@ def replay(cfg: DictConfig) -> dict:
     paths = write_replay(to_typed(cfg))
     steps = paths.pop("steps")
     for k, p in paths.items():
-        print(f"{k}: {p}  ({steps} steps)", flush=True)
+        log.info(f"{k}: {p}  ({steps} steps)")
     if "rrd" in paths:
-        print(f"open it with: rerun {paths['rrd']}", flush=True)
+        log.info(f"open it with: rerun {paths['rrd']}")
     return paths
 
 

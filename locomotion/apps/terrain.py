@@ -5,6 +5,8 @@ terrain terrain=stairs out_dir=outputs/stairs_preview
 
 from __future__ import annotations
 
+import logging
+
 from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig
 
@@ -12,11 +14,13 @@ from locomotion.apps._cli import run
 from locomotion.envcfg import to_typed
 from locomotion.terrain_export import export, validate
 
+log = logging.getLogger(__name__)
+
 
 def export_job(cfg: DictConfig) -> dict:
     paths = export(to_typed(cfg), HydraConfig.get().runtime.output_dir)
     for kind, p in paths.items():
-        print(f"{kind}: {p}")
+        log.info(f"{kind}: {p}")
     return paths
 
 

@@ -6,6 +6,7 @@ train resume=outputs/<run>/model_99.pt  # continue a (killed) run: iteration, op
 
 from __future__ import annotations
 
+import logging
 import os
 
 from hydra.core.hydra_config import HydraConfig
@@ -15,6 +16,8 @@ from locomotion.apps._cli import run, run_dir
 from locomotion.learn.ppo import train as train_ppo
 from locomotion.learn.ppo import validate_train
 from locomotion.robot import resolve_robot
+
+log = logging.getLogger(__name__)
 
 
 def train(cfg: DictConfig):
@@ -31,7 +34,7 @@ def train(cfg: DictConfig):
     )
     value = float(result["summary"][cfg.sweep_metric])
     fall = float(result["summary"]["fall_rate"])
-    print(f"evaluate: {cfg.sweep_metric} {value:.4f}, fall rate {fall:.3f}", flush=True)
+    log.info(f"evaluate: {cfg.sweep_metric} {value:.4f}, fall rate {fall:.3f}")
     return value if value == value else 10.0 + fall  # NaN (every env of a command fell): rank last
 
 

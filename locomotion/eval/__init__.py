@@ -5,12 +5,15 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import logging
 from pathlib import Path
 
 from locomotion.eval import scenarios
 from locomotion.eval import velocity_grid as vg
 from locomotion.eval.config import EvaluateCfg
 from locomotion.learn.policy import load_checkpoint
+
+log = logging.getLogger(__name__)
 
 
 def evaluate_checkpoint(checkpoint, cfg: EvaluateCfg | None = None, **settings) -> dict:
@@ -36,8 +39,8 @@ def evaluate_checkpoint(checkpoint, cfg: EvaluateCfg | None = None, **settings) 
         result = scenarios.evaluate_scenario(policy, train_cfg, cfg.scenario, cfg=cfg)
         table = scenarios.format_table(result)
     result["checkpoint"] = str(checkpoint)
-    print(table, flush=True)
+    log.info(table)
     out = Path(cfg.output_json or Path(checkpoint).parent / f"eval_{cfg.scenario}.json")
     out.write_text(json.dumps(result, indent=2))
-    print(f"wrote {out}", flush=True)
+    log.info(f"wrote {out}")
     return result

@@ -27,6 +27,7 @@ class ReplayCfg:
     out_dir: str | None = None  # default: the checkpoint's run dir
     num_threads: int = bounded(0, COUNT_OR_ZERO)  # physics threads (0: all cores)
     seed: int = 2
+    verbose: int = bounded(1, Bound(0, 2, integer=True))  # 0: warnings only, 1: progress, 2: debug
 
 
 def validate_replay(cfg) -> None:

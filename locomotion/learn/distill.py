@@ -9,6 +9,7 @@ checkpoints and exported/student.{pt,onnx}.
 
 from __future__ import annotations
 
+import logging
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -23,6 +24,7 @@ from locomotion.errors import (
     NON_NEGATIVE,
     POSITIVE,
     PROBABILITY,
+    Bound,
     ConfigError,
     bounded,
     check_bounds,
@@ -32,6 +34,8 @@ from locomotion.learn import checkpoints
 from locomotion.learn.ppo import TrainCfg, checkpoint_train_cfg, rsl_rl_cfg
 from locomotion.terms import observations
 from locomotion.terms.observations import ObsGroupCfg
+
+log = logging.getLogger(__name__)
 
 
 @dataclass
@@ -85,6 +89,7 @@ class DistillCfg:
     num_threads: int = bounded(0, COUNT_OR_ZERO)  # physics threads (0: all cores)
     run_name: str = ""
     export: bool = True
+    verbose: int = bounded(1, Bound(0, 2, integer=True))  # 0: warnings only, 1: progress, 2: debug
 
 
 STUDENT_GROUPS = ("policy", "teacher", "reconstruction")  # policy: the student's own inputs
@@ -223,7 +228,7 @@ def _distill(cfg: DictConfig, run_dir: Path, t_start: float) -> Path:
     runner.on_iteration = on_iteration
     on_iteration(runner.current_learning_iteration)
     startup = time.time() - t_start
-    print(f"run dir {run_dir} | student of {dcfg.teacher} | {env.num_envs} envs | start-up {startup:.1f} s", flush=True)
+    log.info(f"run dir {run_dir} | student of {dcfg.teacher} | {env.num_envs} envs | start-up {startup:.1f} s")
     runner.learn_timed(
         max_iterations=dcfg.max_iterations,
         max_time_min=dcfg.max_time_min,
@@ -235,5 +240,5 @@ def _distill(cfg: DictConfig, run_dir: Path, t_start: float) -> Path:
         out = run_dir / "exported"
         runner.export_policy_to_jit(str(out), "student.pt")
         runner.export_policy_to_onnx(str(out), "student.onnx")
-        print(f"exported {out / 'student.pt'} and {out / 'student.onnx'}", flush=True)
+        log.info(f"exported {out / 'student.pt'} and {out / 'student.onnx'}")
     return run_dir

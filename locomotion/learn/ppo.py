@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import contextlib
 import inspect
+import logging
 import os
 import time
 from dataclasses import dataclass, field
@@ -24,12 +25,15 @@ from locomotion.errors import (
     NON_NEGATIVE,
     POSITIVE,
     PROBABILITY,
+    Bound,
     ConfigError,
     bounded,
     check_choice,
 )
 from locomotion.learn import checkpoints
 from locomotion.terms import observations
+
+log = logging.getLogger(__name__)
 
 
 @dataclass
@@ -63,6 +67,7 @@ class TrainCfg(EnvCfg):
     sweep_metric: str = "lin_vel_error_m_s"  # the evaluate summary key a sweep optimizes
     video_every: int = bounded(0, COUNT_OR_ZERO)  # every K iterations, record env 0 for video_length_s (0: never)
     video_length_s: float = bounded(4.0, POSITIVE)
+    verbose: int = bounded(1, Bound(0, 2, integer=True))  # 0: warnings only, 1: progress, 2: debug
     save_rank_weights: bool = False  # torchrun: every process writes rank<r>_actor.pt at the end (to check sync)
 
 
@@ -243,15 +248,14 @@ def _train(cfg: DictConfig, run_dir: Path, rank: int, world: int, t_start: float
     elif typed.init_from:
         runner.checkpoint_key = "init_from"
         runner.load(typed.init_from, load_cfg={"actor": True, "critic": True, "optimizer": False, "iteration": False})
-        print(f"initialized weights from {typed.init_from}", flush=True)
+        log.info(f"initialized weights from {typed.init_from}")
     startup = time.time() - t_start
     if world > 1:
-        print(f"process {rank}/{world}: {env.num_envs} envs, seed {typed.seed}", flush=True)
-    print(
+        log.info(f"process {rank}/{world}: {env.num_envs} envs, seed {typed.seed}")
+    log.info(
         f"run dir {run_dir} | {env.num_envs} envs x {typed.algo.num_steps_per_env} steps | "
         f"{typed.max_iterations} iterations | update in {'bf16' if mixed_precision(typed.algo.ppo, typed.device) else 'fp32'}"
-        f" | start-up {startup:.1f} s",
-        flush=True,
+        f" | start-up {startup:.1f} s"
     )
     runner.learn_timed(
         max_iterations=typed.max_iterations,
@@ -269,5 +273,5 @@ def _train(cfg: DictConfig, run_dir: Path, rank: int, world: int, t_start: float
 
         obs_dim = env.get_observations()["policy"].shape[-1]
         paths = export_policy(runner.alg.get_policy(), obs_dim, run_dir / "exported")
-        print(f"exported {paths['torchscript']} and {paths['onnx']}", flush=True)
+        log.info(f"exported {paths['torchscript']} and {paths['onnx']}")
     return run_dir

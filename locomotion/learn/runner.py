@@ -8,6 +8,7 @@ from __future__ import annotations
 import contextlib
 import csv
 import io
+import logging
 import os
 import time
 from pathlib import Path
@@ -18,6 +19,8 @@ from rsl_rl.runners import OnPolicyRunner
 
 from locomotion.errors import ConfigError, RunError
 from locomotion.learn import checkpoints
+
+log = logging.getLogger(__name__)
 
 if TYPE_CHECKING:
     from locomotion.env import LocomotionEnv
@@ -92,8 +95,9 @@ class Runner(OnPolicyRunner):
     # ------------------------------------------------------------------ logging
     def _log(self, **kw):
         extras = self._mean_extras()
-        with contextlib.redirect_stdout(io.StringIO()):
+        with contextlib.redirect_stdout(io.StringIO()) as rsl_rl_table:
             self._rsl_log(**kw)
+        log.debug(rsl_rl_table.getvalue())  # verbose=2: rsl-rl's own per-iteration table
         if getattr(self, "gpu_global_rank", 0) != 0:
             return
         lg = self.logger
@@ -115,10 +119,9 @@ class Runner(OnPolicyRunner):
         top = sorted(terms.items(), key=lambda kv: -abs(kv[1]))[:3]
         top_s = " ".join(f"{k} {v:+.3f}" for k, v in top)
         err = extras.get("Metrics/lin_vel_error_m_s", float("nan"))
-        print(
+        log.info(
             f"it {it + 1}/{total} | ETA {int(eta // 60)}:{int(eta % 60):02d} | {fps:,.0f} steps/s | "
-            f"return {ret:.2f} | ep len {eplen:.0f} | lin err {err:.3f} m/s | {top_s}",
-            flush=True,
+            f"return {ret:.2f} | ep len {eplen:.0f} | lin err {err:.3f} m/s | {top_s}"
         )
         row = {
             "iteration": it + 1,
@@ -150,7 +153,7 @@ class Runner(OnPolicyRunner):
         try:
             recorder = VideoRecorder(self.env, path)
         except Exception as e:  # no offscreen OpenGL: training goes on without videos
-            print(f"video disabled: {str(e).splitlines()[0]}", flush=True)
+            log.info(f"video disabled: {str(e).splitlines()[0]}")
             self.video_every = 0
             return
         self._recording = True
@@ -252,7 +255,7 @@ class Runner(OnPolicyRunner):
         self.checkpoint_key = "resume"
         self.load(path)
         self.last_checkpoint = path
-        print(f"resumed from {path} at iteration {self.current_learning_iteration}", flush=True)
+        log.info(f"resumed from {path} at iteration {self.current_learning_iteration}")
 
     def learn_timed(
         self, *, max_iterations: int, max_time_min: float | None, startup_s: float, label: str, timing_file=None
@@ -262,7 +265,7 @@ class Runner(OnPolicyRunner):
         t = time.time()
         self.learn_until(max_iterations, None if max_time_min is None else 60.0 * max_time_min)
         wall = time.time() - t
-        print(f"{label} wall time {wall:.1f} s (start-up {startup_s:.1f} s excluded)", flush=True)
+        log.info(f"{label} wall time {wall:.1f} s (start-up {startup_s:.1f} s excluded)")
         if timing_file is not None:
             Path(timing_file).write_text(f"startup_s {startup_s:.2f}\ntrain_wall_s {wall:.2f}\n")
         return wall
@@ -281,4 +284,4 @@ class Runner(OnPolicyRunner):
             if self.logger.writer is not None and self.logger.log_dir is not None:  # a writer implies a log dir
                 self.save(os.path.join(self.logger.log_dir, f"model_{self.current_learning_iteration}.pt"))
                 self.logger.stop_logging_writer()
-            print(f"time budget reached after iteration {self.current_learning_iteration + 1}", flush=True)
+            log.info(f"time budget reached after iteration {self.current_learning_iteration + 1}")
