@@ -21,6 +21,7 @@ from omegaconf import DictConfig
 
 from locomotion.envcfg import CONF_DIR
 from locomotion.errors import ConfigError, RunError
+from locomotion.learn.runs import expand_checkpoint_overrides, new_run_dir
 from locomotion.schemas import expand_term_overrides, register_schemas
 
 USAGE_EXIT = 2  # a bad config, found before any work
@@ -107,7 +108,10 @@ def run(
     """The app's main: job(cfg) under hydra.main, cfg validated once. prepare(cfg) runs in the job when
     the precheck has already validated (what validation would have filled in: robot=custom's mapping)."""
     register_schemas()
-    argv = expand_term_overrides(sys.argv[1:])
+    try:  # checkpoint=latest / <run name> / <run dir> -> the file
+        argv = expand_checkpoint_overrides(expand_term_overrides(sys.argv[1:]), config_name)
+    except ConfigError as e:
+        fail(str(e))
     sys.argv[1:] = argv  # what Hydra composes (and records in .hydra/overrides.yaml)
     multirun = any(a in ("-m", "--multirun") for a in argv)
     info = any(a in ("--help", "-h", "--hydra-help", "--info", "--cfg", "-c") or a.startswith("--cfg") for a in argv)
@@ -136,13 +140,14 @@ def run(
     hydra.main(config_path=str(CONF_DIR), config_name=config_name, version_base="1.3")(checked)()
 
 
-def run_dir(cfg, default: str) -> Path:
-    """Hydra's output dir for this job (created); outside Hydra (tests) cfg.run_dir or default."""
+def run_dir(cfg, app: str) -> Path:
+    """Hydra's output dir for this job (created); outside Hydra (a notebook, a test) cfg.run_dir if the
+    config has one, else a new outputs/<date>/<time>_<app>[_<n>] per call (runs.new_run_dir)."""
     from hydra.core.hydra_config import HydraConfig
 
     try:
         path = Path(HydraConfig.get().runtime.output_dir)
     except ValueError:
-        path = Path(cfg.get("run_dir", default))
+        return Path(cfg["run_dir"]) if cfg.get("run_dir") else new_run_dir(app)
     path.mkdir(parents=True, exist_ok=True)
     return path

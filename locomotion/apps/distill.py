@@ -14,7 +14,7 @@ from locomotion.learn.distill import validate_distill
 
 
 def distill(cfg: DictConfig):
-    return distill_student(cfg, run_dir(cfg, "outputs/distill"))
+    return distill_student(cfg, run_dir(cfg, "distill"))
 
 
 def main():

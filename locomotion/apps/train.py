@@ -23,7 +23,7 @@ log = logging.getLogger(__name__)
 def train(cfg: DictConfig):
     """The run dir; with evaluate_at_end, the final checkpoint's sweep metric (what a sweeper minimizes)."""
     _threads_for_this_job(cfg)
-    out = train_ppo(cfg, run_dir(cfg, "outputs/run"))
+    out = train_ppo(cfg, run_dir(cfg, "train"))
     if not cfg.evaluate_at_end or int(os.environ.get("RANK", "0")) != 0:
         return out
     from locomotion.eval import evaluate_checkpoint
