@@ -1,4 +1,4 @@
-"""Replays: the .rrd read back with rerun's RrdReader, and a headless MP4."""
+"""Replays: the .rrd read back with rerun's RrdReader (its scalars, its blueprint), and a headless MP4."""
 import os
 import subprocess
 import sys
@@ -42,17 +42,93 @@ def test_rrd_has_the_scene_and_the_simulators_base_position(checkpoint, tmp_path
             if "Transform3D:translation" in rb.schema.names:
                 t = rb.column("sim_time").cast("int64").to_pylist()
                 xyz = rb.column("Transform3D:translation").to_pylist()
-                trunk_rows += list(zip(t, xyz))
+                trunk_rows += list(zip(t, xyz, strict=True))
     for p in ("/world/terrain", "/world/env0/trunk", "/world/env0/height_scan", "/world/env1/FR_foot", "/world/env0/contact_forces",
-              "/plots/velocity/vx", "/plots/velocity/vx_cmd", "/plots/reward/total",
-              "/plots/reward/tracking_lin_vel", "/plots/joint_pos/FR_calf_joint", "/plots/torque/RL_hip_joint",
-              "/plots/foot_height/leg3"):
+              "/plots/velocity/env0/vx", "/plots/velocity/env1/yaw_rate_cmd", "/plots/reward/total",
+              "/plots/reward/tracking_lin_vel", "/plots/joint_pos/FR_calf_joint", "/plots/joint_target/FR_calf_joint",
+              "/plots/torque/RL_hip_joint", "/plots/foot_height/leg3", "/plots/foot_contact/leg0"):
         assert p in paths, p
     assert any(p.startswith("/world/env0/trunk/geom") for p in paths)
     times = sorted({t for t, _ in trunk_rows})
     assert len(times) == steps
     last = max(trunk_rows, key=lambda r: r[0])[1]
     np.testing.assert_allclose(np.asarray(last).reshape(3), final_base, atol=1e-6)  # stored as float32
+
+
+class _Probe:
+    """A recorder beside the rerun one: what the env held at each step, to compare the .rrd with."""
+
+    def __init__(self, env):
+        self.env, self.rows = env, []
+
+    def log_step(self):
+        s, cmd = self.env.state, self.env.command.vel
+        self.rows.append(torch.stack([cmd[:, 0], s.base_lin_vel_b[:, 0], cmd[:, 2], s.base_ang_vel_b[:, 2]], 1).clone())
+
+    def close(self):
+        pass
+
+
+def _scalar_series(path):
+    """{entity path: (sim_time ns, value)} of every scalar entity under /plots, in time order."""
+    from rerun.chunk import RrdReader
+    series = {}
+    for chunk in RrdReader(path).stream():
+        if chunk.entity_path.startswith("/plots/"):
+            rb = chunk.to_record_batch()
+            t, v = rb.column("sim_time").cast("int64").to_pylist(), rb.column("Scalars:scalars").to_pylist()
+            rows = zip(t, v, strict=True)
+            series.setdefault(chunk.entity_path, []).extend((t, v[0]) for t, v in rows)
+    return {p: sorted(rows) for p, rows in series.items()}
+
+
+def test_scalars_sent_as_columns_hold_one_value_per_step_equal_to_the_envs(checkpoint, tmp_path, monkeypatch):
+    from locomotion.learn import replay
+    monkeypatch.setattr(replay, "SCALAR_CHUNK_STEPS", 10)  # 25 steps: two full chunks and the rest at close
+    env, policy = _env_and_policy(checkpoint, 2)
+    probe = _Probe(env)
+    recorder = replay.RerunRecorder(env, tmp_path / "r.rrd", num_envs=2)
+    steps = replay.rollout(env, policy, 0.5, recorders=[recorder, probe])
+    series = _scalar_series(tmp_path / "r.rrd")
+    want = torch.stack(probe.rows).double().numpy()  # (T, N, 4)
+    step_ns = [round(1e9 * (t * env.step_dt)) for t in range(steps)]  # as set_time stamps the poses
+    for i in range(2):
+        for q, name in enumerate(("vx_cmd", "vx", "yaw_rate_cmd", "yaw_rate")):
+            rows = series[f"/plots/velocity/env{i}/{name}"]
+            assert [t for t, _ in rows] == step_ns, name
+            np.testing.assert_array_equal([v for _, v in rows], want[:, i, q])
+    assert not np.allclose(want[:, 0, 1], want[:, 1, 1])  # two envs, two series
+    assert all(len(rows) == steps for rows in series.values())
+    terms = [np.array([v for _, v in series[f"/plots/reward/{n}"]]) for n in env.reward_manager.episode_sums]
+    np.testing.assert_allclose([v for _, v in series["/plots/reward/total"]], np.sum(terms, 0), atol=1e-12)
+    joints, legs = env.info.num_joints, env.info.num_legs  # positions, targets, torques; heights, contacts
+    assert len(series) == 2 * 6 + len(env.reward_manager.episode_sums) + 1 + 3 * joints + 2 * legs
+
+
+def test_the_recording_carries_the_blueprint_of_its_views(checkpoint, tmp_path):
+    from rerun.chunk import RrdReader
+    from locomotion.learn.replay import RerunRecorder, rollout
+    env, policy = _env_and_policy(checkpoint, 2)
+    rollout(env, policy, 0.1, recorders=[RerunRecorder(env, tmp_path / "r.rrd", num_envs=2)])
+    reader = RrdReader(tmp_path / "r.rrd")
+    (blueprint,) = reader.blueprints()
+    assert blueprint.application_id == reader.recordings()[0].application_id
+    views, queries, timeline = {}, [], None
+    for chunk in reader.stream(store=blueprint):
+        rb = chunk.to_record_batch()
+        if "ViewBlueprint:display_name" in rb.schema.names:
+            name = rb.column("ViewBlueprint:display_name").to_pylist()[0][0]
+            views[name] = rb.column("ViewBlueprint:class_identifier").to_pylist()[0][0]
+        if "ViewContents:query" in rb.schema.names:
+            queries += rb.column("ViewContents:query").to_pylist()[0]
+        if "TimePanelBlueprint:timeline" in rb.schema.names:
+            timeline = rb.column("TimePanelBlueprint:timeline").to_pylist()[0][0]
+    assert views["scene"] == "3D"
+    for name in ("vx env0", "vy env0", "yaw_rate env1", "reward terms", "joint positions and targets", "torques",
+                 "foot heights", "foot contacts"):
+        assert views[name] == "TimeSeries", name
+    assert "/plots/velocity/env1/vx_cmd" in queries and "/plots/velocity/env1/vx" in queries
+    assert timeline == "sim_time"
 
 
 def test_headless_mp4_has_the_expected_frames_and_size(checkpoint, tmp_path, needs_rendering):

@@ -34,6 +34,7 @@ from locomotion.eval.config import STAIRS_UP_TIME_LIMIT_S, EvaluateCfg
 from locomotion.ground import ground_height_m
 from locomotion.learn.policy import reset_policy
 from locomotion.learn.ppo import TrainCfg
+from locomotion.learn.replay import reset_done_envs
 from locomotion.terms.randomization import RandomizationCfg
 
 TERRAIN_SCENARIOS = ("stairs_up", "stairs_down", "fractal", "blocks", "push", "friction")
@@ -113,7 +114,8 @@ def _rollout(env, policy, yaw_target, *, speed_m_s, duration_s, settle_s=1.0, go
             env.command.set(cmd)
             if on_step is not None:
                 on_step(env, k)
-            obs, _, _, extras = env.step(policy(obs))
+            obs, _, done, extras = env.step(policy(obs))
+            reset_done_envs(policy, done)
             fell |= extras["terminated"] & torch.isnan(t_goal)  # after the goal, walking off the tile is no fall
             alive = ~fell
             if goal is not None:

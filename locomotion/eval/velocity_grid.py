@@ -11,6 +11,7 @@ import torch
 from locomotion.eval.envs import eval_env
 from locomotion.learn.policy import reset_policy
 from locomotion.learn.ppo import TrainCfg
+from locomotion.learn.replay import reset_done_envs
 
 # (name, vx m/s, vy m/s, yaw rate rad/s)
 VELOCITY_GRID = [
@@ -85,6 +86,7 @@ def evaluate_velocity_grid(
     with torch.inference_mode():
         for t in range(steps):
             obs, _, done, extras = env.step(policy(obs))
+            reset_done_envs(policy, done)
             fell |= done & ~extras["time_outs"]
             env.command.set(cmd)  # resets resample commands; keep the grid fixed
             if t < settle:

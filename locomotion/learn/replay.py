@@ -6,7 +6,11 @@ The recorder runs a policy on a LocomotionEnv and, per policy step, logs for K e
   world/env{i}/{body}/geom{j}         static primitives/meshes in the body frame
   world/env{i}/contact_forces         foot ground-reaction forces as arrows
   world/env{i}/height_scan            the star-pattern samples around each foot, coloured by height
-  plots/...                           env 0: commanded vs actual velocity, reward terms, joints, feet, torques
+  plots/velocity/env{i}/...           commanded vs measured base velocity (vx, vy m/s, yaw rate rad/s, base frame)
+  plots/...                           env 0: reward terms, joint positions and targets, torques, foot heights
+                                      and contacts
+The scalars are buffered and sent as columns every SCALAR_CHUNK_STEPS steps and at close; the recording
+carries a blueprint (replay_blueprint) so the viewer opens on the scene beside those plots.
 """
 
 from __future__ import annotations
@@ -18,6 +22,8 @@ import numpy as np
 import torch
 
 FORCE_ARROW_M_PER_N = 0.002
+SCALAR_CHUNK_STEPS = 250  # policy steps of scalars buffered per send_columns (5 s at 50 Hz)
+VELOCITY_SERIES = ("vx_cmd", "vx", "vy_cmd", "vy", "yaw_rate_cmd", "yaw_rate")
 
 
 def _wxyz_to_xyzw(q):
@@ -48,6 +54,69 @@ def _geom_archetype(rr, model, g):
     return None
 
 
+def _joint_target_rad(action_term):
+    """(N, J) joint-position targets of the action term, or None where it commands torques only."""
+    if hasattr(action_term, "q_target"):  # task space through IK, CPG
+        return action_term.q_target
+    return None if action_term.torque_mode else action_term.target
+
+
+def _scalar_paths(env, k: int) -> list[str]:
+    """The plots' entity paths, in the order of _scalar_row's values."""
+    joints, info = env.info.joint_names, env.info
+    paths = [f"plots/velocity/env{i}/{name}" for i in range(k) for name in VELOCITY_SERIES]
+    paths += [f"plots/reward/{name}" for name in env.reward_manager.episode_sums] + ["plots/reward/total"]
+    paths += [f"plots/joint_pos/{jn}" for jn in joints]
+    if _joint_target_rad(env.action_term) is not None:
+        paths += [f"plots/joint_target/{jn}" for jn in joints]
+    paths += [f"plots/torque/{jn}" for jn in joints]
+    paths += [f"plots/foot_height/leg{leg}" for leg in range(info.num_legs)]
+    return paths + [f"plots/foot_contact/leg{leg}" for leg in range(info.num_legs)]
+
+
+def _scalar_row(env, k: int) -> np.ndarray:
+    """(P,) float64: this step's plotted values, envs 0..k-1 for the velocities, env 0 for the rest."""
+    s, cmd = env.state, env.command.vel[:k]
+    lin, yaw_rate = s.base_lin_vel_b[:k], s.base_ang_vel_b[:k, 2]
+    velocity = torch.stack([cmd[:, 0], lin[:, 0], cmd[:, 1], lin[:, 1], cmd[:, 2], yaw_rate], 1)  # (k, 6)
+    rewards = torch.stack([r[0] for r in env.reward_manager.last_step.values()]).double()
+    target = _joint_target_rad(env.action_term)
+    parts = [velocity.reshape(-1), rewards, rewards.sum()[None], s.joint_pos[0]]
+    parts += [] if target is None else [target[0]]
+    parts += [s.joint_torque[0], s.foot_pos_w[0, :, 2], s.foot_contact[0]]
+    return torch.cat([p.double() for p in parts]).numpy()
+
+
+def replay_blueprint(env, k: int):
+    """The viewer's layout: the 3-D scene beside tabs of time series (a velocity tab per env: vx, vy and yaw
+    rate, commanded vs measured; env 0's reward terms, joints, torques and feet)."""
+    import rerun.blueprint as rrb
+
+    def velocity(i):
+        env_i = f"/plots/velocity/env{i}"
+        views = [
+            rrb.TimeSeriesView(name=f"{q} env{i}", contents=[f"{env_i}/{q}_cmd", f"{env_i}/{q}"])
+            for q in ("vx", "vy", "yaw_rate")
+        ]
+        return rrb.Vertical(*views, name=f"velocity env{i}")
+
+    others = [
+        rrb.TimeSeriesView(name="reward terms", origin="/plots/reward"),
+        rrb.TimeSeriesView(
+            name="joint positions and targets", contents=["/plots/joint_pos/**", "/plots/joint_target/**"]
+        ),
+        rrb.TimeSeriesView(name="torques", origin="/plots/torque"),
+        rrb.Vertical(
+            rrb.TimeSeriesView(name="foot heights", origin="/plots/foot_height"),
+            rrb.TimeSeriesView(name="foot contacts", origin="/plots/foot_contact"),
+            name="feet",
+        ),
+    ]
+    plots = rrb.Vertical(rrb.Tabs(*[velocity(i) for i in range(k)]), rrb.Tabs(*others), row_shares=[3, 2])
+    scene = rrb.Spatial3DView(name="scene", origin="/world")
+    return rrb.Blueprint(rrb.Horizontal(scene, plots, column_shares=[3, 2]), rrb.TimePanel(timeline="sim_time"))
+
+
 class RerunRecorder:
     def __init__(self, env, path: str | Path, *, num_envs: int, app_id: str = "legged-locomotion"):
         import rerun as rr
@@ -57,7 +126,9 @@ class RerunRecorder:
         self.rec = rr.RecordingStream(app_id)
         self.path = Path(path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
+        self.scalar_paths, self.scalar_rows = _scalar_paths(env, self.k), []
         self.rec.save(str(self.path))
+        self.rec.send_blueprint(replay_blueprint(env, self.k), make_active=True, make_default=True)
         self.model = env.model
         self.data = mujoco.MjData(env.model)
         robot_bodies = [b for b in range(1, env.model.nbody)]
@@ -136,30 +207,26 @@ class RerunRecorder:
                     origins=feet, vectors=s.foot_force_w[i].numpy() * FORCE_ARROW_M_PER_N, colors=[[230, 60, 60]]
                 ),
             )
-        cmd = env.command.vel[0]
-        scalars = {
-            "plots/velocity/vx_cmd": cmd[0],
-            "plots/velocity/vx": s.base_lin_vel_b[0, 0],
-            "plots/velocity/vy_cmd": cmd[1],
-            "plots/velocity/vy": s.base_lin_vel_b[0, 1],
-            "plots/velocity/yaw_rate_cmd": cmd[2],
-            "plots/velocity/yaw_rate": s.base_ang_vel_b[0, 2],
-        }
-        total = 0.0
-        for name, r in env.reward_manager.last_step.items():
-            scalars[f"plots/reward/{name}"] = r[0]
-            total += float(r[0])
-        scalars["plots/reward/total"] = total
-        for j, jn in enumerate(env.info.joint_names):
-            scalars[f"plots/joint_pos/{jn}"] = s.joint_pos[0, j]
-            scalars[f"plots/torque/{jn}"] = s.joint_torque[0, j]
-        for leg in range(env.info.num_legs):
-            scalars[f"plots/foot_height/leg{leg}"] = s.foot_pos_w[0, leg, 2]
-        for path, v in scalars.items():
-            rec.log(path, rr.Scalars([float(v)]))
+        self.scalar_rows.append(_scalar_row(env, self.k))
         self.steps += 1
+        if len(self.scalar_rows) >= SCALAR_CHUNK_STEPS:
+            self._send_scalars()
+
+    def _send_scalars(self):
+        """The buffered steps, one send_columns per scalar entity."""
+        if not self.scalar_rows:
+            return
+        rr, rows = self.rr, np.stack(self.scalar_rows)  # (T, P)
+        t0 = self.steps - len(rows)
+        sim_time_s = (t0 + np.arange(len(rows))) * self.env.step_dt
+        # rounded to ns as set_time rounds the poses' times (a float array would be truncated)
+        times = rr.TimeColumn("sim_time", duration=np.round(1e9 * sim_time_s).astype("timedelta64[ns]"))
+        for p, path in enumerate(self.scalar_paths):
+            self.rec.send_columns(path, indexes=[times], columns=rr.Scalars.columns(scalars=rows[:, p]))
+        self.scalar_rows = []
 
     def close(self):
+        self._send_scalars()
         self.rec.flush()
         self.rec.disconnect()
 
@@ -195,6 +262,13 @@ class VideoRecorder:
         self.renderer.close()
 
 
+def reset_done_envs(policy, done: torch.Tensor) -> None:
+    """A recurrent policy forgets the episode of each env that ended (its hidden state back to zero, as at
+    training): the env has been reset, its next observation is the first of a new episode."""
+    if hasattr(policy, "reset") and bool(done.any()):
+        policy.reset(done)
+
+
 def rollout(env, policy, duration_s: float, *, recorders, command=None) -> int:
     """Run policy for duration_s with training noise off, calling each recorder every policy step."""
     env.set_observation_noise(False)
@@ -204,7 +278,8 @@ def rollout(env, policy, duration_s: float, *, recorders, command=None) -> int:
     steps = int(round(duration_s / env.step_dt))
     with torch.inference_mode():
         for _ in range(steps):
-            obs, _, _, _ = env.step(policy(obs))
+            obs, _, done, _ = env.step(policy(obs))
+            reset_done_envs(policy, done)
             if command is not None:
                 env.command.set(torch.as_tensor(command, dtype=torch.float32).expand(env.num_envs, 3))
             for r in recorders:
