@@ -16,6 +16,7 @@ import torch
 
 from locomotion import math as lm
 from locomotion.eval import scenarios
+from locomotion.eval.rollout import FALL
 from locomotion.learn.policy import load_checkpoint
 
 
@@ -72,7 +73,8 @@ def main():
             records[i] = (" + ".join(cause), pose["pitch_deg"][i], pose["front_minus_base_m"][i],
                           pose["rear_minus_base_m"][i], k * e.step_dt)
 
-    fell, *_ = scenarios._rollout(env, policy, yaw, speed_m_s=0.5, duration_s=a.seconds, on_step=on_step)
+    o = scenarios.rollout(env, policy, yaw, speed_m_s=0.5, duration_s=a.seconds, on_step=on_step)
+    fell = o.end_cause == FALL
     print(f"{a.kind} difficulty {a.difficulty:g}: {int(fell.sum())} of {m} fell "
           f"({len(records)} with a recorded cause)")
     print("| cause | falls | median pitch (deg, + nose down) | front over higher ground | median time (s) |")

@@ -21,7 +21,8 @@ def rows_of(prefix: str) -> dict:
         for scen, res in json.loads(f.read_text())["results"].items():
             tag = f" ({res.get('time_limit_s', limit_s):g} s)" if scen.startswith("stairs") else ""
             for r in res["rows"]:
-                out[(scen + tag, r["row"])] = (r["success_rate"], r["fall_rate"])
+                physics = f" [{r['randomization']}]" if "randomization" in r else ""
+                out[(scen + tag, r["row"] + physics)] = (r["success_rate"], r["fall_rate"])
     return out
 
 

@@ -100,6 +100,7 @@ class LocomotionEnv(VecEnv):
         self.termination_manager = TerminationManager(t.terminations, self)
         self.spawn_origins_w = events.spawn_grid(self.num_envs, t.reset.spawn_spacing_m)
         self.terminated = torch.zeros(self.num_envs, dtype=torch.bool)
+        self.faulted = torch.zeros(self.num_envs, dtype=torch.bool)
         self.fault_counts = {}  # cause -> total count since start
         self.return_final_obs = False  # the gymnasium face: report the last obs of ended episodes
         self.post_step_hooks = []  # f(env) after every step (a training-time video recorder)
@@ -153,7 +154,7 @@ class LocomotionEnv(VecEnv):
         self.command.update(self.step_dt, self.state.base_quat_w)
 
         terminated, time_outs = self.termination_manager.compute(self, fault)
-        self.terminated = terminated
+        self.terminated, self.faulted = terminated, fault  # faulted envs end as time-outs (not a fall)
         reward = self.reward_manager.compute(self)
         reward[fault] = 0.0
 

@@ -1,4 +1,5 @@
 """Evaluation scenarios: placement on terrain, goal tests, pushes and friction rows act on the physics."""
+import dataclasses
 import math
 
 import pytest
@@ -6,7 +7,7 @@ import torch
 from omegaconf import OmegaConf
 
 from locomotion import math as lm
-from locomotion.eval import scenarios
+from locomotion.eval import rollout, scenarios
 from locomotion.errors import ConfigError
 from locomotion.eval.config import EvaluateCfg, validate_evaluate
 from locomotion.envcfg import load_env_cfg, make_env_cfg
@@ -58,19 +59,21 @@ def test_the_default_stairs_limits_are_10_s_to_climb_and_the_episode_to_descend(
 
 def test_a_standing_policy_neither_climbs_nor_falls():
     cfg = OmegaConf.structured(EvaluateCfg(checkpoint="x", envs_per_command=4, num_threads=1, seed=0,
-                                           stairs_time_limit_s=2.0, step_heights_m=[0.12]))
+                                           stairs_time_limit_s=2.0, step_heights_m=[0.12], randomization="nominal"))
     for name in ("stairs_up", "stairs_down"):
         r = scenarios.evaluate_scenario(standing_policy, train_cfg(), name, cfg=cfg)
         row = r["rows"][0]
         assert row["row"] == "step_12cm" and row["envs"] == 4
         assert row["success_rate"] == 0.0 and row["fall_rate"] == 0.0 and math.isnan(row["time_to_goal_s"])
+        assert row["ended_before_goal"] == {"fall": 0, "time_out": 0, "fault": 0} and row["randomization"] == "nominal"
         assert r["time_limit_s"] == 2.0  # an explicit limit applies to both directions
         assert row["lin_vel_error_m_s"] == pytest.approx(0.5, abs=0.1)  # commanded 0.5 m/s, stood still
 
 
 def test_a_hard_lateral_push_topples_a_standing_robot_and_no_push_does_not():
     cfg = OmegaConf.structured(EvaluateCfg(checkpoint="x", envs_per_command=4, num_threads=1, seed=0,
-                                           episode_length_s=5.0, speed_m_s=0.0, push_velocities_m_s=[0.0, 4.0]))
+                                           episode_length_s=5.0, speed_m_s=0.0, push_velocities_m_s=[0.0, 4.0],
+                                           randomization="nominal"))
     r = scenarios.evaluate_scenario(standing_policy, train_cfg(), "push", cfg=cfg)
     none, hard = r["rows"]
     assert none["fall_rate"] == 0.0 and none["success_rate"] == 1.0
@@ -103,7 +106,92 @@ def test_a_robot_that_reached_the_goal_is_not_counted_as_falling_afterwards():
             e.sim.qvel[:, e.info.base_qvel_adr + 1] += 6.0
             e.sim.qvel[:, e.info.base_qvel_adr + 3] += 20.0
 
-    fell, t_goal, _, _ = scenarios._rollout(env, standing_policy, torch.zeros(n), speed_m_s=0.0, duration_s=3.0,
-                                            goal=lambda e: at_goal, on_step=topple)
-    assert t_goal[0] == pytest.approx(env.step_dt) and torch.isnan(t_goal[1])
-    assert fell.tolist() == [False, True]
+    o = rollout.rollout(env, standing_policy, torch.zeros(n), speed_m_s=0.0, duration_s=3.0,
+                        goal=lambda e: at_goal, on_step=topple)
+    assert o.t_goal_s[0] == pytest.approx(env.step_dt) and torch.isnan(o.t_goal_s[1])
+    row = rollout.row("r", [o], falls_after_goal=False)
+    assert row["fall_rate"] == 0.5 and row["ended_before_goal"]["fall"] == 1  # robot 1's fall only
+    assert rollout.row("r", [o], falls_after_goal=True)["fall_rate"] == 1.0  # traversal counts both
+
+
+def test_an_episode_that_ends_before_the_goal_fails_by_its_cause_though_it_restarts_on_the_goal():
+    """On stairs_up an ended robot restarts at the tile origin, the top platform: still a failure."""
+    env = stairs_env(4)
+    n, top = env.num_envs, float(env.terrain.height_range[1])
+    centre = torch.as_tensor(env.terrain.origins_w[0, 0, :2], dtype=torch.float32)
+    env.place(torch.arange(n), (centre + torch.tensor([4.3, 0.0])).repeat(n, 1), torch.full((n,), math.pi))  # facing in
+
+    def end_three_episodes(e, k):
+        if k == 5:
+            e.episode_length_buf[0] = e.max_episode_length  # robot 0: its episode times out
+            e.sim.qvel[1, e.info.base_qvel_adr] = float("nan")  # robot 1: a simulation fault
+            b = e.info.base_qpos_adr  # robot 2: rolled over by 120 degrees, a fall
+            e.sim.qpos[2, b + 3 : b + 7] = torch.tensor([0.5, math.sqrt(3) / 2, 0.0, 0.0], dtype=torch.float64)
+
+    goal = lambda e: scenarios.on_top_platform(e, top, 0.12)
+    o = rollout.rollout(env, standing_policy, torch.full((n,), math.pi), speed_m_s=0.0, duration_s=3.0, goal=goal,
+                        on_step=end_three_episodes)
+    assert goal(env)[:2].all()  # robots 0 and 1 stand on the top platform now...
+    assert o.end_cause.tolist() == [rollout.TIME_OUT, rollout.FAULT, rollout.FALL, rollout.RUNNING]
+    assert not o.reached.any()  # ... and none of them climbed
+    row = rollout.row("step_12cm", [o], falls_after_goal=False)
+    assert row["success_rate"] == 0.0 and row["ended_before_goal"] == {"fall": 1, "time_out": 1, "fault": 1}
+
+
+def test_progress_is_measured_along_the_commanded_heading():
+    env = scenarios._make_env(train_cfg(), 3, None, duration_s=3.0, seed=0, threads=1, friction=[0.01, 0.01])  # slides
+    yaw = torch.tensor([0.0, math.pi / 2, 0.0])
+    env.place(torch.arange(3), torch.zeros(3, 2), yaw)
+    along = torch.stack([torch.cos(yaw), torch.sin(yaw)], 1)
+    along[2] = torch.tensor([0.0, 1.0])  # robot 2 is carried sideways
+
+    def carry(e, k):
+        v = e.info.base_qvel_adr
+        e.sim.qvel[:, v : v + 2] = (0.8 * along).double()
+
+    o = rollout.rollout(env, standing_policy, yaw, speed_m_s=0.8, duration_s=1.0, on_step=carry,
+                        goal=lambda e: e.state.base_pos_w[:, 0].abs() + e.state.base_pos_w[:, 1].abs() > 0.5)
+    pos = env.state.base_pos_w
+    assert (o.end_cause == rollout.RUNNING).all()
+    assert o.progress_m[0].item() == pytest.approx(pos[0, 0].item(), abs=1e-4) and o.progress_m[0] > 0.3  # along +x
+    assert o.progress_m[1].item() == pytest.approx(pos[1, 1].item(), abs=1e-4) and o.progress_m[1] > 0.3  # along +y
+    assert abs(o.progress_m[2].item()) < 0.05 and pos[2, 1] > 0.3  # moved, but not along its heading
+
+
+def test_a_robot_standing_still_on_blocks_covers_no_ground_and_does_not_succeed():
+    cfg = OmegaConf.structured(EvaluateCfg(checkpoint="x", envs_per_command=4, num_threads=1, seed=0,
+                                           episode_length_s=3.0, difficulties=[0.75], layout_seeds=[7, 8],
+                                           randomization="nominal"))
+    r = scenarios.evaluate_scenario(standing_policy, train_cfg(), "blocks", cfg=cfg)
+    (row,) = r["rows"]
+    assert row["success_rate"] == 0.0 and row["fall_rate"] == 0.0 and abs(row["progress_m"]) < 0.1
+    assert row["layouts"] == 2 and row["envs"] == 8 and row["success_rate_per_layout"] == [0.0, 0.0]
+    assert row["terrain"] == "blocks 5-16.25 cm" and r["min_progress_m"] == 4.0
+
+
+def test_layouts_differ_by_seed_and_each_repeats():
+    import numpy as np
+    from terrains import TerrainGrid
+
+    from locomotion.envcfg import terrain_config
+    xy = np.stack(np.meshgrid(np.linspace(0.5, 23.5, 47), np.linspace(0.5, 23.5, 47)), -1).reshape(-1, 2)
+
+    def ground(seed):  # the 3 x 3 blocks tiles' heights on a 0.5 m lattice
+        grid = TerrainGrid(terrain_config(scenarios._tile_cfg(train_cfg(), "discrete_blocks", 0.75, tiles=3, seed=seed)))
+        return grid.height_at(xy[:, 0], xy[:, 1])
+
+    assert np.array_equal(ground(7), ground(7)) and not np.array_equal(ground(7), ground(8))
+    assert ground(8).max() > 0.05  # there are blocks
+
+
+def test_each_row_comes_nominal_and_under_the_training_randomization():
+    tc = train_cfg()
+    tc.randomization = dataclasses.replace(tc.randomization, name="t", friction=[0.3, 0.3])
+    cfg = OmegaConf.structured(EvaluateCfg(checkpoint="x", envs_per_command=2, num_threads=1, seed=0,
+                                           episode_length_s=1.0, speed_m_s=0.0, push_velocities_m_s=[0.0]))
+    r = scenarios.evaluate_scenario(standing_policy, tc, "push", cfg=cfg)
+    assert [row["randomization"] for row in r["rows"]] == ["nominal", "training"]
+    nominal = scenarios._Setup(standing_policy, tc, cfg).make_env(None, 1.0)
+    trained = scenarios._Setup(standing_policy, tc, cfg, tc.randomization).make_env(None, 1.0)
+    assert nominal.sim.batch.get_model(0).geom_friction[:, 0].max() == pytest.approx(1.0)
+    assert trained.sim.batch.get_model(0).geom_friction[:, 0].max() == pytest.approx(0.3)

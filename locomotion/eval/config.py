@@ -47,6 +47,11 @@ class EvaluateCfg:
     difficulties: list[float] = field(default_factory=lambda: [0.5, 1.0])  # fractal, blocks
     push_velocities_m_s: list[float] = field(default_factory=lambda: [0.5, 1.0, 1.5])
     frictions: list[float] = field(default_factory=lambda: [0.5, 0.75, 1.0, 1.25])
+    # traversal scenarios (fractal, blocks, friction): success is covering this far along the heading before any
+    # end of the episode (4 m: half a tile, legged_gym's promotion distance)
+    min_progress_m: float = bounded(4.0, POSITIVE)
+    layout_seeds: list[int] = field(default_factory=lambda: [7, 8, 9, 10, 11])  # terrain seeds: one layout each
+    randomization: str = "both"  # nominal (physics off), training (the policy's training randomization), both
 
 
 STAIRS_UP_TIME_LIMIT_S = 10.0  # EvaluateCfg.stairs_time_limit_s=null: the climb's limit
@@ -63,6 +68,9 @@ def validate_evaluate(cfg) -> None:
     check_bounds(cfg)
     checkpoints.run_config_node(cfg.checkpoint)  # readable, ours, and carries the config of its run
     check_choice("scenario", cfg.scenario, SCENARIOS, what="scenario")
+    check_choice("randomization", cfg.randomization, ("nominal", "training", "both"))
+    if not cfg.layout_seeds or len(set(cfg.layout_seeds)) != len(cfg.layout_seeds):
+        raise ConfigError("layout_seeds", f"needs at least one seed, no repeats; got {list(cfg.layout_seeds)}")
     if cfg.settle_s >= cfg.episode_length_s:
         raise ConfigError("settle_s", f"must be shorter than episode_length_s ({cfg.episode_length_s})")
     shortest_stairs_s = cfg.stairs_time_limit_s or STAIRS_UP_TIME_LIMIT_S

@@ -2,18 +2,22 @@
 
 Each row of a scenario (a step height, a difficulty, a push, a friction) builds its own small world,
 places M robots, commands them forward at speed_m_s while a heading controller holds their spawn
-heading (what a joystick operator does), and reports the success rate, fall rate, lin-vel tracking
-error and time to the goal. Training noise and domain randomization are off unless the row sets them.
+heading (what a joystick operator does), and reports the success rate, fall rate, the ends before the
+goal by cause, progress, lin-vel tracking error and time to the goal (rollout.py). Rows on random tiles
+run once per terrain layout (layout_seeds) and give the spread across layouts. Every row comes twice
+(randomization=both): nominal physics, and the policy's training randomization. Observation noise is off.
 
   stairs_up    spawn 0.3 m outside a pyramid_stairs tile facing its centre; success: the base is over
-               the top platform within stairs_time_limit_s (default 10 s), without falling
+               the top platform within stairs_time_limit_s (default 10 s), before any end of its episode
   stairs_down  spawn on the top platform facing out; success: the base is back on the ground level
-               within stairs_time_limit_s (default episode_length_s, 20 s), without falling
-  fractal      3 x 3 tiles of the fractal type at each difficulty; success: no fall in episode_length_s
+               within stairs_time_limit_s (default episode_length_s, 20 s), before any end
+  fractal      3 x 3 tiles of the fractal type at each difficulty, spawn on the centre tile, random
+               headings; success: min_progress_m covered along the heading before any end (traversal);
+               falls over the whole episode_length_s
   blocks       the same on discrete_blocks
   push         flat ground, walking; at push_at_s a lateral base-velocity kick of each magnitude;
-               success: no fall in episode_length_s
-  friction     fractal at difficulty 1 with every contact's friction set to each value; success: no fall
+               success: no end of the episode in episode_length_s
+  friction     fractal at difficulty 1 with every contact's friction set to each value; traversal
 """
 
 from __future__ import annotations
@@ -29,16 +33,14 @@ from omegaconf import OmegaConf
 from locomotion import math as lm
 from locomotion.env import LocomotionEnv
 from locomotion.eval.envs import eval_env
+from locomotion.eval.rollout import RUNNING, Outcome, rollout, row
 from locomotion.envcfg import CONF_DIR, TerrainSchema, to_typed
 from locomotion.eval.config import STAIRS_UP_TIME_LIMIT_S, EvaluateCfg
 from locomotion.ground import ground_height_m
-from locomotion.learn.policy import reset_policy
 from locomotion.learn.ppo import TrainCfg
-from locomotion.learn.replay import reset_done_envs
 from locomotion.terms.randomization import RandomizationCfg
 
 TERRAIN_SCENARIOS = ("stairs_up", "stairs_down", "fractal", "blocks", "push", "friction")
-HEADING_GAIN = 1.0  # commanded yaw rate (rad/s) per rad of heading error
 STAIRS_SPAWN_OUTSIDE_M = 0.3  # stairs_up spawns this far outside the tile edge
 PUSH_AT_S = 3.0
 
@@ -50,7 +52,7 @@ def terrain_preset(name: str) -> TerrainSchema:
 
 
 def _tile_cfg(
-    train_cfg: TrainCfg, kind: str, difficulty: float, *, params: dict | None = None, tiles: int = 1
+    train_cfg: TrainCfg, kind: str, difficulty: float, *, params: dict | None = None, tiles: int = 1, seed: int = 7
 ) -> TerrainSchema:
     """A tiles x tiles grid of one terrain type at one difficulty, with the training terrain's tile geometry
     (conf/terrain/rough.yaml's when the run trained on a plane)."""
@@ -66,7 +68,7 @@ def _tile_cfg(
         border_m=4.0,
         proportions={kind: 1.0},
         params={kind: p},
-        seed=7,
+        seed=seed,
         curriculum=False,
         difficulty_range=[float(difficulty), float(difficulty)],
     )
@@ -81,8 +83,12 @@ def _make_env(
     seed: int,
     threads: int,
     friction=None,
+    randomization: RandomizationCfg | None = None,
     height_noise_scale: float = 1.0,
 ) -> LocomotionEnv:
+    """randomization: None for nominal physics; friction [lo, hi] replaces its friction range."""
+    rz = randomization or RandomizationCfg(name="eval")
+    rz = rz if friction is None else dataclasses.replace(rz, friction=friction)
     return eval_env(
         train_cfg,
         num_envs=n,
@@ -90,56 +96,9 @@ def _make_env(
         seed=seed,
         threads=threads,
         height_noise_scale=height_noise_scale,
-        randomization=RandomizationCfg(name="eval", friction=friction),
+        randomization=rz,
         terrain=terrain_preset("flat") if terrain is None else terrain,
     )
-
-
-def _rollout(env, policy, yaw_target, *, speed_m_s, duration_s, settle_s=1.0, goal=None, on_step=None):
-    """Walk forward holding yaw_target; (fell, time_to_goal_s [nan: not reached], mean lin-vel error).
-    A robot that reached the goal is done: what happens to it afterwards is not counted."""
-    n = env.num_envs
-    fell = torch.zeros(n, dtype=torch.bool)
-    t_goal = torch.full((n,), math.nan)
-    err_sum, err_count = torch.zeros(n), torch.zeros(n)
-    lo, hi = env.cfg.task.commands.ang_vel_z
-    cmd = torch.zeros(n, 3)
-    cmd[:, 0] = speed_m_s
-    obs = env.get_observations()
-    reset_policy(policy)
-    with torch.inference_mode():
-        for k in range(int(round(duration_s / env.step_dt))):
-            yaw = lm.yaw_from_quat(env.state.base_quat_w)
-            cmd[:, 2] = torch.clamp(HEADING_GAIN * lm.wrap_to_pi(yaw_target - yaw), lo, hi)
-            env.command.set(cmd)
-            if on_step is not None:
-                on_step(env, k)
-            obs, _, done, extras = env.step(policy(obs))
-            reset_done_envs(policy, done)
-            fell |= extras["terminated"] & torch.isnan(t_goal)  # after the goal, walking off the tile is no fall
-            alive = ~fell
-            if goal is not None:
-                hit = goal(env) & alive & torch.isnan(t_goal)
-                t_goal[hit] = (k + 1) * env.step_dt
-            if (k + 1) * env.step_dt > settle_s:
-                moving = alive & torch.isnan(t_goal)
-                err = torch.linalg.norm(env.state.base_lin_vel_b[:, :2] - cmd[:, :2], dim=1)
-                err_sum += err * moving
-                err_count += moving.float()
-    return fell, t_goal, err_sum / err_count.clamp(min=1), err_count > 0
-
-
-def _row(name, fell, t_goal, *, err, has_err, success) -> dict:
-    ok = success & ~torch.isnan(t_goal) if t_goal is not None else success
-    reached = t_goal[~torch.isnan(t_goal)] if t_goal is not None else torch.zeros(0)
-    return {
-        "row": name,
-        "success_rate": ok.float().mean().item(),
-        "fall_rate": fell.float().mean().item(),
-        "lin_vel_error_m_s": err[has_err].mean().item() if has_err.any() else math.nan,
-        "time_to_goal_s": reached.mean().item() if len(reached) else math.nan,
-        "envs": len(fell),
-    }
 
 
 def ground_under_base_m(env) -> torch.Tensor:
@@ -158,31 +117,31 @@ def on_ground_level(env, step_height_m: float) -> torch.Tensor:
 
 @dataclass
 class _Setup:
-    """What every row of a scenario shares: the policy, its training config and the EvaluateCfg's settings."""
+    """What every row of a scenario shares: the policy, its training config, the EvaluateCfg's settings and
+    the randomization of this pass (None: nominal)."""
 
     policy: Any
     train_cfg: Any
-    envs: int
-    speed_m_s: float
-    seed: int
-    threads: int
-    height_noise_scale: float
+    cfg: EvaluateCfg
+    randomization: RandomizationCfg | None = None
 
     def make_env(self, terrain, duration_s: float, friction=None):
+        c = self.cfg
         return _make_env(
             self.train_cfg,
-            self.envs,
+            c.envs_per_command,
             terrain,
             duration_s=duration_s,
-            seed=self.seed,
-            threads=self.threads,
+            seed=c.seed,
+            threads=c.num_threads,
             friction=friction,
-            height_noise_scale=self.height_noise_scale,
+            randomization=self.randomization,
+            height_noise_scale=c.height_noise_scale,
         )
 
 
-def _stairs(su: _Setup, *, up: bool, step_height_m: float, limit_s: float):
-    h, m, seed = float(step_height_m), su.envs, su.seed
+def _stairs(su: _Setup, *, up: bool, step_height_m: float, limit_s: float) -> Outcome:
+    h, m = float(step_height_m), su.cfg.envs_per_command
     terrain = _tile_cfg(su.train_cfg, "pyramid_stairs", 0.0, params={"step_height_min_m": h, "step_height_max_m": h})
     env = su.make_env(terrain, limit_s)
     assert env.terrain is not None  # a stairs tile
@@ -191,7 +150,7 @@ def _stairs(su: _Setup, *, up: bool, step_height_m: float, limit_s: float):
     side = torch.arange(m) % 4  # approach from all four sides
     out = torch.stack([torch.cos(side * math.pi / 2), torch.sin(side * math.pi / 2)], 1)
     across = torch.stack([-out[:, 1], out[:, 0]], 1)
-    g = torch.Generator().manual_seed(seed)
+    g = torch.Generator().manual_seed(su.cfg.seed)
     jitter = 2 * torch.rand(m, 1, generator=g) - 1
     if up:
         r = env.terrain.tile_size_m / 2 + STAIRS_SPAWN_OUTSIDE_M
@@ -200,17 +159,16 @@ def _stairs(su: _Setup, *, up: bool, step_height_m: float, limit_s: float):
         xy, yaw = centre + 0.2 * jitter * across, side * math.pi / 2
     env.place(torch.arange(m), xy, yaw.float())
     goal = (lambda e: on_top_platform(e, top_m, h)) if up else (lambda e: on_ground_level(e, h))
-    fell, t_goal, err, has = _rollout(
-        env, su.policy, yaw.float(), speed_m_s=su.speed_m_s, duration_s=limit_s, goal=goal
-    )
-    return _row(f"step_{100 * h:.0f}cm", fell, t_goal, err=err, has_err=has, success=~fell)
+    return rollout(env, su.policy, yaw.float(), speed_m_s=su.cfg.speed_m_s, duration_s=limit_s, goal=goal)
 
 
-def _survive(su: _Setup, kind, difficulty: float, *, duration_s: float, friction=None, push=None):
-    m, seed = su.envs, su.seed
-    terrain = None if kind is None else _tile_cfg(su.train_cfg, kind, difficulty, tiles=3)
+def _walk(su: _Setup, kind, difficulty: float, *, layout_seed: int = 7, friction=None, push=None) -> Outcome:
+    """Random headings from the centre of 3 x 3 tiles of `kind` (or flat ground, kind None); traversal: the goal
+    is min_progress_m along the heading (push rows: no goal, success is ending no episode)."""
+    m, duration_s = su.cfg.envs_per_command, su.cfg.episode_length_s
+    terrain = None if kind is None else _tile_cfg(su.train_cfg, kind, difficulty, tiles=3, seed=layout_seed)
     env = su.make_env(terrain, duration_s, friction=None if friction is None else [friction, friction])
-    g = torch.Generator().manual_seed(seed)
+    g = torch.Generator().manual_seed(su.cfg.seed)
     yaw = (2 * torch.rand(m, generator=g) - 1) * math.pi
     centre = (
         torch.zeros(m, 2)
@@ -231,9 +189,23 @@ def _survive(su: _Setup, kind, difficulty: float, *, duration_s: float, friction
                 e.sim.qvel[:, v : v + 2] += kick.double()
 
         on_step = kick_at_push_time
-
-    fell, _, err, has = _rollout(env, su.policy, yaw, speed_m_s=su.speed_m_s, duration_s=duration_s, on_step=on_step)
-    return fell, err, has
+    start_xy, heading = centre.clone(), torch.stack([torch.cos(yaw), torch.sin(yaw)], 1)
+    goal = None
+    if push is None:
+        goal = lambda e: ((e.state.base_pos_w[:, :2] - start_xy) * heading).sum(1) >= su.cfg.min_progress_m
+    o = rollout(
+        env,
+        su.policy,
+        yaw,
+        speed_m_s=su.cfg.speed_m_s,
+        duration_s=duration_s,
+        on_step=on_step,
+        goal=goal,
+        until_goal=False,
+    )
+    if push is not None:  # success: the episode never ended
+        o.t_goal_s = torch.where(o.end_cause == RUNNING, torch.tensor(duration_s), torch.tensor(math.nan))
+    return o
 
 
 def stairs_time_limit_s(cfg, scenario: str) -> float:
@@ -243,53 +215,78 @@ def stairs_time_limit_s(cfg, scenario: str) -> float:
     return STAIRS_UP_TIME_LIMIT_S if scenario == "stairs_up" else float(cfg.episode_length_s)
 
 
-def evaluate_scenario(policy, train_cfg: TrainCfg, scenario: str, *, cfg: EvaluateCfg) -> dict:
-    """Rows for one terrain scenario; cfg: the EvaluateCfg (row values, speed, time limits, envs per row)."""
-    su = _Setup(
-        policy, train_cfg, cfg.envs_per_command, cfg.speed_m_s, cfg.seed, cfg.num_threads, cfg.height_noise_scale
-    )
-    t = cfg.episode_length_s
-    rows = []
-    if scenario in ("stairs_up", "stairs_down"):
-        limit = stairs_time_limit_s(cfg, scenario)
-        for h in cfg.step_heights_m:
-            rows.append(_stairs(su, up=scenario == "stairs_up", step_height_m=h, limit_s=limit))
+def _rows_of(su: _Setup, scenario: str) -> list[dict]:
+    """One pass of a scenario's rows (one randomization setting)."""
+    c, rows, seeds = su.cfg, [], list(su.cfg.layout_seeds)
+    if scenario in ("stairs_up", "stairs_down"):  # one layout: a stairs tile has no random part
+        limit = stairs_time_limit_s(c, scenario)
+        for h in c.step_heights_m:
+            o = _stairs(su, up=scenario == "stairs_up", step_height_m=h, limit_s=limit)
+            rows.append(row(f"step_{100 * h:.0f}cm", [o], falls_after_goal=False, extra={"step_height_m": h}))
     elif scenario in ("fractal", "blocks"):
         kind = "fractal" if scenario == "fractal" else "discrete_blocks"
-        for d in cfg.difficulties:
-            fell, err, has = _survive(su, kind, d, duration_s=t)
-            rows.append(_row(f"difficulty_{d:g}", fell, None, err=err, has_err=has, success=~fell))
-    elif scenario == "push":
-        for p in cfg.push_velocities_m_s:
-            fell, err, has = _survive(su, None, 0.0, duration_s=t, push=p)
-            rows.append(_row(f"push_{p:g}_m_s", fell, None, err=err, has_err=has, success=~fell))
+        for d in c.difficulties:
+            outs = [_walk(su, kind, d, layout_seed=s) for s in seeds]
+            rows.append(row(f"difficulty_{d:g}", outs, falls_after_goal=True, extra=_terrain_extra(su, kind, d)))
+    elif scenario == "push":  # one layout: flat ground
+        for p in c.push_velocities_m_s:
+            rows.append(row(f"push_{p:g}_m_s", [_walk(su, None, 0.0, push=p)], falls_after_goal=True))
     elif scenario == "friction":
-        for mu in cfg.frictions:
-            fell, err, has = _survive(su, "fractal", 1.0, duration_s=t, friction=mu)
-            rows.append(_row(f"friction_{mu:g}", fell, None, err=err, has_err=has, success=~fell))
+        for mu in c.frictions:
+            outs = [_walk(su, "fractal", 1.0, layout_seed=s, friction=mu) for s in seeds]
+            rows.append(row(f"friction_{mu:g}", outs, falls_after_goal=True))
     else:
         raise ValueError(f"unknown scenario {scenario!r}; known: {', '.join(TERRAIN_SCENARIOS)}")
+    return rows
+
+
+def _terrain_extra(su: _Setup, kind: str, difficulty: float) -> dict:
+    """The row's exact terrain parameter, for the table (e.g. blocks 5-20 cm)."""
+    if kind != "discrete_blocks":
+        return {"terrain": f"{kind} difficulty {difficulty:g}"}
+    p = _tile_cfg(su.train_cfg, kind, difficulty).params[kind]
+    lo, hi = p.get("block_height_min_m", 0.05), p.get("block_height_max_m", 0.2)
+    top = lo + difficulty * (hi - lo)
+    return {"terrain": f"blocks {100 * lo:.4g}-{100 * top:.4g} cm"}
+
+
+def evaluate_scenario(policy, train_cfg: TrainCfg, scenario: str, *, cfg: EvaluateCfg) -> dict:
+    """Rows for one terrain scenario, per randomization pass (cfg.randomization: nominal, training or both)."""
+    passes = {"nominal": [("nominal", None)], "training": [("training", train_cfg.randomization)]}
+    passes["both"] = passes["nominal"] + passes["training"]
+    rows = []
+    for name, rz in passes[cfg.randomization]:
+        for r in _rows_of(_Setup(policy, train_cfg, cfg, rz), scenario):
+            rows.append({**r, "randomization": name})
     summary = {
         "success_rate": sum(r["success_rate"] for r in rows) / len(rows),
         "fall_rate": sum(r["fall_rate"] for r in rows) / len(rows),
     }
-    out = {"scenario": scenario, "rows": rows, "summary": summary}
+    out = {"scenario": scenario, "rows": rows, "summary": summary, "layout_seeds": list(cfg.layout_seeds)}
     if scenario in ("stairs_up", "stairs_down"):
         out["time_limit_s"] = stairs_time_limit_s(cfg, scenario)
+    if scenario in ("fractal", "blocks", "friction"):
+        out["min_progress_m"] = cfg.min_progress_m
     return out
 
 
 def format_table(result) -> str:
     limit = f" (within {result['time_limit_s']:g} s)" if "time_limit_s" in result else ""
+    goal = f" (success: {result['min_progress_m']:g} m along the heading)" if "min_progress_m" in result else ""
     lines = [
-        f"scenario: {result['scenario']}{limit}",
-        "| row | success | falls | lin err (m/s) | time to goal (s) | envs |",
-        "|---|---|---|---|---|---|",
+        f"scenario: {result['scenario']}{limit}{goal}",
+        "| row | physics | success (spread across layouts) | falls | ended before goal: fall / time-out / fault "
+        "| progress (m) | lin err (m/s) | time to goal (s) | envs x layouts |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     for r in result["rows"]:
         t = "-" if math.isnan(r["time_to_goal_s"]) else f"{r['time_to_goal_s']:.1f}"
+        e = r["ended_before_goal"]
+        spread = f" +- {100 * r['success_rate_std_across_layouts']:.1f}" if r["layouts"] > 1 else ""
+        name = f"{r['row']} ({r['terrain']})" if "terrain" in r else r["row"]
         lines.append(
-            f"| {r['row']} | {100 * r['success_rate']:.1f} % | {100 * r['fall_rate']:.1f} % | "
-            f"{r['lin_vel_error_m_s']:.3f} | {t} | {r['envs']} |"
+            f"| {name} | {r['randomization']} | {100 * r['success_rate']:.1f}{spread} % | {100 * r['fall_rate']:.1f} % "
+            f"| {e['fall']} / {e['time_out']} / {e['fault']} | {r['progress_m']:.2f} | {r['lin_vel_error_m_s']:.3f} "
+            f"| {t} | {r['envs'] // r['layouts']} x {r['layouts']} |"
         )
     return "\n".join(lines)
