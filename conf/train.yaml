@@ -18,6 +18,7 @@ max_iterations: 300
 max_time_min: 5.0      # the default run is "walking in 5 minutes": it stops at whichever limit comes first
 save_interval: 50
 torch_threads: 2
+logger: tensorboard   # or wandb / neptune (pip install -e .[trackers]); wandb_project, neptune_project
 sim:
   num_threads: 0
 

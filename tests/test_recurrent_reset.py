@@ -76,9 +76,9 @@ def _velocity_grid(train_cfg, policy, monkeypatch):
 
 def _scenario(train_cfg, policy, monkeypatch):
     from locomotion.eval.envs import eval_env
-    from locomotion.eval.scenarios import _rollout
+    from locomotion.eval.rollout import rollout
     env = _end_env0_at_step_k(eval_env(train_cfg, num_envs=2, duration_s=STEPS * DT, seed=1, threads=1))
-    _rollout(env, policy, torch.zeros(2), speed_m_s=0.5, duration_s=STEPS * DT)
+    rollout(env, policy, torch.zeros(2), speed_m_s=0.5, duration_s=STEPS * DT)
     return env
 
 

@@ -21,3 +21,9 @@ ppo:
   # bf16 autocast in the update where bf16 is native (AVX512-BF16/AMX CPUs, CUDA): about 2x faster there;
   # emulated (AVX2-only CPUs) it is 17x slower than fp32 (docs/benchmarks.md section 1). true/false force it.
   use_mixed_precision: auto
+# left-right mirror augmentation (rsl-rl's symmetry_cfg; mirrors from the robot's joint names and axes)
+symmetry:
+  enabled: false
+  use_data_augmentation: true   # every mini-batch doubled with mirrored samples
+  use_mirror_loss: false
+  mirror_loss_coeff: 0.0

@@ -30,7 +30,9 @@ from locomotion.errors import (
     bounded,
     check_choice,
 )
-from locomotion.learn import checkpoints
+from locomotion.learn import checkpoints, trackers
+from locomotion.learn import symmetry
+from locomotion.learn.symmetry import SymmetryCfg, rsl_rl_symmetry_cfg
 from locomotion.terms import observations
 
 log = logging.getLogger(__name__)
@@ -49,6 +51,7 @@ class AlgoCfg:
     obs_normalization: bool = True
     init_noise_std: float = bounded(1.0, POSITIVE)
     ppo: dict[str, Any] = field(default_factory=dict)
+    symmetry: SymmetryCfg = field(default_factory=SymmetryCfg)  # left-right mirror augmentation (learn/symmetry.py)
 
 
 @dataclass
@@ -69,6 +72,9 @@ class TrainCfg(EnvCfg):
     video_length_s: float = bounded(4.0, POSITIVE)
     verbose: int = bounded(1, Bound(0, 2, integer=True))  # 0: warnings only, 1: progress, 2: debug
     save_rank_weights: bool = False  # torchrun: every process writes rank<r>_actor.pt at the end (to check sync)
+    logger: str = "tensorboard"  # tensorboard, wandb or neptune (rsl-rl's writers; W&B/Neptune also write TensorBoard)
+    wandb_project: str = "legged-locomotion"  # logger=wandb: the W&B project (entity: $WANDB_USERNAME)
+    neptune_project: str = "legged-locomotion"  # logger=neptune: <$NEPTUNE_USERNAME>/<this>
 
 
 # rsl-rl's PPO keywords that are ours to pass or not settable from a config
@@ -165,6 +171,9 @@ def check_checkpoint_fits(key: str, path: str, cfg) -> None:
 def validate_train(cfg) -> None:
     validate_env(cfg)
     validate_algo(cfg.algo, cfg.num_envs * cfg.algo.num_steps_per_env)
+    trackers.check_logger(cfg.logger)
+    if cfg.algo.symmetry.enabled:  # every term and the action mirror, the robot is symmetric: before any run dir
+        symmetry.check_config(to_typed(cfg))
     if cfg.device != "cpu" and not cfg.device.startswith("cuda"):
         raise ConfigError("device", f"expected 'cpu' or 'cuda[:i]', got {cfg.device!r}")
     if cfg.resume is not None and cfg.init_from is not None:
@@ -189,6 +198,9 @@ def rsl_rl_cfg(cfg: TrainCfg) -> dict:
         if "use_mixed_precision" in a.ppo
         else dict(a.ppo)
     )
+    symmetry = rsl_rl_symmetry_cfg(cfg)  # None when off; refuses a term or action without a mirror
+    if symmetry is not None:
+        ppo["symmetry_cfg"] = symmetry
     model = lambda dims: {
         "class_name": "MLPModel",
         "hidden_dims": list(dims),
@@ -210,6 +222,9 @@ def rsl_rl_cfg(cfg: TrainCfg) -> dict:
         "critic": model(a.critic_hidden_dims),
         "run_name": cfg.run_name,
         "check_for_nan": True,
+        "logger": trackers.writer_cfg(cfg),
+        "wandb_project": cfg.wandb_project,
+        "neptune_project": cfg.neptune_project,
     }
 
 

@@ -10,6 +10,7 @@ import csv
 import io
 import logging
 import os
+import tempfile
 import time
 from pathlib import Path
 from typing import TYPE_CHECKING, Callable
@@ -18,7 +19,7 @@ import numpy as np
 from rsl_rl.runners import OnPolicyRunner
 
 from locomotion.errors import ConfigError, RunError
-from locomotion.learn import checkpoints
+from locomotion.learn import checkpoints, trackers
 
 log = logging.getLogger(__name__)
 
@@ -47,6 +48,7 @@ class Runner(OnPolicyRunner):
         with contextlib.redirect_stdout(out) if quiet_build else contextlib.nullcontext():
             super().__init__(env, train_cfg, log_dir=log_dir, device=device)
         self.resolved_cfg = resolved_cfg
+        trackers.attach(self.logger, resolved_cfg)  # the config a tracker stores, this project's git state
         self.extra_infos = {}  # more for every checkpoint's infos (distill: its settings, the teacher's config)
         # called with the number of finished iterations (curricula that follow it)
         self.on_iteration: Callable[[int], None] | None = None
@@ -138,34 +140,42 @@ class Runner(OnPolicyRunner):
         self._write_row(row)
         if self.on_iteration is not None:
             self.on_iteration(it + 1)
-        self._maybe_start_video(it + 1)
+        self._maybe_start_video(it + 1, steps_left=(total - 1 - it) * self.cfg["num_steps_per_env"])
         if self.deadline is not None and now >= self.deadline and it + 1 < total:
             raise _TimeUp()
 
-    def _maybe_start_video(self, iteration: int) -> None:
-        """Every video_every iterations, record env 0 during the next rollout(s) (env.step feeds the recorder)."""
+    def _maybe_start_video(self, iteration: int, steps_left: int) -> None:
+        """Every video_every iterations, record env 0 during the next rollout(s) (env.step feeds the recorder),
+        if the training has that many steps left. The MP4 is written elsewhere and moved into <run>/videos/ when
+        complete, then logged: rsl-rl's writers upload every MP4 they find there, half-written ones too."""
         every = int(getattr(self, "video_every", 0) or 0)
         if not every or iteration % every or self.logger.log_dir is None or getattr(self, "_recording", False):
+            return
+        steps = int(round(self.video_length_s / self.env.step_dt))
+        if steps > steps_left:
             return
         from locomotion.learn.replay import VideoRecorder
 
         path = Path(self.logger.log_dir) / "videos" / f"it_{iteration:05d}.mp4"
+        partial = Path(tempfile.mkdtemp(prefix="locomotion-video-")) / path.name
         try:
-            recorder = VideoRecorder(self.env, path)
+            recorder = VideoRecorder(self.env, partial)
         except Exception as e:  # no offscreen OpenGL: training goes on without videos
             log.info(f"video disabled: {str(e).splitlines()[0]}")
             self.video_every = 0
+            partial.parent.rmdir()
             return
         self._recording = True
-        steps_left = [int(round(self.video_length_s / self.env.step_dt))]
+        frames_left = [steps]
 
         def record(env) -> None:
             recorder.log_step()
-            steps_left[0] -= 1
-            if steps_left[0] <= 0:
+            frames_left[0] -= 1
+            if frames_left[0] <= 0:
                 recorder.close()
                 env.post_step_hooks.remove(record)
                 self._recording = False
+                trackers.log_video(self.logger.writer, partial, path, it=self.current_learning_iteration + 1)
 
         self.env.post_step_hooks.append(record)
 
@@ -228,6 +238,7 @@ class Runner(OnPolicyRunner):
                 f"cannot write checkpoint {path}: {e.strerror or e}; {last or 'no earlier checkpoint'}"
             ) from e
         self.last_checkpoint = path
+        self.logger.save_model(path, self.current_learning_iteration)  # W&B, Neptune: upload it
 
     # OnPolicyRunner.load's signature, which this overrides
     def load(self, path: str, load_cfg: dict | None = None, strict: bool = True, map_location=None) -> dict:  # noqa: PLR0917

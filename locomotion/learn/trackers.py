@@ -1,0 +1,89 @@
+"""Experiment trackers through rsl-rl's own writers: `logger=tensorboard|wandb|neptune` (TrainCfg.logger).
+
+rsl-rl builds the writer from the train cfg's `logger` entry; this module chooses it, gives its
+store_config a plain config, puts this project's git state into <run>/git/, and logs a finished training
+video to the writer: TensorBoard (an animated GIF, TensorBoard's video format) and W&B (the MP4)."""
+
+from __future__ import annotations
+
+import importlib.util
+import io
+import shutil
+from pathlib import Path
+
+from locomotion.errors import ConfigError, check_choice
+
+LOGGERS = ("tensorboard", "wandb", "neptune")
+_PACKAGE = {"wandb": "wandb", "neptune": "neptune"}  # the import each tracker needs (pip installs the same name)
+_WRITER = {"wandb": "rsl_rl.utils:WandbLogWriter", "neptune": "locomotion.learn.neptune_writer:NeptuneWriter"}
+_TB_VIDEO_FPS = 25  # at most: GIF frame delays below 20 ms are slowed down by viewers
+
+
+def check_logger(name: str) -> None:
+    """A known tracker whose package is installed (checked before any work, one line naming `logger`)."""
+    check_choice("logger", name, LOGGERS)
+    package = _PACKAGE.get(name)
+    if package is not None and importlib.util.find_spec(package) is None:
+        raise ConfigError("logger", f"{name} needs the {package} package, not installed here: pip install {package}")
+
+
+def writer_cfg(cfg) -> str | dict:
+    """rsl-rl's `logger` entry for a TrainCfg: tensorboard, or the class and project of its W&B / Neptune writer."""
+    if cfg.logger == "tensorboard":
+        return "tensorboard"
+    project = cfg.wandb_project if cfg.logger == "wandb" else cfg.neptune_project
+    return {"class_name": _WRITER[cfg.logger], "project_name": project}
+
+
+class PlainCfg:
+    """The env config as rsl-rl's writers store it (store_config calls env_cfg.to_dict()): our resolved
+    config, a plain dict, instead of the typed dataclass (whose asdict the trackers cannot serialize)."""
+
+    def __init__(self, cfg: dict):
+        self.cfg = cfg
+
+    def to_dict(self) -> dict:
+        return self.cfg
+
+
+def attach(logger, resolved_cfg: dict | None) -> None:
+    """Set up rsl-rl's Logger: the plain config its writer stores, and this project's git commit, status and
+    diff in <run>/git/ (rsl-rl records the repository around its own package only)."""
+    import locomotion
+
+    if resolved_cfg is not None:
+        logger.env_cfg = PlainCfg(resolved_cfg)
+    logger.git_status_repos.insert(0, str(Path(locomotion.__file__).resolve().parent))
+
+
+def log_video(writer, partial: Path, path: Path, *, it: int) -> None:
+    """Move a finished MP4 (recorded in its own temporary folder) to path and log it: every writer here is a
+    TensorBoard SummaryWriter (W&B's and Neptune's too), and rsl-rl's LogWriters upload the file (W&B: wandb.Video)."""
+    from rsl_rl.utils.log_writer import LogWriter
+    from torch.utils.tensorboard import SummaryWriter
+
+    path.parent.mkdir(parents=True, exist_ok=True)
+    shutil.move(partial, path)
+    partial.parent.rmdir()
+    if isinstance(writer, SummaryWriter):
+        writer._get_file_writer().add_summary(_gif_summary(f"Video/{path.stem}", path), it)
+        writer.flush()
+    if isinstance(writer, LogWriter):
+        writer.save_video(path, it)
+
+
+def _gif_summary(tag: str, path: Path):
+    """TensorBoard's video summary (what SummaryWriter.add_video writes, without its moviepy dependency)."""
+    import imageio.v3 as iio
+    from PIL import Image
+    from tensorboard.compat.proto.summary_pb2 import Summary  # pyright: ignore[reportAttributeAccessIssue]
+
+    fps = float(iio.immeta(path).get("fps") or _TB_VIDEO_FPS)
+    stride = max(1, round(fps / _TB_VIDEO_FPS))
+    frames = [Image.fromarray(f) for f in iio.imread(path)[::stride]]
+    buf = io.BytesIO()
+    duration_ms = int(round(1000.0 * stride / fps))
+    frames[0].save(buf, format="GIF", save_all=True, append_images=frames[1:], duration=duration_ms, loop=0)
+    h, w = frames[0].height, frames[0].width
+    image = Summary.Image(height=h, width=w, colorspace=3, encoded_image_string=buf.getvalue())
+    return Summary(value=[Summary.Value(tag=tag, image=image)])
