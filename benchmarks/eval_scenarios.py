@@ -28,7 +28,7 @@ def main():
     p.add_argument("--step-heights", type=float, nargs="+", default=None, help="stairs risers (m)")
     p.add_argument("--height-noise-scale", type=float, default=1.0, help="a student's height noise (0: clean)")
     p.add_argument("--stairs-time-limit", type=float, default=None, help="s (default: EvaluateCfg's)")
-    p.add_argument("--randomization", default="both", choices=["nominal", "training", "both"])
+    p.add_argument("--physics", default="both", choices=["nominal", "training", "both"])
     p.add_argument("--layout-seeds", type=int, nargs="+", default=None, help="terrain seeds (default: EvaluateCfg's 5)")
     a = p.parse_args()
     torch.set_num_threads(2)
@@ -37,7 +37,7 @@ def main():
     if a.step_heights:
         cfg.step_heights_m = a.step_heights
     cfg.height_noise_scale = a.height_noise_scale
-    cfg.randomization = a.randomization
+    cfg.physics = a.physics
     if a.layout_seeds:
         cfg.layout_seeds = a.layout_seeds
     if a.stairs_time_limit:

@@ -43,6 +43,11 @@ def check_fraction(key: str, value: float) -> None:
         raise ConfigError(key, f"must be in [0, 1], got {value}")
 
 
+def check_layer_sizes(key: str, dims) -> None:
+    if not dims or any(int(h) <= 0 for h in dims):
+        raise ConfigError(key, f"must be a non-empty list of positive sizes, got {list(dims)}")
+
+
 def check_choice(key: str, value: str, known: Sequence[str], *, what: str = "") -> None:
     if value not in known:
         raise ConfigError(key, f"unknown {what + ' ' if what else ''}{value!r}; known: {', '.join(known)}")
@@ -98,8 +103,11 @@ def check_bounds(node, key: str = "") -> None:
         bounds = (
             {f.name: f.metadata["bound"] for f in fields(kind) if "bound" in f.metadata} if is_dataclass(kind) else {}
         )
+        known = {f.name for f in fields(kind)} if is_dataclass(kind) else None
         for name in node:
             name = str(name)
+            if known is not None and name not in known:  # added with + or ++, which the schema cannot stop
+                raise ConfigError(prefix + name, f"unknown key; known: {', '.join(sorted(known))}")
             if OmegaConf.is_missing(node, name):
                 continue
             value = node[name]

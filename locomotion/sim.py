@@ -16,7 +16,7 @@ import mujoco.batch
 import numpy as np
 import torch
 
-from locomotion.errors import check_positive
+from locomotion.errors import Bound
 from locomotion.memory import check_fits
 
 
@@ -33,11 +33,11 @@ class SimCfg:
 
 
 def validate(s: SimCfg, key: str = "sim") -> None:
-    check_positive(f"{key}.timestep_s", s.timestep_s)
-    check_positive(f"{key}.decimation", s.decimation)
-    check_positive(f"{key}.num_threads", s.num_threads, allow_zero=True)
-    check_positive(f"{key}.solver_iterations", s.solver_iterations)
-    check_positive(f"{key}.ls_iterations", s.ls_iterations)
+    Bound(1e-5, 0.1).check(f"{key}.timestep_s", s.timestep_s)  # 10 us .. 100 ms
+    Bound(1, 1000, integer=True).check(f"{key}.decimation", s.decimation)
+    Bound(0, 1024, integer=True).check(f"{key}.num_threads", s.num_threads)
+    Bound(1, 10000, integer=True).check(f"{key}.solver_iterations", s.solver_iterations)
+    Bound(1, 10000, integer=True).check(f"{key}.ls_iterations", s.ls_iterations)
 
 
 def merge_faults(a: Optional[Dict[str, torch.Tensor]], b: Dict[str, torch.Tensor]) -> Dict[str, torch.Tensor]:

@@ -11,6 +11,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Any
 
+MIN_CELL_M = 1e-3  # the finest heightfield spacing and box grid (1 mm)
 KINDS = ("plane", "grid")
 
 
@@ -143,6 +144,9 @@ class TerrainConfig:
             v = getattr(self, key)
             if not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
                 bad(key, f"got {v!r}; must be a finite number > 0")
+        for key in ("horizontal_scale_m", "box_resolution_m"):  # finer cells would not fit in any memory
+            if getattr(self, key) < MIN_CELL_M:
+                bad(key, f"got {getattr(self, key)!r}; must be >= {MIN_CELL_M} m")
         for key in ("border_m", "spawn_patch_m", "hfield_base_m"):
             v = getattr(self, key)
             if not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
@@ -183,6 +187,9 @@ class TerrainConfig:
             bad("difficulty_range", f"got {dr!r}; must be [min, max] with 0 <= min <= max <= 1")
 
         known = sorted(TERRAIN_TYPES)
+        for name in self.proportions if isinstance(self.proportions, dict) else ():  # a plane's too: a typo
+            if name not in TERRAIN_TYPES:
+                bad(f"proportions.{name}", f"unknown terrain type; known types: {known}")
         if self.kind == "grid":
             if not isinstance(self.proportions, dict) or not self.proportions:
                 bad("proportions", f"must be a non-empty mapping type->proportion; known types: {known}")

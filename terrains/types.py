@@ -88,6 +88,9 @@ def resolve_params(name: str, overrides: dict[str, Any] | None, cfg=None) -> dic
     return p
 
 
+MAX_COUNT = 100_000  # blocks, stones, ... per tile
+
+
 def validate_type_params(name: str, overrides: dict[str, Any], cfg) -> None:
     """One-line ValueError naming ``params.<type>.<key>``."""
     t = TERRAIN_TYPES[name]
@@ -95,18 +98,22 @@ def validate_type_params(name: str, overrides: dict[str, Any], cfg) -> None:
     def bad(key, msg):
         raise ValueError(f"terrain config: params.{name}.{key}: {msg}")
 
-    if "preset" in overrides and overrides["preset"] not in t.presets:
+    if "preset" in overrides and (not isinstance(overrides["preset"], str) or overrides["preset"] not in t.presets):
         bad("preset", f"unknown preset {overrides['preset']!r}; allowed: {sorted(t.presets)}")
     for k in overrides:
         if k != "preset" and k not in t.defaults:
             bad(k, f"unknown parameter; allowed: {sorted(t.defaults) + (['preset'] if t.presets else [])}")
     p = resolve_params(name, overrides, cfg)
-    for k in t.defaults:
+    for k in t.defaults:  # every value a number first: the min/max rule below compares two of them
         v = p[k]
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
             bad(k, f"got {v!r}; must be a finite number")
         if v < 0:
             bad(k, f"got {v!r}; must be >= 0")
+        if isinstance(t.defaults[k], int) and not (float(v).is_integer() and v <= MAX_COUNT):  # a count
+            bad(k, f"got {v!r}; must be an integer in [0, {MAX_COUNT}]")
+    for k in t.defaults:
+        v = p[k]
         if "_min" in k:
             for k_max in (k.replace("_min", "_max", 1), k.replace("_min", "", 1)):
                 if k_max in p and k_max != k:

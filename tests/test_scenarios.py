@@ -59,7 +59,7 @@ def test_the_default_stairs_limits_are_10_s_to_climb_and_the_episode_to_descend(
 
 def test_a_standing_policy_neither_climbs_nor_falls():
     cfg = OmegaConf.structured(EvaluateCfg(checkpoint="x", envs_per_command=4, num_threads=1, seed=0,
-                                           stairs_time_limit_s=2.0, step_heights_m=[0.12], randomization="nominal"))
+                                           stairs_time_limit_s=2.0, step_heights_m=[0.12], physics="nominal"))
     for name in ("stairs_up", "stairs_down"):
         r = scenarios.evaluate_scenario(standing_policy, train_cfg(), name, cfg=cfg)
         row = r["rows"][0]
@@ -73,7 +73,7 @@ def test_a_standing_policy_neither_climbs_nor_falls():
 def test_a_hard_lateral_push_topples_a_standing_robot_and_no_push_does_not():
     cfg = OmegaConf.structured(EvaluateCfg(checkpoint="x", envs_per_command=4, num_threads=1, seed=0,
                                            episode_length_s=5.0, speed_m_s=0.0, push_velocities_m_s=[0.0, 4.0],
-                                           randomization="nominal"))
+                                           physics="nominal"))
     r = scenarios.evaluate_scenario(standing_policy, train_cfg(), "push", cfg=cfg)
     none, hard = r["rows"]
     assert none["fall_rate"] == 0.0 and none["success_rate"] == 1.0
@@ -161,7 +161,7 @@ def test_progress_is_measured_along_the_commanded_heading():
 def test_a_robot_standing_still_on_blocks_covers_no_ground_and_does_not_succeed():
     cfg = OmegaConf.structured(EvaluateCfg(checkpoint="x", envs_per_command=4, num_threads=1, seed=0,
                                            episode_length_s=3.0, difficulties=[0.75], layout_seeds=[7, 8],
-                                           randomization="nominal"))
+                                           physics="nominal"))
     r = scenarios.evaluate_scenario(standing_policy, train_cfg(), "blocks", cfg=cfg)
     (row,) = r["rows"]
     assert row["success_rate"] == 0.0 and row["fall_rate"] == 0.0 and abs(row["progress_m"]) < 0.1

@@ -46,7 +46,7 @@ def one_line(exc: BaseException) -> str:
             ):
                 msgs.append(line)
         e = e.__cause__ or e.__context__
-    return "; ".join(msgs) or type(exc).__name__
+    return "; ".join(m for m in msgs if m != "None") or type(exc).__name__
 
 
 def fail(message: str, code: int = USAGE_EXIT) -> NoReturn:
@@ -95,7 +95,28 @@ def precheck(config_name: str, argv: list[str], validate: Callable) -> None:
     except ConfigError as e:
         fail(str(e))
     except (HydraException, OmegaConfBaseException, ValueError, TypeError) as e:
-        fail(one_line(e))
+        message = one_line(e)
+        keys = [o.split("=", 1)[0].lstrip("+~") for o in overrides]
+        if not any(k and k in message for k in keys):  # e.g. a parse error: name the override it came from
+            bad = _failing_override(config_name, overrides)
+            message = f"{bad}: {message}" if bad else message
+        fail(message)
+
+
+def _failing_override(config_name: str, overrides: list[str]) -> str | None:
+    """The first override that fails alone (to parse, or to compose), as the user wrote it."""
+    from hydra import compose, initialize_config_dir
+    from hydra.core.override_parser.overrides_parser import OverridesParser
+
+    parser = OverridesParser.create()
+    for o in overrides:
+        try:
+            parser.parse_overrides([o])
+            with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3", job_name=config_name):
+                compose(config_name=config_name, overrides=[o])
+        except Exception:
+            return o
+    return None
 
 
 def run(

@@ -51,7 +51,9 @@ class EvaluateCfg:
     # end of the episode (4 m: half a tile, legged_gym's promotion distance)
     min_progress_m: float = bounded(4.0, POSITIVE)
     layout_seeds: list[int] = field(default_factory=lambda: [7, 8, 9, 10, 11])  # terrain seeds: one layout each
-    randomization: str = "both"  # nominal (physics off), training (the policy's training randomization), both
+    # each row under nominal physics, under the policy's training randomization, or both (`randomization` is
+    # a config group of train, so this key has another name)
+    physics: str = "both"  # nominal, training, both
 
 
 STAIRS_UP_TIME_LIMIT_S = 10.0  # EvaluateCfg.stairs_time_limit_s=null: the climb's limit
@@ -68,7 +70,7 @@ def validate_evaluate(cfg) -> None:
     check_bounds(cfg)
     checkpoints.run_config_node(cfg.checkpoint)  # readable, ours, and carries the config of its run
     check_choice("scenario", cfg.scenario, SCENARIOS, what="scenario")
-    check_choice("randomization", cfg.randomization, ("nominal", "training", "both"))
+    check_choice("physics", cfg.physics, ("nominal", "training", "both"))
     if not cfg.layout_seeds or len(set(cfg.layout_seeds)) != len(cfg.layout_seeds):
         raise ConfigError("layout_seeds", f"needs at least one seed, no repeats; got {list(cfg.layout_seeds)}")
     if cfg.settle_s >= cfg.episode_length_s:

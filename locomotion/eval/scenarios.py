@@ -5,7 +5,7 @@ places M robots, commands them forward at speed_m_s while a heading controller h
 heading (what a joystick operator does), and reports the success rate, fall rate, the ends before the
 goal by cause, progress, lin-vel tracking error and time to the goal (rollout.py). Rows on random tiles
 run once per terrain layout (layout_seeds) and give the spread across layouts. Every row comes twice
-(randomization=both): nominal physics, and the policy's training randomization. Observation noise is off.
+(physics=both): nominal physics, and the policy's training randomization. Observation noise is off.
 
   stairs_up    spawn 0.3 m outside a pyramid_stairs tile facing its centre; success: the base is over
                the top platform within stairs_time_limit_s (default 10 s), before any end of its episode
@@ -251,11 +251,11 @@ def _terrain_extra(su: _Setup, kind: str, difficulty: float) -> dict:
 
 
 def evaluate_scenario(policy, train_cfg: TrainCfg, scenario: str, *, cfg: EvaluateCfg) -> dict:
-    """Rows for one terrain scenario, per randomization pass (cfg.randomization: nominal, training or both)."""
+    """Rows for one terrain scenario, per physics pass (cfg.physics: nominal, training randomization, or both)."""
     passes = {"nominal": [("nominal", None)], "training": [("training", train_cfg.randomization)]}
     passes["both"] = passes["nominal"] + passes["training"]
     rows = []
-    for name, rz in passes[cfg.randomization]:
+    for name, rz in passes[cfg.physics]:
         for r in _rows_of(_Setup(policy, train_cfg, cfg, rz), scenario):
             rows.append({**r, "randomization": name})
     summary = {

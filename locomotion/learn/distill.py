@@ -31,7 +31,8 @@ from locomotion.errors import (
     check_choice,
 )
 from locomotion.learn import checkpoints
-from locomotion.learn.ppo import TrainCfg, checkpoint_train_cfg, rsl_rl_cfg
+from locomotion.errors import check_layer_sizes
+from locomotion.learn.ppo import ACTIVATIONS, TrainCfg, checkpoint_train_cfg, rsl_rl_cfg
 from locomotion.terms import observations
 from locomotion.terms.observations import ObsGroupCfg
 
@@ -117,6 +118,9 @@ def validate_distill(cfg) -> None:
             f"num_learning_epochs = {a.num_steps_per_env * a.num_learning_epochs}",
         )
     check_choice("algo.loss_type", a.loss_type, ("mse", "huber"))
+    check_layer_sizes("student.hidden_dims", cfg.student.hidden_dims)
+    check_layer_sizes("student.decoder_hidden_dims", cfg.student.decoder_hidden_dims)
+    check_choice("student.activation", cfg.student.activation, ACTIVATIONS)
     check_choice("student.rnn_type", cfg.student.rnn_type, ("gru", "lstm"))
     if cfg.resume is not None:
         checkpoints.read_checkpoint(cfg.resume, "resume")

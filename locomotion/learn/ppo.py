@@ -29,6 +29,7 @@ from locomotion.errors import (
     ConfigError,
     bounded,
     check_choice,
+    check_layer_sizes,
 )
 from locomotion.learn import checkpoints, trackers
 from locomotion.learn import symmetry
@@ -92,7 +93,11 @@ PPO_BOUNDS = {
     "desired_kl": POSITIVE,
     "grad_reduce_bucket_mb": POSITIVE,
 }
+_PPO_NONE_OK = {"rnd_cfg", "symmetry_cfg"}  # keywords whose default is None ("off")
 PPO_CHOICES = {"schedule": ("adaptive", "fixed"), "optimizer": ("adam", "adamw", "sgd", "rmsprop")}
+
+
+ACTIVATIONS = ("elu", "selu", "relu", "crelu", "lrelu", "tanh", "sigmoid", "softplus", "gelu", "swish", "mish")
 
 
 def ppo_keys() -> list[str]:
@@ -104,17 +109,18 @@ def ppo_keys() -> list[str]:
 
 def validate_algo(a: AlgoCfg, samples_per_iteration: int) -> None:
     for k in ("actor_hidden_dims", "critic_hidden_dims"):
-        dims = getattr(a, k)
-        if not dims or any(int(h) <= 0 for h in dims):
-            raise ConfigError(f"algo.{k}", f"must be a non-empty list of positive sizes, got {list(dims)}")
+        check_layer_sizes(f"algo.{k}", getattr(a, k))
+    check_choice("algo.activation", a.activation, ACTIVATIONS)
     known = ppo_keys()
     for k, value in a.ppo.items():
         if k not in known:
             raise ConfigError(f"algo.ppo.{k}", f"not a setting of rsl_rl's PPO; known: {', '.join(sorted(known))}")
+        if value is None and k not in _PPO_NONE_OK:
+            raise ConfigError(f"algo.ppo.{k}", "must be set (rsl-rl takes no null here)")
         if k in PPO_BOUNDS:
             PPO_BOUNDS[k].check(f"algo.ppo.{k}", value)
         if k in PPO_CHOICES:
-            check_choice(f"algo.ppo.{k}", value, PPO_CHOICES[k])
+            check_choice(f"algo.ppo.{k}", str(value), PPO_CHOICES[k])
     if a.ppo.get("use_mixed_precision", False) not in (True, False, "auto"):
         raise ConfigError(
             "algo.ppo.use_mixed_precision", f"expected true, false or auto, got {a.ppo['use_mixed_precision']!r}"

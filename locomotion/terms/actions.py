@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 import torch
 
-from locomotion.errors import check_choice, check_positive
+from locomotion.errors import COUNT, NON_NEGATIVE, POSITIVE, bounded, check_choice
 from locomotion.robot import RobotCfg, RobotInfo
 from locomotion.sim import BatchSim, merge_faults
 
@@ -33,21 +33,20 @@ from locomotion.sim import BatchSim, merge_faults
 @dataclass
 class ActionCfg:
     kind: str = "joint_position"  # joint_position, torque, task_space, task_space_ik, cpg (ACTIONS below)
-    scale: float | None = None  # joint_position: rad per unit action; None: the robot's action_scale
-    clip: float = 100.0
-    cartesian_kp: float = 500.0  # task_space: N/m (seed 001)
-    cartesian_kd: float = 10.0  # task_space: N s/m
+    scale: float | None = bounded(None, POSITIVE)  # joint_position: rad per unit action; None: the robot's action_scale
+    clip: float = bounded(100.0, POSITIVE)
+    cartesian_kp: float = bounded(500.0, POSITIVE)  # task_space: N/m (seed 001)
+    cartesian_kd: float = bounded(10.0, NON_NEGATIVE)  # task_space: N s/m
     cartesian_gravity_compensation: bool = False  # task_space: add MuJoCo's bias torques (seed 001: no)
-    ik_iterations: int = 6  # task_space_ik, cpg: damped least-squares steps per policy step
-    base_frequency_hz: float = 2.0  # cpg
-    max_frequency_offset_hz: float = 1.0  # cpg: |a_f| = 1 shifts a leg's frequency by this much
-    swing_height_m: float = 0.06  # cpg: foot lift at mid-swing
-    residual_scale_m: float = 0.05  # cpg: foot residual per unit action
+    ik_iterations: int = bounded(6, COUNT)  # task_space_ik, cpg: damped least-squares steps per policy step
+    base_frequency_hz: float = bounded(2.0, POSITIVE)  # cpg
+    max_frequency_offset_hz: float = bounded(1.0, NON_NEGATIVE)  # cpg: |a_f| = 1 shifts a leg's frequency by this much
+    swing_height_m: float = bounded(0.06, POSITIVE)  # cpg: foot lift at mid-swing
+    residual_scale_m: float = bounded(0.05, NON_NEGATIVE)  # cpg: foot residual per unit action
 
 
 def validate(a: ActionCfg, key: str = "task.actions") -> None:
-    check_choice(f"{key}.kind", a.kind, list(ACTIONS), what="action")
-    check_positive(f"{key}.clip", a.clip)
+    check_choice(f"{key}.kind", a.kind, list(ACTIONS), what="action")  # the numbers: bounded fields
 
 
 class ActionTerm:

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import torch
 
-from locomotion.errors import check_positive
+from locomotion.errors import check_fraction, check_positive
 
 
 @dataclass
@@ -31,7 +31,8 @@ class CurriculumCfg:
 def validate(cu: CurriculumCfg, key: str = "curriculum") -> None:
     check_positive(f"{key}.max_init_level", cu.max_init_level, allow_zero=True)
     check_positive(f"{key}.move_up_fraction", cu.move_up_fraction)
-    check_positive(f"{key}.move_down_fraction", cu.move_down_fraction, allow_zero=True)
+    check_fraction(f"{key}.move_up_fraction", cu.move_up_fraction)
+    check_fraction(f"{key}.move_down_fraction", cu.move_down_fraction)
     check_positive(f"{key}.spawn_jitter_m", cu.spawn_jitter_m, allow_zero=True)
     check_positive(f"{key}.out_of_terrain_margin_m", cu.out_of_terrain_margin_m, allow_zero=True)
 

@@ -14,7 +14,7 @@ import inspect
 from collections.abc import Callable, Mapping
 from typing import Any
 
-from locomotion.errors import ConfigError
+from locomotion.errors import POSITIVE, PROBABILITY, ConfigError
 
 
 def resolve(table: Mapping[str, Callable], func: str, key: str) -> Callable:
@@ -44,18 +44,51 @@ def parameters(term: Callable) -> list[str] | None:
 
 
 def check_terms(key: str, terms: Mapping[str, Any], table: Mapping[str, Callable]) -> None:
-    """Each term names a known (or importable) term, and its params are arguments that term takes."""
+    """Each term names a known (or importable) term, and its params are arguments that term takes, of the
+    kind its default is (a number for a number, a list for a list, a bool for a bool; a default of None takes
+    anything); probabilities and fractions (`*prob`, `*fraction`) in [0, 1], `sigma*` > 0."""
     for name, term in terms.items():
         func = resolve(table, term.func or name, f"{key}.{name}")
         allowed = parameters(func)
         if allowed is None:
             continue
-        for k in term.params:
+        defaults = _defaults(func)
+        for k, value in term.params.items():
             if k not in allowed:
                 raise ConfigError(
                     f"{key}.{name}.params.{k}",
                     f"{term.func or name} takes no such parameter; it takes: {', '.join(allowed) or 'none'}",
                 )
+            check_param(f"{key}.{name}.params.{k}", value, defaults.get(k, inspect.Parameter.empty))
+
+
+def _defaults(term: Callable) -> dict[str, Any]:
+    sig = inspect.signature(term.__init__ if inspect.isclass(term) else term)
+    return {n: p.default for n, p in sig.parameters.items()}
+
+
+def check_param(key: str, value, default) -> None:
+    """value is of its default's kind; named probabilities, fractions and widths are in range."""
+    name = key.rsplit(".", 1)[-1]
+    if default is None or default is inspect.Parameter.empty:
+        return
+    if isinstance(default, bool):
+        ok = isinstance(value, bool)
+    elif isinstance(default, (int, float)):
+        ok = isinstance(value, (int, float)) and not isinstance(value, bool)
+    elif isinstance(default, (list, tuple)):
+        ok = isinstance(value, (list, tuple)) or type(value).__name__ == "ListConfig"
+    elif isinstance(default, str):
+        ok = isinstance(value, str)
+    else:
+        return
+    if not ok:
+        raise ConfigError(key, f"expected a {type(default).__name__} like its default {default!r}, got {value!r}")
+    if isinstance(default, (int, float)) and not isinstance(default, bool):
+        if name.endswith(("prob", "fraction")):
+            PROBABILITY.check(key, value)
+        elif name.startswith("sigma"):
+            POSITIVE.check(key, value)
 
 
 def build(env, func: Callable, params: Mapping[str, Any]) -> tuple[Callable, dict]:

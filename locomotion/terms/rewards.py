@@ -25,11 +25,16 @@ class RewardTermCfg:
     params: dict[str, Any] = field(default_factory=dict)
 
 
+MAX_WEIGHT = 1e4  # a weight past this makes the summed reward overflow or drown every other term
+
+
 def validate(rewards: dict[str, RewardTermCfg], key: str = "task.rewards") -> None:
     registry.check_terms(key, rewards, TERMS)
     for name, term in rewards.items():
-        if not math.isfinite(term.weight):
-            raise ConfigError(f"{key}.{name}.weight", f"must be finite, got {term.weight}")
+        if not (math.isfinite(term.weight) and abs(term.weight) <= MAX_WEIGHT):
+            raise ConfigError(
+                f"{key}.{name}.weight", f"must be in [-{MAX_WEIGHT:g}, {MAX_WEIGHT:g}], got {term.weight}"
+            )
 
 
 # --- tracking ---------------------------------------------------------------------------
