@@ -38,3 +38,23 @@ def test_plot_run_writes_both_figures_and_refuses_a_dir_without_metrics(tmp_path
     (tmp_path / "empty").mkdir()
     assert main([str(tmp_path / "empty")]) == 2
     assert "no metrics.csv" in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_every_app_logs_to_its_run_dir_and_verbose_0_keeps_only_warnings(tmp_path):
+    import subprocess
+    import sys
+    from pathlib import Path
+    root = Path(__file__).resolve().parents[1]
+    tiny = ["num_envs=8", "algo.num_steps_per_env=4", "max_iterations=2", "export=false", "torch_threads=1"]
+    runs = {v: tmp_path / f"v{v}" for v in (0, 1)}
+    out = {}
+    for v, run in runs.items():
+        p = subprocess.run([sys.executable, "-m", "locomotion.apps.train", *tiny, f"verbose={v}",
+                            f"hydra.run.dir={run}"], cwd=root, capture_output=True, text=True, timeout=300)
+        assert p.returncode == 0, p.stderr[-2000:]
+        out[v] = p.stdout
+    log = (runs[1] / "train.log").read_text()
+    assert "it 2/2 |" in log and "[INFO][locomotion.learn.runner]" in log  # Hydra's job log, time and level
+    assert "it 2/2 |" in out[1] and "it 1/2 |" not in out[0] and "training wall time" not in out[0]
+    assert (runs[0] / "model_1.pt").is_file()  # quiet, not idle

@@ -220,3 +220,37 @@ def test_a_tiny_training_with_symmetry_doubles_each_mini_batch(tmp_path, monkeyp
     assert sizes and all(s == (batch, 2 * batch, 2 * batch) for s in sizes)
     assert len(sizes) == 2 * cfg.algo.ppo.num_learning_epochs * cfg.algo.ppo.num_mini_batches
     assert (tmp_path / "run" / "model_1.pt").exists()
+
+
+def _equivariance_error(run_dir) -> float:
+    """mean |pi(M o) - M pi(o)| over observations of the policy's own env, relative to mean |pi(o)|."""
+    from locomotion.learn.policy import load_checkpoint
+    from locomotion.env import LocomotionEnv
+
+    policy, cfg = load_checkpoint(run_dir / "model_9.pt")
+    cfg.num_envs = 64
+    env = LocomotionEnv(cfg)
+    m = sym.mirror_of(env)
+    obs, errs, sizes = env.get_observations(), [], []
+    with torch.inference_mode():
+        for _ in range(20):
+            a = policy(obs)
+            errs.append((policy(m.observations(obs)) - m.actions(a)).abs().mean())
+            sizes.append(a.abs().mean())
+            obs, *_ = env.step(a)
+    return float(torch.stack(errs).mean() / torch.stack(sizes).mean())
+
+
+def test_after_training_with_the_mirror_loss_a_mirrored_state_gets_the_mirrored_action(tmp_path):
+    """Same seed and data, with and without the mirror loss: the trained policy is (nearly) equivariant only with."""
+    from locomotion.learn.ppo import train
+    from locomotion.schemas import make_train_cfg
+
+    base = ["num_envs=32", "algo.num_steps_per_env=8", "max_iterations=10", "max_time_min=null", "sim.num_threads=1",
+            "torch_threads=1", "export=false", "robot=a1"]  # A1's model is mirror-symmetric (Go1's CoM is 4.5 mm off)
+    train(make_train_cfg(base), tmp_path / "off")
+    train(make_train_cfg([*base, "algo.symmetry.enabled=true", "algo.symmetry.use_mirror_loss=true",
+                          "algo.symmetry.mirror_loss_coeff=10"]), tmp_path / "on")
+    torch.set_num_threads(1)
+    off, on = _equivariance_error(tmp_path / "off"), _equivariance_error(tmp_path / "on")
+    assert on < 0.25 * off, (on, off)  # measured 0.06 against 0.35-0.45 after 5-minute runs (docs/benchmarks.md)
