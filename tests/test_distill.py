@@ -120,7 +120,7 @@ def test_distill_trains_resumes_evaluates_and_exports_a_recurrent_student(teache
     out = tmp_path / "eval.json"
     cmd = [sys.executable, "-m", "locomotion.apps.evaluate", f"checkpoint={run}/model_1.pt", "scenario=stairs_up",
            "envs_per_command=2", "stairs_time_limit_s=1.0", "settle_s=0.2", "step_heights_m=[0.12]",
-           "num_threads=1", f"output_json={out}"]
+           "num_threads=1", "physics=nominal", f"output_json={out}"]
     p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=180)
     assert p.returncode == 0, p.stderr[-2000:]
     result = json.loads(out.read_text())

@@ -56,8 +56,9 @@ def test_a_reward_term_the_preset_leaves_out_is_switched_on_and_swept_from_the_c
 
     from locomotion.env import LocomotionEnv
     from locomotion.learn.ppo import TrainCfg
-    for job, weight in (("0", -0.5), ("1", -2.0)):
-        cfg = OmegaConf.merge(OmegaConf.structured(TrainCfg), OmegaConf.load(sweep / job / "config.yaml"))
+    jobs = _job_dirs(sweep)
+    for job, weight in ((0, -0.5), (1, -2.0)):
+        cfg = OmegaConf.merge(OmegaConf.structured(TrainCfg), OmegaConf.load(jobs[job] / "config.yaml"))
         cfg.num_envs, cfg.sim.num_threads = 2, 1
         active = {name: w for name, _, w, *_ in LocomotionEnv(cfg).reward_manager.terms}
         assert active["stand_still"] == weight  # the term the preset leaves out is on, at the swept weight
