@@ -34,5 +34,12 @@ run "train -m algo.init_noise_std=0.7,1.0 max_time_min=0.1 num_envs=32 max_itera
 mkdir -p $S/pkg/my_pkg && touch $S/pkg/my_pkg/__init__.py && sed -n '/^# my_pkg\/rewards.py/,/^```$/p' docs/architecture.md | head -n -1 > $S/pkg/my_pkg/rewards.py
 run "PYTHONPATH=$S/pkg train '+task.rewards.feet_too_close.func=\"my_pkg.rewards:feet_too_close\"' +task.rewards.feet_too_close.weight=-1 $Q hydra.run.dir=$S/user"
 run "PYTHONPATH=$S/pkg train -m '+task.rewards.feet_too_close.func=\"my_pkg.rewards:feet_too_close\"' +task.rewards.feet_too_close.weight=-1,-10 +task.rewards.feet_too_close.params.min_distance_m=0.2 $Q hydra.sweep.dir=$S/user_sweep"
+run "runs outputs/smoke"
+run "evaluate checkpoint=latest envs_per_command=2 episode_length_s=2 num_threads=1"
+run "distill teacher=smoke/teacher resume=latest num_envs=16 max_iterations=3 max_time_min=null num_threads=1 hydra.run.dir=$S/student2"
+run "WANDB_MODE=offline WANDB_DIR=$S train logger=wandb $Q hydra.run.dir=$S/wandb"
+run "train algo.symmetry.enabled=true $Q hydra.run.dir=$S/sym"
+run "train verbose=0 $Q hydra.run.dir=$S/quiet"
+run "python -c 'from locomotion import api; run = api.train([\"num_envs=32\", \"max_iterations=2\"]); print(api.evaluate(run, envs_per_command=2, episode_length_s=2.0)[\"summary\"])'"
 run "train bogus_key=1; test \$? -eq 2"
 echo "$((n-bad)) passed, $bad failed"

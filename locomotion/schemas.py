@@ -31,7 +31,7 @@ def job_dirname(num: int, overrides: str) -> str:
             value = value if float(value).is_integer() else f"{float(value):.4g}"
         except ValueError:
             pass
-        parts.append(f"{key}{eq}{value}".replace("/", "-"))
+        parts.append(re.sub(r"[^\w.=,@-]", "", f"{key}{eq}{value}".replace("/", "-")))  # no quotes, braces, +
     name = f"{num}_{','.join(parts)}" if overrides else str(num)
     if len(name) > 120:
         name = f"{name[:110]}~{hashlib.sha1(name.encode()).hexdigest()[:8]}"

@@ -75,3 +75,13 @@ def test_runs_lists_every_run_oldest_first(runs, capsys):
     assert [r[0].strip() for r in rows] == [str(runs[k]) for k in ("old", "teacher", "student")]
     assert [c.strip() for c in rows[1][1:]] == ["train", "rough_teacher", "go1", "12", "-0.600", "model_11.pt"]
     assert rows[2][2].strip() == "student of outputs/teacher5/run/model_11.pt"
+
+
+def test_a_run_dir_with_override_syntax_in_its_name_is_quoted_for_hydra(runs, tmp_path):
+    """A multirun job dir is named by its overrides (=, commas): `latest` must still compose."""
+    odd = _run(tmp_path, "sweep/1_algo.ppo.gamma=0.98,seed=1", 2, 9_000)
+    (out,) = expand_checkpoint_overrides(["checkpoint=latest"], "evaluate")
+    assert out == f"checkpoint='{odd / 'model_1.pt'}'"
+    from locomotion.schemas import compose
+    assert compose("evaluate", [out]).checkpoint == str(odd / "model_1.pt")
+    assert expand_checkpoint_overrides([f"checkpoint={odd}"], "evaluate") == [out]  # a path with a comma, unsplit

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import csv
 import math
+import re
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -95,7 +96,8 @@ def expand_checkpoint_overrides(argv: list[str], app: str) -> list[str]:
         key, eq, value = a.partition("=")
         bare = key.lstrip("+")
         if eq and bare in keys and value not in ("", "null"):
-            value = ",".join(resolve_checkpoint(v, bare, kind=keys[bare]) for v in value.split(","))
+            values = [value] if Path(value).exists() else value.split(",")  # a path may hold a comma
+            value = ",".join(_quoted(resolve_checkpoint(v, bare, kind=keys[bare])) for v in values)
         out.append(f"{key}{eq}{value}" if eq else a)
     return out
 
@@ -111,6 +113,11 @@ def new_run_dir(app: str, root: str = "outputs") -> Path:
         except FileExistsError:
             continue
     raise RuntimeError(f"no free run dir under {root}/{stamp}")
+
+
+def _quoted(path: str) -> str:
+    """path as a Hydra override value: quoted when it holds what the override grammar reads as syntax."""
+    return path if re.fullmatch(r"[\w./-]+", path) else "'" + path.replace("'", "\\'") + "'"
 
 
 def summary(run: Run) -> dict:
