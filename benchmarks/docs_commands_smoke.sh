@@ -35,7 +35,7 @@ mkdir -p $S/pkg/my_pkg && touch $S/pkg/my_pkg/__init__.py && sed -n '/^# my_pkg\
 run "PYTHONPATH=$S/pkg train '+task.rewards.feet_too_close.func=\"my_pkg.rewards:feet_too_close\"' +task.rewards.feet_too_close.weight=-1 $Q hydra.run.dir=$S/user"
 run "PYTHONPATH=$S/pkg train -m '+task.rewards.feet_too_close.func=\"my_pkg.rewards:feet_too_close\"' +task.rewards.feet_too_close.weight=-1,-10 +task.rewards.feet_too_close.params.min_distance_m=0.2 $Q hydra.sweep.dir=$S/user_sweep"
 run "runs outputs/smoke"
-run "evaluate checkpoint=latest envs_per_command=2 episode_length_s=2 num_threads=1"
+run "PYTHONPATH=$S/pkg evaluate checkpoint=latest envs_per_command=2 episode_length_s=2 num_threads=1"  # latest: the user-term sweep
 run "distill teacher=smoke/teacher resume=latest num_envs=16 max_iterations=3 max_time_min=null num_threads=1 hydra.run.dir=$S/student2"
 run "WANDB_MODE=offline WANDB_DIR=$S train logger=wandb $Q hydra.run.dir=$S/wandb"
 run "train algo.symmetry.enabled=true $Q hydra.run.dir=$S/sym"
