@@ -141,3 +141,23 @@ def test_wandb_without_the_package_is_one_line_saying_how_to_install_it(monkeypa
         validate_train(make_train_cfg(["num_envs=2", "logger=wandb"]))
     msg = str(e.value)
     assert msg.startswith("logger: ") and "pip install wandb" in msg and "\n" not in msg
+
+
+def test_evaluate_at_end_logs_its_table_and_summary_into_the_runs_events(tmp_path, monkeypatch):
+    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+    from locomotion.apps.train import train
+    from locomotion.schemas import make_train_cfg
+    monkeypatch.chdir(tmp_path)
+    cfg = make_train_cfg(["num_envs=8", "algo.num_steps_per_env=4", "max_iterations=2", "max_time_min=null",
+                          "sim.num_threads=1", "torch_threads=1", "export=false", "evaluate_at_end=true"])
+    metric = train(cfg)
+    torch.set_num_threads(1)
+    (run,) = [p.parent for p in (tmp_path / "outputs").rglob("eval_velocity_grid.json")]
+    summary = json.loads((run / "eval_velocity_grid.json").read_text())["summary"]
+    acc = EventAccumulator(str(run), size_guidance={"tensors": 0, "scalars": 0})
+    acc.Reload()
+    (lin,) = acc.Scalars("Eval/lin_vel_error_m_s")
+    assert lin.step == 1 and lin.value == pytest.approx(summary["lin_vel_error_m_s"]) == pytest.approx(metric)
+    (text,) = acc.Tensors("Eval/velocity_grid/text_summary")
+    assert b"| **summary** |" in text.tensor_proto.string_val[0]

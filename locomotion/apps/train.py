@@ -32,6 +32,10 @@ def train(cfg: DictConfig):
     result = evaluate_checkpoint(
         ckpt, envs_per_command=8, num_threads=int(cfg.sim.num_threads), output_json=str(out / "eval_velocity_grid.json")
     )
+    from locomotion.eval.velocity_grid import format_table
+    from locomotion.learn.trackers import log_evaluation
+
+    log_evaluation(out, result["summary"], format_table(result), step=int(ckpt.stem.split("_")[1]))
     value = float(result["summary"][cfg.sweep_metric])
     fall = float(result["summary"]["fall_rate"])
     log.info(f"evaluate: {cfg.sweep_metric} {value:.4f}, fall rate {fall:.3f}")

@@ -2,7 +2,8 @@
 
 rsl-rl builds the writer from the train cfg's `logger` entry; this module chooses it, gives its
 store_config a plain config, puts this project's git state into <run>/git/, and logs a finished training
-video to the writer: TensorBoard (an animated GIF, TensorBoard's video format) and W&B (the MP4)."""
+video to the writer: TensorBoard (an animated GIF, TensorBoard's video format) and W&B (the MP4), and the
+evaluate table of evaluate_at_end into the TensorBoard events."""
 
 from __future__ import annotations
 
@@ -87,3 +88,15 @@ def _gif_summary(tag: str, path: Path):
     h, w = frames[0].height, frames[0].width
     image = Summary.Image(height=h, width=w, colorspace=3, encoded_image_string=buf.getvalue())
     return Summary(value=[Summary.Value(tag=tag, image=image)])
+
+
+def log_evaluation(run_dir: Path, summary: dict, table: str, *, step: int) -> None:
+    """The evaluate table (text) and its summary numbers (Eval/<key>) into the run's TensorBoard events,
+    which every logger writes; after training, when rsl-rl's writer is closed."""
+    from torch.utils.tensorboard import SummaryWriter
+
+    with SummaryWriter(log_dir=str(run_dir)) as w:
+        w.add_text("Eval/velocity_grid", table, global_step=step)
+        for k, v in summary.items():
+            if isinstance(v, (int, float)):
+                w.add_scalar(f"Eval/{k}", float(v), global_step=step)
