@@ -94,7 +94,8 @@ def bounded(default, bound: Bound):
 
 
 def check_bounds(node, key: str = "") -> None:
-    """Every `bounded` field of a (structured) config inside its bound, and no NaN or infinity anywhere."""
+    """Every `bounded` field of a composed (structured) config inside its bound, no key its schema lacks, and
+    no NaN or infinity anywhere. Every app validates a DictConfig, so that is what this walks."""
     from omegaconf import DictConfig, ListConfig, OmegaConf
 
     prefix = f"{key}." if key else ""
@@ -115,18 +116,6 @@ def check_bounds(node, key: str = "") -> None:
                 bounds[name].check(prefix + name, value)
             check_bounds(value, prefix + name)
     elif isinstance(node, ListConfig):
-        for i, value in enumerate(node):
-            check_bounds(value, f"{key}[{i}]")
-    elif is_dataclass(node) and not isinstance(node, type):
-        for f in fields(node):
-            value = getattr(node, f.name)
-            if "bound" in f.metadata:
-                f.metadata["bound"].check(prefix + f.name, value)
-            check_bounds(value, prefix + f.name)
-    elif isinstance(node, dict):
-        for name, value in node.items():
-            check_bounds(value, f"{prefix}{name}")
-    elif isinstance(node, (list, tuple)):
         for i, value in enumerate(node):
             check_bounds(value, f"{key}[{i}]")
     elif isinstance(node, float) and not math.isfinite(node):

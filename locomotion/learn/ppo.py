@@ -93,18 +93,18 @@ PPO_BOUNDS = {
     "desired_kl": POSITIVE,
     "grad_reduce_bucket_mb": POSITIVE,
 }
-_PPO_NONE_OK = {"rnd_cfg", "symmetry_cfg"}  # keywords whose default is None ("off")
 PPO_CHOICES = {"schedule": ("adaptive", "fixed"), "optimizer": ("adam", "adamw", "sgd", "rmsprop")}
 
 
 ACTIVATIONS = ("elu", "selu", "relu", "crelu", "lrelu", "tanh", "sigmoid", "softplus", "gelu", "swish", "mish")
 
 
-def ppo_keys() -> list[str]:
-    """The keywords rsl_rl.algorithms.PPO takes from a config (its constructor's signature)."""
+def ppo_keys() -> dict[str, Any]:
+    """The keywords rsl_rl.algorithms.PPO takes from a config, with their defaults (its constructor's signature)."""
     from rsl_rl.algorithms import PPO
 
-    return [k for k in inspect.signature(PPO.__init__).parameters if k not in _PPO_NOT_SETTABLE]
+    params = inspect.signature(PPO.__init__).parameters
+    return {k: p.default for k, p in params.items() if k not in _PPO_NOT_SETTABLE}
 
 
 def validate_algo(a: AlgoCfg, samples_per_iteration: int) -> None:
@@ -115,7 +115,7 @@ def validate_algo(a: AlgoCfg, samples_per_iteration: int) -> None:
     for k, value in a.ppo.items():
         if k not in known:
             raise ConfigError(f"algo.ppo.{k}", f"not a setting of rsl_rl's PPO; known: {', '.join(sorted(known))}")
-        if value is None and k not in _PPO_NONE_OK:
+        if value is None and known[k] is not None:  # null only where rsl-rl's default is (rnd_cfg: "off")
             raise ConfigError(f"algo.ppo.{k}", "must be set (rsl-rl takes no null here)")
         if k in PPO_BOUNDS:
             PPO_BOUNDS[k].check(f"algo.ppo.{k}", value)

@@ -41,7 +41,8 @@ class Run:
 
 
 def _iteration(p: Path) -> int:
-    return int(p.stem.split("_", 1)[1]) if p.stem.split("_", 1)[1].isdigit() else -1
+    it = p.stem.split("_", 1)[1]
+    return int(it) if it.isdigit() else -1
 
 
 def read_run(path: Path) -> Run | None:
@@ -124,7 +125,7 @@ def summary(run: Run) -> dict:
     """What `runs` shows of a run: task, robot, iterations, and its best training tracking error."""
     cfg = yaml.safe_load((run.path / "config.yaml").read_text()) or {}
     rows = list(csv.DictReader(open(run.path / "metrics.csv"))) if (run.path / "metrics.csv").is_file() else []
-    errs = [float(r[k]) for r in rows for k in ("Metrics/lin_vel_error_m_s",) if r.get(k) not in (None, "")]
+    errs = [float(r.get("Metrics/lin_vel_error_m_s") or "nan") for r in rows]
     best = min((e for e in errs if not math.isnan(e)), default=math.nan)
     task = (cfg.get("task") or {}).get("name", "") if run.kind == "train" else f"student of {cfg.get('teacher', '?')}"
     return {
