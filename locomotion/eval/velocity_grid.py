@@ -8,46 +8,16 @@ import math
 import numpy as np
 import torch
 
+from locomotion.deploy.commands import VELOCITY_GRID, scaled_grid
 from locomotion.eval.envs import eval_env
 from locomotion.learn.policy import reset_policy
 from locomotion.learn.ppo import TrainCfg
 from locomotion.learn.replay import reset_done_envs
 
-# (name, vx m/s, vy m/s, yaw rate rad/s)
-VELOCITY_GRID = [
-    ("stand", 0.0, 0.0, 0.0),
-    ("forward_0.5", 0.5, 0.0, 0.0),
-    ("forward_1.0", 1.0, 0.0, 0.0),
-    ("backward_0.5", -0.5, 0.0, 0.0),
-    ("backward_1.0", -1.0, 0.0, 0.0),
-    ("left_0.5", 0.0, 0.5, 0.0),
-    ("right_0.5", 0.0, -0.5, 0.0),
-    ("turn_left_1.0", 0.0, 0.0, 1.0),
-    ("turn_right_1.0", 0.0, 0.0, -1.0),
-    ("arc_0.5_0.5", 0.5, 0.0, 0.5),
-]
-
-
-def _fmt(x: float) -> str:
-    t = f"{abs(x):.2f}".rstrip("0")
-    return t + "0" if t.endswith(".") else t
-
-
 def velocity_grid(train_cfg: TrainCfg, lin_scale: float | None = None) -> list:
-    """VELOCITY_GRID with its speeds scaled into the trained command range: lin_scale (None: the largest
-    trained |vx| over the grid's 1 m/s, at most 1, so a small robot trained to 0.3 m/s is asked 0.15 and 0.3);
-    yaw rates likewise by the trained |yaw rate| over 1 rad/s. Go1's default recipe gets the grid as written."""
+    """The grid (deploy/commands.py, shared with sim2sim) scaled into the trained command range."""
     c = train_cfg.task.commands
-    if lin_scale is None:
-        lin_scale = min(1.0, max(abs(float(v)) for v in c.lin_vel_x))
-    yaw_scale = min(1.0, max(abs(float(v)) for v in c.ang_vel_z))
-    grid = []
-    for name, vx, vy, wz in VELOCITY_GRID:
-        vx, vy, wz = vx * lin_scale, vy * lin_scale, wz * yaw_scale
-        words = [w for w in name.split("_") if not w[0].isdigit()]
-        values = [v for v in (vx, vy, wz) if v != 0.0]
-        grid.append(("_".join(words + [_fmt(v) for v in values]), vx, vy, wz))
-    return grid
+    return scaled_grid(c.lin_vel_x, c.ang_vel_z, lin_scale)
 
 
 def evaluate_velocity_grid(

@@ -241,8 +241,8 @@ def _distill(cfg: DictConfig, run_dir: Path, t_start: float) -> Path:
         timing_file=run_dir / "timing.txt",
     )
     if dcfg.export:
-        out = run_dir / "exported"
-        runner.export_policy_to_jit(str(out), "student.pt")
-        runner.export_policy_to_onnx(str(out), "student.onnx")
-        log.info(f"exported {out / 'student.pt'} and {out / 'student.onnx'}")
+        from locomotion.learn.export import export_policy, policy_metadata
+
+        paths = export_policy(runner.alg.get_policy(), run_dir / "exported", policy_metadata(env, runner.resolved_cfg or {}), name="student")
+        log.info(f"exported {paths['pt']} and {paths['onnx']} (metadata: {paths['json']})")
     return run_dir

@@ -1,41 +1,225 @@
-"""Export a trained policy, observation normalizer included, as TorchScript and ONNX (dynamic batch)."""
+"""Export a trained policy as a self-describing file pair: TorchScript and ONNX with a dynamic batch, and the
+metadata a runner outside this env needs (docs/deploy.md). One path for every policy kind:
+
+  mlp      obs [batch, D] -> actions [batch, A]
+  gru      obs, h_in [layers, batch, H] -> actions, h_out        (the recurrent DAgger student)
+  lstm     obs, h_in, c_in -> actions, h_out, c_out
+
+The metadata (`policy.json` beside the model, and the same JSON under the ONNX metadata_props key
+`locomotion_policy`) names the observation terms in order with their columns, scales, clips and params,
+the joints in action order, the homing pose, the action's kind/scale/clip, kp/kd and effort limits, the
+physics timestep and decimation, the height-scan pattern, the command layout and the training config's hash.
+"""
 
 from __future__ import annotations
 
 import copy
+import hashlib
+import json
 from pathlib import Path
 
 import torch
+from omegaconf import OmegaConf
+
+METADATA_KEY = "locomotion_policy"
+FORMAT = "locomotion-policy/1"
+COMMAND_LAYOUT = ["lin_vel_x_m_s", "lin_vel_y_m_s", "ang_vel_z_rad_s"]  # velocity_command's columns, base frame
 
 
-class _Policy(torch.nn.Module):
-    """obs (B, D) -> deterministic actions (B, A): normalizer, MLP, mean head."""
+def _recurrent(model) -> str | None:
+    rnn = getattr(getattr(model, "rnn", None), "rnn", None)
+    if isinstance(rnn, torch.nn.LSTM):
+        return "lstm"
+    if isinstance(rnn, torch.nn.GRU):
+        return "gru"
+    return None
 
-    def __init__(self, actor):
+
+def _deterministic_head(model) -> torch.nn.Module:
+    dist = getattr(model, "distribution", None)
+    return dist.as_deterministic_output_module() if dist is not None else torch.nn.Identity()
+
+
+class _Mlp(torch.nn.Module):
+    def __init__(self, model):
         super().__init__()
-        # only these two: the distribution holds non-leaf tensors from the last update
-        self.normalizer = copy.deepcopy(actor.obs_normalizer).cpu().eval()
-        self.mlp = copy.deepcopy(actor.mlp).cpu().eval()
+        # only these: the model's distribution holds non-leaf tensors from the last update
+        self.normalizer = copy.deepcopy(model.obs_normalizer).cpu().eval()
+        self.mlp = copy.deepcopy(model.mlp).cpu().eval()
+        self.head = _deterministic_head(model)
 
     def forward(self, obs: torch.Tensor) -> torch.Tensor:
-        return self.mlp(self.normalizer(obs))
+        return self.head(self.mlp(self.normalizer(obs)))
 
 
-def export_policy(actor, obs_dim: int, out_dir: str | Path) -> dict:
-    """Writes policy.pt (TorchScript) and policy.onnx (input 'obs' [batch, D], output 'actions')."""
+class _Gru(_Mlp):
+    def __init__(self, model):
+        super().__init__(model)
+        self.rnn = copy.deepcopy(model.rnn.rnn).cpu().eval()
+
+    def forward(self, obs: torch.Tensor, h_in: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        x, h = self.rnn(self.normalizer(obs).unsqueeze(0), h_in)
+        return self.head(self.mlp(x.squeeze(0))), h
+
+
+class _Lstm(_Gru):
+    def forward(  # type: ignore[override]
+        self, obs: torch.Tensor, h_in: torch.Tensor, c_in: torch.Tensor
+    ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        x, (h, c) = self.rnn(self.normalizer(obs).unsqueeze(0), (h_in, c_in))
+        return self.head(self.mlp(x.squeeze(0))), h, c
+
+
+def _io(kind: str) -> tuple[list[str], list[str]]:
+    state = {"mlp": [], "gru": ["h"], "lstm": ["h", "c"]}[kind]
+    return ["obs"] + [f"{s}_in" for s in state], ["actions"] + [f"{s}_out" for s in state]
+
+
+def config_hash(cfg) -> str:
+    """sha256 of the resolved training config's YAML: two exports of one run share it."""
+    text = OmegaConf.to_yaml(OmegaConf.create(OmegaConf.to_container(OmegaConf.create(cfg), resolve=True)))
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def policy_metadata(env, run_config: dict, *, group: str = "policy") -> dict:
+    """What the policy reads and drives, from the env it acts in (its EnvCfg: robot, sim, task, terrain);
+    run_config (the resolved config a checkpoint stores) gives the hash."""
+    import mujoco
+
+    cfg = env.cfg
+    om = env.obs_manager
+    if not om.groups:
+        env.get_observations()
+    t = cfg.task
+    terms = []
+    for name, func, params, dim in om.groups[group][0]:
+        tc = env.cfg.task.observations[group].terms[name]
+        terms.append(
+            {
+                "name": name,
+                "func": tc.func or name,
+                "dim": int(dim),
+                "scale": float(tc.scale),
+                "clip": None if tc.clip is None else float(tc.clip),
+                "params": OmegaConf.to_container(OmegaConf.create(dict(tc.params)), resolve=True),
+            }
+        )
+    info, model, a = env.info, env.model, env.action_term
+    ctrl_limited = model.actuator_ctrllimited[info.actuator_ids].astype(bool)
+    ctrl_range = [model.actuator_ctrlrange[i].tolist() if lim else None for i, lim in zip(info.actuator_ids, ctrl_limited)]
+    rings = None
+    for term in terms:
+        if term["func"] in ("height_scan_feet", "height_scan_feet_noisy"):
+            from locomotion.sensors.height_scan import DEFAULT_RINGS
+
+            rings = [list(r) for r in (term["params"].get("rings") or DEFAULT_RINGS)]
+    terminations = OmegaConf.to_container(OmegaConf.create(dict(t.terminations)), resolve=True)
+    terrain = None
+    if cfg.terrain.kind == "grid":
+        from locomotion.envcfg import terrain_config
+
+        terrain = terrain_config(cfg.terrain).to_dict()
+    r = cfg.robot
+    return {
+        "format": FORMAT,
+        "observation": {"dim": sum(x["dim"] for x in terms), "terms": terms},
+        "action": {
+            "kind": t.actions.kind,
+            "dim": int(a.dim),
+            "scale": float(getattr(a, "scale", 1.0)),
+            "clip": float(t.actions.clip),
+            "target": "homing + scale * clip(action)" if t.actions.kind == "joint_position" else t.actions.kind,
+        },
+        "robot": {
+            "name": r.name,
+            "mjcf": str(r.mjcf),
+            "base_body": r.base_body,
+            "foot_bodies": list(r.foot_bodies),
+            "termination_contact_bodies": list(r.termination_contact_bodies),
+            "joint_names": list(info.joint_names),
+            "homing_pose_rad": info.default_joint_pos.tolist(),
+            "kp_nm_per_rad": info.kp.tolist(),
+            "kd_nm_s_per_rad": info.kd.tolist(),
+            "effort_limit_nm": [None if v == float("inf") else float(v) for v in info.effort_limits],
+            "target_range_rad": ctrl_range,
+            "init_base_height_m": float(r.init_base_height_m),
+            "nominal_base_height_m": float(r.nominal_base_height_m),
+        },
+        "physics": {
+            "timestep_s": float(cfg.sim.timestep_s),
+            "decimation": int(cfg.sim.decimation),
+            "control_period_s": float(cfg.sim.timestep_s * cfg.sim.decimation),
+            "solver_iterations": int(cfg.sim.solver_iterations),
+            "ls_iterations": int(cfg.sim.ls_iterations),
+            "cone": mujoco.mjtCone(model.opt.cone).name.removeprefix("mjCONE_").lower(),
+            "integrator": mujoco.mjtIntegrator(model.opt.integrator).name.removeprefix("mjINT_").lower(),
+            "ground_friction": [1.0, 0.005, 0.0001],
+        },
+        "height_scan": None if rings is None else {"pattern": "star", "rings_m_count": rings, "frame": "yaw-aligned, around each foot"},
+        "command": {
+            "layout": COMMAND_LAYOUT,
+            "lin_vel_x_m_s": list(t.commands.lin_vel_x),
+            "lin_vel_y_m_s": list(t.commands.lin_vel_y),
+            "ang_vel_z_rad_s": list(t.commands.ang_vel_z),
+        },
+        "terminations": terminations,
+        "terrain": terrain,
+        "config_sha256": config_hash(run_config),
+    }
+
+
+def export_policy(model, out_dir: str | Path, metadata: dict, *, name: str = "policy") -> dict:
+    """Writes <name>.pt (TorchScript), <name>.onnx and <name>.json into out_dir; returns their paths."""
+    import onnx
+
+    kind = _recurrent(model) or "mlp"
+    module = {"mlp": _Mlp, "gru": _Gru, "lstm": _Lstm}[kind](model).eval()
+    inputs, outputs = _io(kind)
+    obs_dim = int(metadata["observation"]["dim"])
+    dummy = [torch.zeros(1, obs_dim)]
+    if kind != "mlp":
+        rnn = module.rnn
+        dummy += [torch.zeros(rnn.num_layers, 1, rnn.hidden_size) for _ in inputs[1:]]
+        metadata = {**metadata, "recurrent": {"kind": kind, "layers": rnn.num_layers, "hidden": rnn.hidden_size}}
+    else:
+        metadata = {**metadata, "recurrent": None}
+    metadata = {**metadata, "policy": {"kind": kind, "inputs": inputs, "outputs": outputs}}
+    with torch.no_grad():
+        expect = module(*dummy)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    module = _Policy(actor)
-    torch.jit.script(module).save(str(out / "policy.pt"))
-    dummy = torch.zeros(1, obs_dim)
+    paths = {k: out / f"{name}.{k}" for k in ("pt", "onnx", "json")}
+    torch.jit.script(module).save(str(paths["pt"]))
+    batch_axis = {n: ({1: "batch"} if n[0] in "hc" and n != "obs" else {0: "batch"}) for n in inputs + outputs}
     torch.onnx.export(
         module,
-        (dummy,),
-        str(out / "policy.onnx"),
-        input_names=["obs"],
-        output_names=["actions"],
-        dynamic_axes={"obs": {0: "batch"}, "actions": {0: "batch"}},
+        tuple(dummy),
+        str(paths["onnx"]),
+        input_names=inputs,
+        output_names=outputs,
+        dynamic_axes=batch_axis,
         opset_version=17,
         dynamo=False,
     )
-    return {"torchscript": str(out / "policy.pt"), "onnx": str(out / "policy.onnx")}
+    text = json.dumps(metadata, indent=1)
+    proto = onnx.load(str(paths["onnx"]))
+    entry = proto.metadata_props.add()
+    entry.key, entry.value = METADATA_KEY, text
+    onnx.save(proto, str(paths["onnx"]))
+    paths["json"].write_text(text + "\n")
+    del expect
+    return {k: str(v) for k, v in paths.items()}
+
+
+def export_checkpoint(checkpoint: str | Path, out_dir: str | Path | None = None) -> dict:
+    """A checkpoint (train or distill) exported with its metadata; out_dir default: <run dir>/exported."""
+    from locomotion.learn.policy import load_checkpoint
+
+    from locomotion.learn import checkpoints
+
+    policy, _, env = load_checkpoint(checkpoint, with_env=True)
+    out = Path(out_dir) if out_dir is not None else Path(checkpoint).parent / "exported"
+    ckpt = checkpoints.read_checkpoint(checkpoint)
+    name = "student" if "student_state_dict" in ckpt else "policy"
+    run_config = OmegaConf.to_container(checkpoints.run_config_node(checkpoint), resolve=True)
+    return export_policy(policy, out, policy_metadata(env, run_config), name=name)

@@ -42,8 +42,9 @@ def reset_policy(policy) -> None:
         policy.reset()
 
 
-def load_checkpoint(checkpoint: str | Path):
-    """(policy, train_cfg) of a checkpoint: its typed training config, and its policy on a one-env probe."""
+def load_checkpoint(checkpoint: str | Path, *, with_env: bool = False):
+    """(policy, train_cfg) of a checkpoint: its typed training config, and its policy on a one-env probe
+    (with_env: (policy, train_cfg, probe env))."""
     import copy
 
     from locomotion.env import LocomotionEnv
@@ -51,4 +52,6 @@ def load_checkpoint(checkpoint: str | Path):
     train_cfg = run_config(checkpoint)
     probe_cfg = copy.deepcopy(train_cfg)
     probe_cfg.num_envs = 1
-    return load_policy(checkpoint, LocomotionEnv(probe_cfg), train_cfg), train_cfg
+    env = LocomotionEnv(probe_cfg)
+    policy = load_policy(checkpoint, env, train_cfg)
+    return (policy, train_cfg, env) if with_env else (policy, train_cfg)

@@ -290,9 +290,8 @@ def _train(cfg: DictConfig, run_dir: Path, rank: int, world: int, t_start: float
     if rank != 0:
         return run_dir
     if typed.export:
-        from locomotion.learn.export import export_policy
+        from locomotion.learn.export import export_policy, policy_metadata
 
-        obs_dim = env.get_observations()["policy"].shape[-1]
-        paths = export_policy(runner.alg.get_policy(), obs_dim, run_dir / "exported")
-        log.info(f"exported {paths['torchscript']} and {paths['onnx']}")
+        paths = export_policy(runner.alg.get_policy(), run_dir / "exported", policy_metadata(env, runner.resolved_cfg or {}))
+        log.info(f"exported {paths['pt']} and {paths['onnx']} (metadata: {paths['json']})")
     return run_dir

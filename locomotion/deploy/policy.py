@@ -1,0 +1,99 @@
+"""An exported policy: its ONNX session, its metadata, and its recurrent state per robot."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from locomotion.errors import ConfigError
+
+METADATA_KEY = "locomotion_policy"  # learn/export.py writes it (this module must not import that one)
+FORMAT = "locomotion-policy/1"
+REQUIRED = ("observation", "action", "robot", "physics", "policy")
+
+
+def _read_metadata(path: Path, session, key: str) -> dict:
+    text = session.get_modelmeta().custom_metadata_map.get(METADATA_KEY)
+    side = path.with_suffix(".json")
+    if text is None and side.is_file():
+        text = side.read_text()
+    if text is None:
+        raise ConfigError(key, f"{path} carries no {METADATA_KEY!r} metadata and there is no {side.name} beside it")
+    try:
+        meta = json.loads(text)
+    except json.JSONDecodeError as e:
+        raise ConfigError(key, f"{path}: its metadata is not JSON ({e.msg} at {e.pos})") from None
+    if meta.get("format") != FORMAT:
+        raise ConfigError(key, f"{path}: metadata format {meta.get('format')!r}, this runner reads {FORMAT!r}")
+    missing = [k for k in REQUIRED if k not in meta]
+    if missing:
+        raise ConfigError(key, f"{path}: metadata lacks {', '.join(missing)}")
+    return meta
+
+
+class OnnxPolicy:
+    """obs (B, D) float32 -> actions (B, A); a recurrent policy keeps one state per robot (reset(ids))."""
+
+    def __init__(self, path: str | Path, *, key: str = "policy", threads: int = 1):
+        import onnxruntime as ort
+
+        self.path = Path(path)
+        if not self.path.is_file():
+            raise ConfigError(key, f"file not found: {self.path}")
+        opts = ort.SessionOptions()
+        opts.intra_op_num_threads, opts.inter_op_num_threads = threads, 1
+        opts.log_severity_level = 3
+        try:
+            self.session = ort.InferenceSession(str(self.path), opts, providers=["CPUExecutionProvider"])
+        except Exception as e:
+            raise ConfigError(key, f"{self.path} is not an ONNX model ({str(e).splitlines()[0][:200]})") from None
+        self.meta = _read_metadata(self.path, self.session, key)
+        self._check_model(key)
+        self.obs_dim = int(self.meta["observation"]["dim"])
+        self.action_dim = int(self.meta["action"]["dim"])
+        rec = self.meta.get("recurrent")
+        self.state_shape = None if not rec else (int(rec["layers"]), int(rec["hidden"]))
+        self.state: list[np.ndarray] = []
+
+    def _check_model(self, key: str) -> None:
+        """The metadata must describe this model: its input and output names and widths."""
+        m = self.meta
+        names_in = [i.name for i in self.session.get_inputs()]
+        names_out = [o.name for o in self.session.get_outputs()]
+        if names_in != m["policy"]["inputs"] or names_out != m["policy"]["outputs"]:
+            raise ConfigError(
+                key, f"{self.path}: model inputs/outputs {names_in}/{names_out}, metadata says "
+                f"{m['policy']['inputs']}/{m['policy']['outputs']}"
+            )
+        d_obs = self.session.get_inputs()[0].shape[-1]
+        d_act = self.session.get_outputs()[0].shape[-1]
+        dims = sum(int(t["dim"]) for t in m["observation"]["terms"])
+        if d_obs != m["observation"]["dim"] or dims != d_obs:
+            raise ConfigError(key, f"{self.path}: model takes {d_obs} observations, its metadata lists {dims}")
+        if d_act != m["action"]["dim"] or d_act != len(m["robot"]["joint_names"]):
+            raise ConfigError(
+                key, f"{self.path}: model gives {d_act} actions, metadata has {len(m['robot']['joint_names'])} joints"
+            )
+
+    def start(self, num_robots: int) -> None:
+        """A clear recurrent state for num_robots robots."""
+        self.num_robots = num_robots
+        if self.state_shape is not None:
+            layers, hidden = self.state_shape
+            n = len(self.meta["policy"]["inputs"]) - 1
+            self.state = [np.zeros((layers, num_robots, hidden), np.float32) for _ in range(n)]
+
+    def reset(self, ids) -> None:
+        for s in self.state:
+            s[:, ids] = 0.0
+
+    def __call__(self, obs: np.ndarray) -> np.ndarray:
+        feed = {"obs": np.asarray(obs, np.float32)}
+        names = self.meta["policy"]["inputs"]
+        feed.update({n: s for n, s in zip(names[1:], self.state, strict=True)})
+        out = self.session.run(None, feed)
+        if self.state:
+            self.state = [np.ascontiguousarray(o) for o in out[1:]]
+        return out[0]
