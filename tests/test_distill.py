@@ -142,7 +142,7 @@ def test_distill_trains_resumes_evaluates_and_exports_a_recurrent_student(teache
         assert torch.equal(seen, clean) == (scale == 0.0)
 
     # the exported student against torch over a 100-step rollout, hidden state carried by the caller, across an
-    # episode reset at step 50: the deployment resets its memory (ONNX: h = 0, TorchScript: reset()) as torch does
+    # episode reset at step 50: the deployment resets its memory (h = 0, ONNX and TorchScript alike) as torch does
     from locomotion.env import LocomotionEnv
     cfg = run_config(run / "model_1.pt")
     cfg.num_envs, cfg.sim.num_threads = 1, 1
@@ -151,6 +151,7 @@ def test_distill_trains_resumes_evaluates_and_exports_a_recurrent_student(teache
     sess = ort.InferenceSession(str(run / "exported/student.onnx"))
     ts = torch.jit.load(str(run / "exported/student.pt"))
     h = np.zeros((1, 1, 256), dtype=np.float32)
+    h_ts = torch.zeros(1, 1, 256)
     obs = env.get_observations()
     with torch.inference_mode():
         for k in range(100):
@@ -158,8 +159,8 @@ def test_distill_trains_resumes_evaluates_and_exports_a_recurrent_student(teache
                 env.place(torch.arange(1), torch.zeros(1, 2), torch.zeros(1))  # a new episode
                 obs = env.get_observations()
                 policy.reset()
-                ts.reset()
                 h = np.zeros_like(h)
+                h_ts = torch.zeros(1, 1, 256)
                 fresh = policy(obs).clone()
                 policy.reset()
             ref = policy(obs)
@@ -167,5 +168,6 @@ def test_distill_trains_resumes_evaluates_and_exports_a_recurrent_student(teache
                 torch.testing.assert_close(ref, fresh)  # the memory of the first episode is gone
             a_onnx, h = sess.run(["actions", "h_out"], {"obs": obs["policy"].numpy(), "h_in": h})
             np.testing.assert_allclose(a_onnx, ref.numpy(), rtol=1e-4, atol=1e-4)
-            np.testing.assert_allclose(ts(obs["policy"]).numpy(), ref.numpy(), rtol=1e-4, atol=1e-4)
+            a_ts, h_ts = ts(obs["policy"], h_ts)
+            np.testing.assert_allclose(a_ts.numpy(), ref.numpy(), rtol=1e-4, atol=1e-4)
             obs, *_ = env.step(ref)

@@ -44,10 +44,14 @@ def scaled_grid(lin_vel_x_range, ang_vel_z_range, lin_scale: float | None = None
 # key -> (command index, step); GLFW key codes (what mujoco.viewer's key_callback receives)
 KEY_UP, KEY_DOWN, KEY_LEFT, KEY_RIGHT, KEY_SPACE = 265, 264, 263, 262, 32
 TELEOP_KEYS = {
-    KEY_UP: (0, +1), ord("W"): (0, +1),
-    KEY_DOWN: (0, -1), ord("S"): (0, -1),
-    KEY_LEFT: (1, +1), ord("A"): (1, +1),
-    KEY_RIGHT: (1, -1), ord("D"): (1, -1),
+    KEY_UP: (0, +1),
+    ord("W"): (0, +1),
+    KEY_DOWN: (0, -1),
+    ord("S"): (0, -1),
+    KEY_LEFT: (1, +1),
+    ord("A"): (1, +1),
+    KEY_RIGHT: (1, -1),
+    ord("D"): (1, -1),
     ord("Q"): (2, +1),
     ord("E"): (2, -1),
 }

@@ -113,8 +113,9 @@ class ObservationBuilder:
         bad = [t["func"] for t in self.terms if t["func"] not in self.SUPPORTED]
         if bad:
             raise ConfigError(
-                key, f"observation term(s) {', '.join(bad)} cannot be built outside the training env; "
-                f"this runner builds: {', '.join(self.SUPPORTED)}"
+                key,
+                f"observation term(s) {', '.join(bad)} cannot be built outside the training env; "
+                f"this runner builds: {', '.join(self.SUPPORTED)}",
             )
         self.homing = np.asarray(meta["robot"]["homing_pose_rad"], float)
         rings = (meta.get("height_scan") or {}).get("rings_m_count")

@@ -64,8 +64,9 @@ class OnnxPolicy:
         names_out = [o.name for o in self.session.get_outputs()]
         if names_in != m["policy"]["inputs"] or names_out != m["policy"]["outputs"]:
             raise ConfigError(
-                key, f"{self.path}: model inputs/outputs {names_in}/{names_out}, metadata says "
-                f"{m['policy']['inputs']}/{m['policy']['outputs']}"
+                key,
+                f"{self.path}: model inputs/outputs {names_in}/{names_out}, metadata says "
+                f"{m['policy']['inputs']}/{m['policy']['outputs']}",
             )
         d_obs = self.session.get_inputs()[0].shape[-1]
         d_act = self.session.get_outputs()[0].shape[-1]

@@ -34,8 +34,9 @@ class Sim2Sim:
             raise ConfigError("policy", f"action kind {meta['action']['kind']!r}: this runner drives joint_position")
         self.policy, self.meta, self.terrain = policy, meta, terrain
         self.physics = resolve_physics(meta, physics or PhysicsOptions())
-        self.model, self.index = build_world(meta, self.physics, mjcf=mjcf, joint_map=joint_map, body_map=body_map,
-                                             terrain=terrain)
+        self.model, self.index = build_world(
+            meta, self.physics, mjcf=mjcf, joint_map=joint_map, body_map=body_map, terrain=terrain
+        )
         self.decimation = int(self.physics["decimation"])
         self.control_dt = self.decimation * float(self.physics["timestep_s"])
         self.n = num_robots
@@ -86,7 +87,9 @@ class Sim2Sim:
         self._restarted[:] = False
         x = self.obs.compute(self.state, command, self.action)
         if x.shape[1] != self.policy.obs_dim:
-            raise ConfigError("policy", f"built {x.shape[1]} observation columns, the policy takes {self.policy.obs_dim}")
+            raise ConfigError(
+                "policy", f"built {x.shape[1]} observation columns, the policy takes {self.policy.obs_dim}"
+            )
         return x
 
     def step(self, command: np.ndarray) -> np.ndarray:

@@ -109,12 +109,16 @@ def build_world(
     have = {j.name for j in spec.joints if j.name}
     missing = [j for j in joints if j not in have]
     if missing:
-        raise ConfigError("mjcf", f"{path.name} has no joint {', '.join(missing)} that the policy drives (joint_map= renames)")
+        raise ConfigError(
+            "mjcf", f"{path.name} has no joint {', '.join(missing)} that the policy drives (joint_map= renames)"
+        )
     bodies = {b.name for b in spec.bodies if b.name}
     wanted = [r["base_body"], *r["foot_bodies"], *r["termination_contact_bodies"]]
     missing = [b for b in (bmap.get(b, b) for b in wanted) if b not in bodies]
     if missing:
-        raise ConfigError("mjcf", f"{path.name} has no body {', '.join(missing)} that the policy needs (body_map= renames)")
+        raise ConfigError(
+            "mjcf", f"{path.name} has no body {', '.join(missing)} that the policy needs (body_map= renames)"
+        )
     base = spec.body(bmap.get(r["base_body"], r["base_body"]))
     if not any(j.type == mujoco.mjtJoint.mjJNT_FREE for j in base.joints):
         base.add_freejoint()
@@ -144,8 +148,11 @@ def build_world(
 
     jids = [model.joint(j).id for j in joints]
     act = np.array([model.actuator(f"pd_{j}").id for j in joints])
-    free = next(i for i in range(model.njnt) if model.jnt_type[i] == mujoco.mjtJoint.mjJNT_FREE
-                and model.jnt_bodyid[i] == model.body(base.name).id)
+    free = next(
+        i
+        for i in range(model.njnt)
+        if model.jnt_type[i] == mujoco.mjtJoint.mjJNT_FREE and model.jnt_bodyid[i] == model.body(base.name).id
+    )
     lo = np.full(len(joints), -np.inf)
     hi = np.full(len(joints), np.inf)
     for i, rng in enumerate(r.get("target_range_rad") or [None] * len(joints)):

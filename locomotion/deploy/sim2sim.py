@@ -15,7 +15,7 @@ from __future__ import annotations
 import json
 import logging
 import math
-import sys
+
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -95,8 +95,14 @@ def velocity_grid(policy: OnnxPolicy, cfg: Sim2SimCfg) -> dict:
     c = policy.meta["command"]
     grid = scaled_grid(c["lin_vel_x_m_s"], c["ang_vel_z_rad_s"], cfg.command_scale)
     m = cfg.robots_per_command
-    sim = Sim2Sim(policy, m * len(grid), physics=physics_options(cfg), mjcf=cfg.mjcf, joint_map=cfg.joint_map,
-                  body_map=cfg.body_map)
+    sim = Sim2Sim(
+        policy,
+        m * len(grid),
+        physics=physics_options(cfg),
+        mjcf=cfg.mjcf,
+        joint_map=cfg.joint_map,
+        body_map=cfg.body_map,
+    )
     cmd = np.repeat(np.array([g[1:] for g in grid], float), m, 0)
     steps, settle = round(cfg.episode_length_s / sim.control_dt), round(cfg.settle_s / sim.control_dt)
     lin, yaw, count = np.zeros(sim.n), np.zeros(sim.n), 0
@@ -120,7 +126,10 @@ def velocity_grid(policy: OnnxPolicy, cfg: Sim2SimCfg) -> dict:
         k = int(ok.sum()) * count
         rows.append(
             {
-                "command": name, "vx": vx, "vy": vy, "yaw_rate": wz,
+                "command": name,
+                "vx": vx,
+                "vy": vy,
+                "yaw_rate": wz,
                 "lin_vel_error_m_s": float(lin[sl][ok].sum() / k) if k else math.nan,
                 "yaw_rate_error_rad_s": float(yaw[sl][ok].sum() / k) if k else math.nan,
                 "fall_rate": float(sim.fallen[sl].mean()),
@@ -144,8 +153,17 @@ def stairs_terrain(meta: dict, step_height_m: float):
     base = dict(meta.get("terrain") or {})
     params = dict((base.get("params") or {}).get("pyramid_stairs") or {})
     params.update(step_height_min_m=step_height_m, step_height_max_m=step_height_m)
-    base.update(kind="grid", num_rows=1, num_cols=1, border_m=4.0, proportions={"pyramid_stairs": 1.0},
-                params={"pyramid_stairs": params}, seed=7, curriculum=False, difficulty_range=[0.0, 0.0])
+    base.update(
+        kind="grid",
+        num_rows=1,
+        num_cols=1,
+        border_m=4.0,
+        proportions={"pyramid_stairs": 1.0},
+        params={"pyramid_stairs": params},
+        seed=7,
+        curriculum=False,
+        difficulty_range=[0.0, 0.0],
+    )
     return TerrainGrid(TerrainConfig.from_dict(base))
 
 
@@ -155,8 +173,15 @@ def stairs(policy: OnnxPolicy, cfg: Sim2SimCfg, *, up: bool) -> dict:
     for h in cfg.step_heights_m:
         terrain = stairs_terrain(policy.meta, h)
         m = cfg.robots_per_command
-        sim = Sim2Sim(policy, m, physics=physics_options(cfg), mjcf=cfg.mjcf, joint_map=cfg.joint_map,
-                      body_map=cfg.body_map, terrain=terrain)
+        sim = Sim2Sim(
+            policy,
+            m,
+            physics=physics_options(cfg),
+            mjcf=cfg.mjcf,
+            joint_map=cfg.joint_map,
+            body_map=cfg.body_map,
+            terrain=terrain,
+        )
         centre = terrain.origins_w[0, 0, :2]
         top = float(terrain.height_range[1])
         rng = np.random.default_rng(cfg.seed)
@@ -214,20 +239,28 @@ def format_table(result: dict, scenario: str) -> str:
     if scenario == "velocity_grid":
         lines = ["| command | lin err (m/s) | yaw err (rad/s) | falls |", "|---|---|---|---|"]
         for r in result["rows"]:
-            lines.append(f"| {r['command']} | {r['lin_vel_error_m_s']:.3f} | {r['yaw_rate_error_rad_s']:.3f} | "
-                         f"{100 * r['fall_rate']:.1f} % |")
+            lines.append(
+                f"| {r['command']} | {r['lin_vel_error_m_s']:.3f} | {r['yaw_rate_error_rad_s']:.3f} | "
+                f"{100 * r['fall_rate']:.1f} % |"
+            )
         s = result["summary"]
-        lines.append(f"| **summary** | {s['lin_vel_error_m_s']:.3f} | {s['yaw_rate_error_rad_s']:.3f} | "
-                     f"{100 * s['fall_rate']:.1f} % |")
+        lines.append(
+            f"| **summary** | {s['lin_vel_error_m_s']:.3f} | {s['yaw_rate_error_rad_s']:.3f} | "
+            f"{100 * s['fall_rate']:.1f} % |"
+        )
     else:
         lines = ["| row | success | falls | median time to goal (s) | robots |", "|---|---|---|---|---|"]
         for r in result["rows"]:
-            lines.append(f"| {r['row']} | {100 * r['success_rate']:.1f} % | {100 * r['fall_rate']:.1f} % | "
-                         f"{r['time_to_goal_s']:.2f} | {r['robots']} |")
+            lines.append(
+                f"| {r['row']} | {100 * r['success_rate']:.1f} % | {100 * r['fall_rate']:.1f} % | "
+                f"{r['time_to_goal_s']:.2f} | {r['robots']} |"
+            )
     p = result["physics"]
-    lines.append(f"\nphysics: dt {p['timestep_s'] * 1000:g} ms x {p['decimation']}, {p['cone']} cones, "
-                 f"{p['integrator']}, {p['solver_iterations']}/{p['ls_iterations']} iterations, "
-                 f"friction {p['ground_friction'][0]:g}")
+    lines.append(
+        f"\nphysics: dt {p['timestep_s'] * 1000:g} ms x {p['decimation']}, {p['cone']} cones, "
+        f"{p['integrator']}, {p['solver_iterations']}/{p['ls_iterations']} iterations, "
+        f"friction {p['ground_friction'][0]:g}"
+    )
     return "\n".join(lines)
 
 
@@ -264,23 +297,9 @@ def run(cfg: Sim2SimCfg) -> dict:
 
 
 def main() -> None:
-    """The command line: Hydra-style key=value overrides onto Sim2SimCfg (no training code imported)."""
-    from omegaconf import OmegaConf
+    from locomotion.deploy.cli import run_cli
 
-    logging.basicConfig(level=logging.INFO, format="%(message)s")
-    try:
-        cli = OmegaConf.from_dotlist(sys.argv[1:])
-        cfg = OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(Sim2SimCfg), cli))
-        assert isinstance(cfg, Sim2SimCfg)
-        run(cfg)
-    except ConfigError as e:
-        print(f"error: {e}", file=sys.stderr)
-        sys.exit(2)
-    except Exception as e:  # OmegaConf's: an unknown key or a bad type, named
-        if type(e).__module__.startswith("omegaconf"):
-            print(f"error: {str(e).splitlines()[0]}", file=sys.stderr)
-            sys.exit(2)
-        raise
+    run_cli(Sim2SimCfg, run)
 
 
 if __name__ == "__main__":

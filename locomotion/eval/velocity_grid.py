@@ -14,6 +14,7 @@ from locomotion.learn.policy import reset_policy
 from locomotion.learn.ppo import TrainCfg
 from locomotion.learn.replay import reset_done_envs
 
+
 def velocity_grid(train_cfg: TrainCfg, lin_scale: float | None = None) -> list:
     """The grid (deploy/commands.py, shared with sim2sim) scaled into the trained command range."""
     c = train_cfg.task.commands

@@ -92,7 +92,7 @@ def policy_metadata(env, run_config: dict, *, group: str = "policy") -> dict:
         env.get_observations()
     t = cfg.task
     terms = []
-    for name, func, params, dim in om.groups[group][0]:
+    for name, _, _, dim in om.groups[group][0]:
         tc = env.cfg.task.observations[group].terms[name]
         terms.append(
             {
@@ -106,7 +106,9 @@ def policy_metadata(env, run_config: dict, *, group: str = "policy") -> dict:
         )
     info, model, a = env.info, env.model, env.action_term
     ctrl_limited = model.actuator_ctrllimited[info.actuator_ids].astype(bool)
-    ctrl_range = [model.actuator_ctrlrange[i].tolist() if lim else None for i, lim in zip(info.actuator_ids, ctrl_limited)]
+    ctrl_range = [
+        model.actuator_ctrlrange[i].tolist() if lim else None for i, lim in zip(info.actuator_ids, ctrl_limited, strict=True)
+    ]
     rings = None
     for term in terms:
         if term["func"] in ("height_scan_feet", "height_scan_feet_noisy"):
@@ -155,7 +157,9 @@ def policy_metadata(env, run_config: dict, *, group: str = "policy") -> dict:
             "integrator": mujoco.mjtIntegrator(model.opt.integrator).name.removeprefix("mjINT_").lower(),
             "ground_friction": [1.0, 0.005, 0.0001],
         },
-        "height_scan": None if rings is None else {"pattern": "star", "rings_m_count": rings, "frame": "yaw-aligned, around each foot"},
+        "height_scan": None
+        if rings is None
+        else {"pattern": "star", "rings_m_count": rings, "frame": "yaw-aligned, around each foot"},
         "command": {
             "layout": COMMAND_LAYOUT,
             "lin_vel_x_m_s": list(t.commands.lin_vel_x),

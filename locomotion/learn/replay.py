@@ -21,37 +21,12 @@ import mujoco
 import numpy as np
 import torch
 
+from locomotion.deploy.rerun_geoms import geom_archetype as _geom_archetype
+from locomotion.deploy.rerun_geoms import wxyz_to_xyzw as _wxyz_to_xyzw
+
 FORCE_ARROW_M_PER_N = 0.002
 SCALAR_CHUNK_STEPS = 250  # policy steps of scalars buffered per send_columns (5 s at 50 Hz)
 VELOCITY_SERIES = ("vx_cmd", "vx", "vy_cmd", "vy", "yaw_rate_cmd", "yaw_rate")
-
-
-def _wxyz_to_xyzw(q):
-    return [float(q[1]), float(q[2]), float(q[3]), float(q[0])]
-
-
-def _geom_archetype(rr, model, g):
-    t, size = model.geom_type[g], model.geom_size[g]
-    color = (np.clip(model.geom_rgba[g], 0, 1) * 255).astype(np.uint8)
-    if t == mujoco.mjtGeom.mjGEOM_BOX:
-        return rr.Boxes3D(half_sizes=[size.tolist()], colors=[color], fill_mode="solid")
-    if t == mujoco.mjtGeom.mjGEOM_SPHERE:
-        return rr.Ellipsoids3D(half_sizes=[[size[0]] * 3], colors=[color], fill_mode="solid")
-    if t in (mujoco.mjtGeom.mjGEOM_CAPSULE, mujoco.mjtGeom.mjGEOM_CYLINDER):
-        # rerun capsules run along +z from the origin; MuJoCo's are centred on the geom frame
-        return rr.Capsules3D(lengths=[2 * size[1]], radii=[size[0]], translations=[[0, 0, -size[1]]], colors=[color])
-    if t == mujoco.mjtGeom.mjGEOM_ELLIPSOID:
-        return rr.Ellipsoids3D(half_sizes=[size.tolist()], colors=[color], fill_mode="solid")
-    if t == mujoco.mjtGeom.mjGEOM_MESH:
-        m = model.geom_dataid[g]
-        v0, nv = model.mesh_vertadr[m], model.mesh_vertnum[m]
-        f0, nf = model.mesh_faceadr[m], model.mesh_facenum[m]
-        return rr.Mesh3D(
-            vertex_positions=model.mesh_vert[v0 : v0 + nv],
-            triangle_indices=model.mesh_face[f0 : f0 + nf],
-            albedo_factor=color,
-        )
-    return None
 
 
 def _joint_target_rad(action_term):

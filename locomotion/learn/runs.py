@@ -89,13 +89,19 @@ def resolve_checkpoint(value: str, key: str = "checkpoint", *, kind: str | None 
 
 
 def expand_checkpoint_overrides(argv: list[str], app: str) -> list[str]:
-    """key=latest / key=<run name> / key=<run dir> -> key=<checkpoint file>, before Hydra composes (so the
-    run's .hydra/overrides.yaml records the file). A sweep's values are resolved one by one."""
+    """key=latest / key=<run name> / key=<run dir> -> key=<checkpoint file>, and pretrained=<name> ->
+    checkpoint=<its file>, before Hydra composes (so the run's .hydra/overrides.yaml records the file). A
+    sweep's values are resolved one by one."""
     keys = CHECKPOINT_KEYS.get(app, {})
     out = []
     for a in argv:
         key, eq, value = a.partition("=")
         bare = key.lstrip("+")
+        if eq and bare == "pretrained" and "checkpoint" in keys:  # a shipped policy by name (pretrained/<name>/)
+            from locomotion import pretrained
+
+            out.append(f"checkpoint={_quoted(str(pretrained.checkpoint(value)))}")
+            continue
         if eq and bare in keys and value not in ("", "null"):
             values = [value] if Path(value).exists() else value.split(",")  # a path may hold a comma
             value = ",".join(_quoted(resolve_checkpoint(v, bare, kind=keys[bare])) for v in values)

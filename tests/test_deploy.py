@@ -1,0 +1,279 @@
+"""Policies outside the training env (locomotion/deploy): the export's metadata, the plain-MuJoCo runner's
+observations, heights and physics against the env's, the import boundary, bad input, and `play`'s keys."""
+
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def _flat_env(n=2, extra=()):
+    from locomotion.env import LocomotionEnv
+    from locomotion.schemas import make_train_cfg
+
+    cfg = make_train_cfg([f"num_envs={n}", "sim.num_threads=1", "randomization=none", *extra])
+    env = LocomotionEnv(cfg)
+    env.set_observation_noise(False)
+    return env
+
+
+def test_the_export_metadata_describes_the_policy_and_onnx_agrees_with_torch(tiny_run):
+    import onnxruntime as ort
+
+    meta = json.loads((tiny_run / "exported/policy.json").read_text())
+    sess = ort.InferenceSession(str(tiny_run / "exported/policy.onnx"))
+    assert json.loads(sess.get_modelmeta().custom_metadata_map["locomotion_policy"]) == meta  # the same block twice
+    names = [t["name"] for t in meta["observation"]["terms"]]
+    assert names[:4] == ["base_lin_vel", "base_ang_vel", "projected_gravity", "velocity_command"]
+    assert sum(t["dim"] for t in meta["observation"]["terms"]) == meta["observation"]["dim"] == 48
+    r = meta["robot"]
+    assert r["joint_names"][0] == "FR_hip_joint" and len(r["joint_names"]) == meta["action"]["dim"] == 12
+    assert r["homing_pose_rad"][:3] == [-0.1, 0.8, -1.5] and r["kp_nm_per_rad"][0] == 35.0
+    assert meta["physics"]["timestep_s"] == 0.005 and meta["physics"]["decimation"] == 4
+    assert meta["policy"] == {"kind": "mlp", "inputs": ["obs"], "outputs": ["actions"]}
+    assert len(meta["config_sha256"]) == 64
+
+    from locomotion.learn.policy import load_checkpoint
+
+    policy, _ = load_checkpoint(tiny_run / "model_0.pt")
+    obs = torch.randn(5, 48)  # a dynamic batch
+    with torch.inference_mode():
+        ref = policy({"policy": obs}).numpy()
+    np.testing.assert_allclose(sess.run(None, {"obs": obs.numpy()})[0], ref, rtol=1e-4, atol=1e-5)
+    ts = torch.jit.load(str(tiny_run / "exported/policy.pt"))
+    np.testing.assert_allclose(ts(obs).detach().numpy(), ref, rtol=1e-4, atol=1e-5)
+
+
+def test_a_gru_policy_exports_its_state_as_inputs_and_outputs(tmp_path):
+    import onnxruntime as ort
+    from rsl_rl.models import RNNModel
+    from tensordict import TensorDict
+
+    from locomotion.learn.export import export_policy
+
+    obs = TensorDict({"policy": torch.zeros(3, 7)}, batch_size=[3])
+    model = RNNModel(obs, {"actor": ["policy"]}, "actor", 4, hidden_dims=[16], rnn_type="gru", rnn_hidden_dim=8)
+    meta = {"observation": {"dim": 7, "terms": []}}
+    paths = export_policy(model, tmp_path, meta, name="student")
+    sess = ort.InferenceSession(paths["onnx"])
+    assert [i.name for i in sess.get_inputs()] == ["obs", "h_in"]
+    assert json.loads(Path(paths["json"]).read_text())["recurrent"] == {"kind": "gru", "layers": 1, "hidden": 8}
+    x = torch.randn(4, 3, 7)  # 4 steps of 3 robots
+    h = np.zeros((1, 3, 8), np.float32)
+    with torch.inference_mode():
+        for k in range(4):
+            ref = model(TensorDict({"policy": x[k]}, batch_size=[3]))
+            a, h = sess.run(None, {"obs": x[k].numpy(), "h_in": h})
+            np.testing.assert_allclose(a, ref.numpy(), rtol=1e-4, atol=1e-5)  # the state carried by the caller
+
+
+def test_the_runner_rebuilds_the_envs_observation_from_the_metadata_alone(tiny_run):
+    """Same state in the env and in plain MjData: the same 48 columns, with the runner's own code."""
+    from locomotion.deploy.policy import OnnxPolicy
+    from locomotion.deploy.runner import Sim2Sim
+
+    env = _flat_env(2)
+    g = torch.Generator().manual_seed(0)
+    for _ in range(30):
+        obs, *_ = env.step(0.5 * torch.randn(2, 12, generator=g))
+    sim = Sim2Sim(OnnxPolicy(tiny_run / "exported/policy.onnx"), 2)
+    for i, d in enumerate(sim.datas):
+        d.qpos[:] = env.sim.qpos[i].numpy()
+        d.qvel[:] = env.sim.qvel[i].numpy()
+        import mujoco
+
+        mujoco.mj_forward(sim.model, d)
+    sim.action = env.action_term.action.numpy().astype(float)
+    x = sim.obs.compute(sim.robots.read(), env.command.vel.numpy(), sim.action)
+    np.testing.assert_allclose(x, obs["policy"].numpy(), rtol=1e-4, atol=1e-5)
+
+
+def test_the_runners_physics_is_the_envs_for_the_same_targets():
+    """Plain MjData with the runner's actuators and the env's batch, same start and joint targets: same motion."""
+    from locomotion.deploy.runner import Sim2Sim
+    from locomotion.learn.export import policy_metadata
+
+    env = _flat_env(1)
+    meta = policy_metadata(env, {})
+
+    class Zero:  # the runner needs only the metadata and a callable
+        def __init__(self):
+            self.meta, self.obs_dim, self.action_dim = meta, meta["observation"]["dim"], 12
+
+        def start(self, n):
+            pass
+
+        def reset(self, ids):
+            pass
+
+        def __call__(self, obs):
+            return np.zeros((len(obs), 12), np.float32)
+
+    sim = Sim2Sim(Zero(), 1)  # type: ignore[arg-type]
+    import mujoco
+
+    d = sim.datas[0]
+    d.qpos[:] = env.sim.qpos[0].numpy()
+    d.qvel[:] = 0.0
+    env.sim.qvel[:] = 0.0
+    mujoco.mj_forward(sim.model, d)
+    g = torch.Generator().manual_seed(1)
+    for _ in range(25):
+        a = 0.3 * torch.randn(1, 12, generator=g)
+        env.action_term.process(a)
+        env.action_term.actuate(env.sim, env.decimation)
+        d.ctrl[sim.index.actuator_ids] = sim.index.homing_rad + 0.25 * a[0].numpy()
+        mujoco.mj_step(sim.model, d, nstep=4)
+    np.testing.assert_allclose(d.qpos, env.sim.qpos[0].numpy(), atol=1e-6)
+
+
+def test_ray_cast_heights_match_the_terrains_own_height_query():
+    from locomotion.deploy.observations import RayHeights
+    from locomotion.deploy.scene import terrain_only_model
+    from locomotion.deploy.sim2sim import stairs_terrain
+
+    terrain = stairs_terrain({"terrain": None}, 0.12)
+    rays = RayHeights(terrain_only_model(terrain))
+    rng = np.random.default_rng(0)
+    xy = terrain.origins_w[0, 0, :2] + rng.uniform(-4.5, 4.5, size=(400, 2))
+    seen = rays(xy, np.full(400, 3.0))
+    truth = terrain.height_at(xy[:, 0], xy[:, 1])
+    assert terrain.height_range[1] > 0.5  # a real pyramid
+    # equal except within a few mm of a riser, where the two discretizations may pick the other step
+    assert np.mean(np.abs(seen - truth) < 1e-3) > 0.97
+    assert np.max(np.abs(seen - truth)) <= 0.12 + 1e-6
+
+
+DEPLOY_MODULES = ("locomotion.deploy.sim2sim", "locomotion.deploy.play", "locomotion.deploy.runner")
+FORBIDDEN = ("torch", "rsl_rl", "locomotion.env", "locomotion.learn", "locomotion.terms", "locomotion.envcfg",
+             "locomotion.eval", "locomotion.sim", "locomotion.robot")
+
+
+def test_sim2sim_runs_without_the_training_env_torch_or_rsl_rl(tiny_run, tmp_path):
+    out = tmp_path / "grid.json"
+    code = (
+        "import sys\n"
+        "from locomotion.deploy import sim2sim, play, runner\n"
+        f"sim2sim.run(sim2sim.Sim2SimCfg(policy={str(tiny_run / 'exported/policy.onnx')!r}, robots_per_command=1,"
+        f" episode_length_s=0.4, settle_s=0.1, output_json={str(out)!r}))\n"
+        f"bad = sorted(m for m in sys.modules if m.split('.')[0] in ('torch', 'rsl_rl') or m.startswith({FORBIDDEN!r}))\n"
+        "print('IMPORTED', bad)\n"
+    )
+    p = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr[-2000:]
+    assert "IMPORTED []" in p.stdout, p.stdout
+    result = json.loads(out.read_text())
+    assert len(result["rows"]) == 10 and result["summary"]["robots"] == 10
+
+
+def _sim2sim(*args):
+    return subprocess.run([sys.executable, "-m", "locomotion.deploy.sim2sim", *args], cwd=ROOT, capture_output=True,
+                          text=True, timeout=120)
+
+
+def _one_error_line(p, *starts):
+    lines = [line for line in p.stderr.splitlines() if line.strip()]
+    assert p.returncode == 2 and len(lines) == 1, p.stderr[-2000:]
+    assert lines[0].startswith("error: "), lines
+    for s in starts:
+        assert s in lines[0], lines[0]
+
+
+def test_bad_exports_and_models_are_refused_in_one_line(tiny_run, tmp_path):
+    import onnx
+
+    onnx_path = tiny_run / "exported/policy.onnx"
+    _one_error_line(_sim2sim(f"policy={tmp_path / 'none.onnx'}"), "policy: file not found")
+    junk = tmp_path / "junk.onnx"
+    junk.write_bytes(b"not a model")
+    _one_error_line(_sim2sim(f"policy={junk}"), "junk.onnx is not an ONNX model")
+    bare = onnx.load(str(onnx_path))  # no metadata inside, none beside it
+    del bare.metadata_props[:]
+    onnx.save(bare, str(tmp_path / "bare.onnx"))
+    _one_error_line(_sim2sim(f"policy={tmp_path / 'bare.onnx'}"), "carries no 'locomotion_policy' metadata")
+    meta = json.loads((tiny_run / "exported/policy.json").read_text())
+    meta["observation"]["terms"] = meta["observation"]["terms"][:-1]  # a metadata block that lies about the model
+    (tmp_path / "bare.json").write_text(json.dumps(meta))
+    _one_error_line(_sim2sim(f"policy={tmp_path / 'bare.onnx'}"), "model takes 48 observations, its metadata lists 36")
+    xml = (ROOT / "robots/go1/go1.xml").read_text().replace('"RL_calf_joint"', '"RL_knee"')
+    (tmp_path / "go1_vendor.xml").write_text(xml.replace('meshdir="', f'meshdir="{ROOT / "robots/go1"}/'))
+    _one_error_line(_sim2sim(f"policy={onnx_path}", f"mjcf={tmp_path / 'go1_vendor.xml'}"),
+                    "go1_vendor.xml has no joint RL_calf_joint")
+    _one_error_line(_sim2sim(f"policy={onnx_path}", "cone=round"), "cone: unknown cone 'round'")
+    _one_error_line(_sim2sim(f"policy={onnx_path}", "timestep_s=0.003"), "does not divide the control period")
+    _one_error_line(_sim2sim("pretrained=nobody"), "no pretrained policy 'nobody'")
+    _one_error_line(_sim2sim(f"policy={onnx_path}", "robots=3"), "robots")  # a typo: OmegaConf names the key
+
+
+def test_a_vendor_model_with_other_joint_names_runs_through_joint_map(tiny_run, tmp_path):
+    from locomotion.deploy.policy import OnnxPolicy
+    from locomotion.deploy.runner import Sim2Sim
+
+    xml = (ROOT / "robots/go1/go1.xml").read_text().replace('"RL_calf_joint"', '"RL_knee"')
+    vendor = tmp_path / "go1_vendor.xml"
+    vendor.write_text(xml.replace('meshdir="', f'meshdir="{ROOT / "robots/go1"}/'))
+    sim = Sim2Sim(OnnxPolicy(tiny_run / "exported/policy.onnx"), 1, mjcf=str(vendor),
+                  joint_map={"RL_calf_joint": "RL_knee"})
+    knee = sim.model.joint("RL_knee").qposadr[0]
+    assert sim.index.qpos_adr[-1] == knee and sim.datas[0].qpos[knee] == pytest.approx(-1.5)
+
+
+# ---- with the shipped flat policy (pretrained/go1_flat): behaviour
+
+def _pretrained_or_skip(name="go1_flat"):
+    from locomotion.pretrained import names
+
+    if name not in names():
+        pytest.skip(f"pretrained/{name} is not in this checkout")
+    from locomotion.pretrained import checkpoint, exported_policy
+
+    return checkpoint(name), exported_policy(name)
+
+
+@pytest.mark.slow
+def test_sim2sim_and_evaluate_agree_on_the_same_policy_and_commands():
+    from locomotion.deploy.sim2sim import Sim2SimCfg, run
+    from locomotion.eval import evaluate_checkpoint
+
+    ckpt, onnx_path = _pretrained_or_skip()
+    common = dict(episode_length_s=8.0, settle_s=1.0)
+    ours = evaluate_checkpoint(ckpt, envs_per_command=8, num_threads=1, output_json="/dev/null", **common)
+    theirs = run(Sim2SimCfg(policy=str(onnx_path), robots_per_command=8, output_json="/dev/null", **common))
+    a, b = ours["summary"], theirs["summary"]
+    assert abs(a["lin_vel_error_m_s"] - b["lin_vel_error_m_s"]) <= 0.02, (a, b)
+    assert abs(a["yaw_rate_error_rad_s"] - b["yaw_rate_error_rad_s"]) <= 0.03, (a, b)
+
+
+def test_play_keys_drive_the_robot_where_they_point():
+    from locomotion.deploy.play import PlayCfg, Player, run_scripted
+    from locomotion.deploy.policy import OnnxPolicy
+
+    _, onnx_path = _pretrained_or_skip()
+    policy = OnnxPolicy(onnx_path)
+
+    def final(keys, seconds=5.0):
+        player = Player(policy, PlayCfg(policy=str(onnx_path)))
+        path = run_scripted(player, keys, key_interval_s=0.2, duration_s=seconds)
+        return path[-1], player
+
+    (x, y, _), player = final("WWWWW")  # vx 0.5 m/s for ~4 s
+    assert player.teleop.command == [0.5, 0.0, 0.0]
+    assert x > 1.2 and abs(y) < 0.5
+    (x, y, _), _ = final("SSSSS")
+    assert x < -1.2 and abs(y) < 0.5
+    (x, y, _), _ = final("AAAAA")  # +vy: to the robot's left
+    assert y > 1.0 and abs(x) < 0.5
+    (x, y, _), _ = final("WWWWW     ", seconds=6.0)  # space: stop after 1 s of walking
+    assert 0.1 < x < 1.0
+    (x, y, _), player = final("QQQQQ")
+    yaw = math.atan2(*player.sim.state["base_quat_w"][0][[3, 0]]) * 2  # about z only
+    assert player.teleop.command[2] == pytest.approx(1.0) and abs(x) < 0.5 and abs(yaw) > 1.0
