@@ -5,6 +5,7 @@
 Rows: stairs up/down at 8, 12 and 16 cm risers, fractal and blocks at difficulty 0.5 and 1, lateral pushes of
 0.5/1.0/1.5 m/s, friction 0.5-1.25 on fractal terrain (locomotion/eval/scenarios.py).
 """
+
 import argparse
 import json
 import time
@@ -29,6 +30,9 @@ def main():
     p.add_argument("--height-noise-scale", type=float, default=1.0, help="a student's height noise (0: clean)")
     p.add_argument("--stairs-time-limit", type=float, default=None, help="s (default: EvaluateCfg's)")
     p.add_argument("--physics", default="both", choices=["nominal", "training", "both"])
+    p.add_argument(
+        "--difficulties", type=float, nargs="+", default=None, help="fractal/blocks (default: EvaluateCfg's)"
+    )
     p.add_argument("--layout-seeds", type=int, nargs="+", default=None, help="terrain seeds (default: EvaluateCfg's 5)")
     a = p.parse_args()
     torch.set_num_threads(2)
@@ -38,6 +42,8 @@ def main():
         cfg.step_heights_m = a.step_heights
     cfg.height_noise_scale = a.height_noise_scale
     cfg.physics = a.physics
+    if a.difficulties:
+        cfg.difficulties = a.difficulties
     if a.layout_seeds:
         cfg.layout_seeds = a.layout_seeds
     if a.stairs_time_limit:

@@ -24,7 +24,10 @@ from locomotion.learn.export import export_checkpoint
 from locomotion.pretrained import PRETRAINED_DIR
 
 
-def package(checkpoint: str, name: str, *, trained_with: str, about: str, scenarios: list[str], envs: int) -> Path:
+def package(
+    checkpoint: str, name: str, *, trained_with: str, about: str, scenarios: list[str], envs: int, evals: list[str]
+) -> Path:
+    """evals: evaluation JSONs already made for this checkpoint (copied, and summarized on the card)."""
     src = Path(checkpoint)
     out = PRETRAINED_DIR / name
     if out.exists():
@@ -37,13 +40,14 @@ def package(checkpoint: str, name: str, *, trained_with: str, about: str, scenar
     shutil.copy(src.parent / "config.yaml", out / "config.yaml")
     paths = export_checkpoint(dst, out / "exported")
     numbers = {}
-    for scenario in ["velocity_grid", *scenarios]:
+    for f in evals:
+        shutil.copy(f, out / Path(f).name)
+        numbers[Path(f).stem] = _summary(json.loads(Path(f).read_text()))
+    for scenario in ["velocity_grid", *scenarios] if not evals else scenarios:
         result = evaluate_checkpoint(
             dst, scenario=scenario, envs_per_command=envs, output_json=str(out / f"eval_{scenario}.json")
         )
-        numbers[scenario] = result.get("summary") or [
-            {k: r.get(k) for k in ("row", "physics", "success_rate", "fall_rate")} for r in result["rows"]
-        ]
+        numbers[scenario] = _summary(result)
     card = {
         "name": name,
         "about": about,
@@ -58,6 +62,13 @@ def package(checkpoint: str, name: str, *, trained_with: str, about: str, scenar
     return out
 
 
+def _summary(result: dict):
+    if "results" in result:  # eval_scenarios.py's file: every scenario
+        return {k: _summary(v) for k, v in result["results"].items()}
+    keys = ("row", "physics", "success_rate", "fall_rate", "progress_m", "lin_vel_error_m_s")
+    return result.get("summary") or [{k: r.get(k) for k in keys if k in r} for r in result["rows"]]
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("checkpoint")
@@ -66,8 +77,17 @@ def main() -> None:
     p.add_argument("--about", required=True, help="one line: what the policy does")
     p.add_argument("--scenarios", nargs="*", default=[], help="terrain scenarios to evaluate besides the grid")
     p.add_argument("--envs", type=int, default=32, help="robots per command / row")
+    p.add_argument("--evals", nargs="*", default=[], help="evaluation JSONs to ship instead of evaluating here")
     a = p.parse_args()
-    package(a.checkpoint, a.name, trained_with=a.trained_with, about=a.about, scenarios=a.scenarios, envs=a.envs)
+    package(
+        a.checkpoint,
+        a.name,
+        trained_with=a.trained_with,
+        about=a.about,
+        scenarios=a.scenarios,
+        envs=a.envs,
+        evals=a.evals,
+    )
 
 
 if __name__ == "__main__":

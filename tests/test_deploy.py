@@ -48,7 +48,7 @@ def test_the_export_metadata_describes_the_policy_and_onnx_agrees_with_torch(tin
     obs = torch.randn(5, 48)  # a dynamic batch
     with torch.inference_mode():
         ref = policy({"policy": obs}).numpy()
-    np.testing.assert_allclose(sess.run(None, {"obs": obs.numpy()})[0], ref, rtol=1e-4, atol=1e-5)
+    np.testing.assert_allclose(np.asarray(sess.run(None, {"obs": obs.numpy()})[0]), ref, rtol=1e-4, atol=1e-5)
     ts = torch.jit.load(str(tiny_run / "exported/policy.pt"))
     np.testing.assert_allclose(ts(obs).detach().numpy(), ref, rtol=1e-4, atol=1e-5)
 
@@ -73,7 +73,7 @@ def test_a_gru_policy_exports_its_state_as_inputs_and_outputs(tmp_path):
         for k in range(4):
             ref = model(TensorDict({"policy": x[k]}, batch_size=[3]))
             a, h = sess.run(None, {"obs": x[k].numpy(), "h_in": h})
-            np.testing.assert_allclose(a, ref.numpy(), rtol=1e-4, atol=1e-5)  # the state carried by the caller
+            np.testing.assert_allclose(np.asarray(a), ref.numpy(), rtol=1e-4, atol=1e-5)  # the state carried by the caller
 
 
 def test_the_runner_rebuilds_the_envs_observation_from_the_metadata_alone(tiny_run):
@@ -245,9 +245,8 @@ def test_sim2sim_and_evaluate_agree_on_the_same_policy_and_commands():
     from locomotion.eval import evaluate_checkpoint
 
     ckpt, onnx_path = _pretrained_or_skip()
-    common = dict(episode_length_s=8.0, settle_s=1.0)
-    ours = evaluate_checkpoint(ckpt, envs_per_command=8, num_threads=1, output_json="/dev/null", **common)
-    theirs = run(Sim2SimCfg(policy=str(onnx_path), robots_per_command=8, output_json="/dev/null", **common))
+    ours = evaluate_checkpoint(ckpt, envs_per_command=8, num_threads=1, output_json="/dev/null", episode_length_s=8.0)
+    theirs = run(Sim2SimCfg(policy=str(onnx_path), robots_per_command=8, output_json="/dev/null", episode_length_s=8.0))
     a, b = ours["summary"], theirs["summary"]
     assert abs(a["lin_vel_error_m_s"] - b["lin_vel_error_m_s"]) <= 0.02, (a, b)
     assert abs(a["yaw_rate_error_rad_s"] - b["yaw_rate_error_rad_s"]) <= 0.03, (a, b)

@@ -238,7 +238,7 @@ class Gamepad:
     @staticmethod
     def find():
         try:
-            import pygame
+            import pygame  # pyright: ignore[reportMissingImports]  # optional
         except ImportError:
             return None
         pygame.init()
@@ -251,7 +251,7 @@ class Gamepad:
         return Gamepad(js)
 
     def command(self, teleop: Teleop) -> list:
-        import pygame
+        import pygame  # pyright: ignore[reportMissingImports]
 
         pygame.event.pump()
         ax = [self.js.get_axis(i) if i < self.js.get_numaxes() else 0.0 for i in range(4)]

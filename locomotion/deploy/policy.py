@@ -20,7 +20,11 @@ def _read_metadata(path: Path, session, key: str) -> dict:
     if text is None and side.is_file():
         text = side.read_text()
     if text is None:
-        raise ConfigError(key, f"{path} carries no {METADATA_KEY!r} metadata and there is no {side.name} beside it")
+        raise ConfigError(
+            key,
+            f"{path} carries no {METADATA_KEY!r} metadata and there is no {side.name} beside it "
+            "(an export from before metadata: `export-policy checkpoint=<its checkpoint>` writes them)",
+        )
     try:
         meta = json.loads(text)
     except json.JSONDecodeError as e:
@@ -97,4 +101,4 @@ class OnnxPolicy:
         out = self.session.run(None, feed)
         if self.state:
             self.state = [np.ascontiguousarray(o) for o in out[1:]]
-        return out[0]
+        return np.asarray(out[0])

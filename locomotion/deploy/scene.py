@@ -155,9 +155,10 @@ def build_world(
     )
     lo = np.full(len(joints), -np.inf)
     hi = np.full(len(joints), np.inf)
-    for i, rng in enumerate(r.get("target_range_rad") or [None] * len(joints)):
+    ranges: list = r.get("target_range_rad") or [None] * len(joints)
+    for i, rng in enumerate(ranges):
         if rng is not None:
-            lo[i], hi[i] = rng
+            lo[i], hi[i] = float(rng[0]), float(rng[1])
     idx = RobotIndex(
         qpos_adr=model.jnt_qposadr[jids].copy(),
         qvel_adr=model.jnt_dofadr[jids].copy(),

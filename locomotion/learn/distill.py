@@ -243,6 +243,11 @@ def _distill(cfg: DictConfig, run_dir: Path, t_start: float) -> Path:
     if dcfg.export:
         from locomotion.learn.export import export_policy, policy_metadata
 
-        paths = export_policy(runner.alg.get_policy(), run_dir / "exported", policy_metadata(env, runner.resolved_cfg or {}), name="student")
+        paths = export_policy(
+            runner.alg.get_policy(),
+            run_dir / "exported",
+            policy_metadata(env, runner.resolved_cfg or {}),
+            name="student",
+        )
         log.info(f"exported {paths['pt']} and {paths['onnx']} (metadata: {paths['json']})")
     return run_dir

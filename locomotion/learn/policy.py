@@ -42,9 +42,8 @@ def reset_policy(policy) -> None:
         policy.reset()
 
 
-def load_checkpoint(checkpoint: str | Path, *, with_env: bool = False):
-    """(policy, train_cfg) of a checkpoint: its typed training config, and its policy on a one-env probe
-    (with_env: (policy, train_cfg, probe env))."""
+def probe_env(checkpoint: str | Path):
+    """(train_cfg, env): a checkpoint's typed training config and a one-env env built from it."""
     import copy
 
     from locomotion.env import LocomotionEnv
@@ -52,6 +51,10 @@ def load_checkpoint(checkpoint: str | Path, *, with_env: bool = False):
     train_cfg = run_config(checkpoint)
     probe_cfg = copy.deepcopy(train_cfg)
     probe_cfg.num_envs = 1
-    env = LocomotionEnv(probe_cfg)
-    policy = load_policy(checkpoint, env, train_cfg)
-    return (policy, train_cfg, env) if with_env else (policy, train_cfg)
+    return train_cfg, LocomotionEnv(probe_cfg)
+
+
+def load_checkpoint(checkpoint: str | Path):
+    """(policy, train_cfg) of a checkpoint: its typed training config, and its policy on a one-env probe."""
+    train_cfg, env = probe_env(checkpoint)
+    return load_policy(checkpoint, env, train_cfg), train_cfg

@@ -292,6 +292,8 @@ def _train(cfg: DictConfig, run_dir: Path, rank: int, world: int, t_start: float
     if typed.export:
         from locomotion.learn.export import export_policy, policy_metadata
 
-        paths = export_policy(runner.alg.get_policy(), run_dir / "exported", policy_metadata(env, runner.resolved_cfg or {}))
+        paths = export_policy(
+            runner.alg.get_policy(), run_dir / "exported", policy_metadata(env, runner.resolved_cfg or {})
+        )
         log.info(f"exported {paths['pt']} and {paths['onnx']} (metadata: {paths['json']})")
     return run_dir
