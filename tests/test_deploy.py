@@ -276,3 +276,40 @@ def test_play_keys_drive_the_robot_where_they_point():
     (x, y, _), player = final("QQQQQ")
     yaw = math.atan2(*player.sim.state["base_quat_w"][0][[3, 0]]) * 2  # about z only
     assert player.teleop.command[2] == pytest.approx(1.0) and abs(x) < 0.5 and abs(yaw) > 1.0
+
+
+def test_a_shipped_policy_is_found_by_name_for_every_command(tiny_run, tmp_path, monkeypatch):
+    """pretrained=<name>: evaluate/replay get its checkpoint before Hydra composes, sim2sim/play its export;
+    an unknown name lists the shipped ones; the checkpoint ships without optimizer state and still loads."""
+    import shutil
+
+    from locomotion import pretrained
+    from locomotion.learn import checkpoints
+    from locomotion.learn.export import export_checkpoint
+    from locomotion.learn.policy import load_checkpoint
+    from locomotion.learn.runs import expand_checkpoint_overrides
+
+    monkeypatch.setattr(pretrained, "PRETRAINED_DIR", tmp_path)
+    d = tmp_path / "tiny_flat"
+    d.mkdir()
+    ckpt = checkpoints.read_checkpoint(tiny_run / "model_0.pt")
+    del ckpt["optimizer_state_dict"]
+    torch.save(ckpt, d / "model_0.pt")
+    shutil.copy(tiny_run / "config.yaml", d / "config.yaml")
+    export_checkpoint(d / "model_0.pt", d / "exported")
+    assert pretrained.names() == ["tiny_flat"]
+    assert expand_checkpoint_overrides(["pretrained=tiny_flat", "seed=2"], "evaluate") == [
+        f"checkpoint={d / 'model_0.pt'}", "seed=2"]
+    assert pretrained.exported_policy("tiny_flat") == d / "exported/policy.onnx"
+    load_checkpoint(d / "model_0.pt")  # no optimizer needed to act
+    from locomotion.errors import ConfigError
+
+    with pytest.raises(ConfigError, match=r"^pretrained: no pretrained policy 'nope'; shipped: tiny_flat$"):
+        expand_checkpoint_overrides(["pretrained=nope"], "replay")
+
+
+def test_play_streams_to_rerun_without_a_display(tiny_run):
+    p = subprocess.run([sys.executable, "-m", "locomotion.deploy.play", f"policy={tiny_run / 'exported/policy.onnx'}",
+                        "rerun=true", "duration_s=0.5"], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr[-2000:]
+    assert "rerun: open http://localhost:9090" in p.stderr + p.stdout
