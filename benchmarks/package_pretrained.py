@@ -20,7 +20,7 @@ import torch
 
 from locomotion.eval import evaluate_checkpoint
 from locomotion.learn import checkpoints
-from locomotion.learn.export import export_checkpoint
+from locomotion.apps.export_policy import export_checkpoint
 from locomotion.pretrained import PRETRAINED_DIR
 
 

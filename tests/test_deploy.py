@@ -139,7 +139,7 @@ def test_the_runners_physics_is_the_envs_for_the_same_targets():
 def test_ray_cast_heights_match_the_terrains_own_height_query():
     from locomotion.deploy.observations import RayHeights
     from locomotion.deploy.scene import terrain_only_model
-    from locomotion.deploy.sim2sim import stairs_terrain
+    from locomotion.deploy.scenarios import stairs_terrain
 
     terrain = stairs_terrain({"terrain": None}, 0.12)
     rays = RayHeights(terrain_only_model(terrain))
@@ -285,7 +285,7 @@ def test_a_shipped_policy_is_found_by_name_for_every_command(tiny_run, tmp_path,
 
     from locomotion import pretrained
     from locomotion.learn import checkpoints
-    from locomotion.learn.export import export_checkpoint
+    from locomotion.apps.export_policy import export_checkpoint
     from locomotion.learn.policy import load_checkpoint
     from locomotion.learn.runs import expand_checkpoint_overrides
 

@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import logging
 
-import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -55,7 +54,7 @@ def terrain_of(cfg: PlayCfg, meta: dict):
     if cfg.terrain == "flat":
         return None
     if cfg.terrain == "stairs":
-        from locomotion.deploy.sim2sim import stairs_terrain
+        from locomotion.deploy.scenarios import stairs_terrain
 
         return stairs_terrain(meta, cfg.step_height_m)
     path = CONF_TERRAIN_DIR / f"{cfg.terrain}.yaml"
@@ -82,7 +81,7 @@ def resolve_policy(cfg: PlayCfg) -> Path:
 
         return exported_policy(cfg.pretrained)
     if cfg.checkpoint:
-        from locomotion.learn.export import export_checkpoint
+        from locomotion.apps.export_policy import export_checkpoint
         from locomotion.learn.runs import resolve_checkpoint
 
         ckpt = resolve_checkpoint(cfg.checkpoint, "checkpoint")
@@ -158,111 +157,6 @@ def run_scripted(player: Player, keys: str, *, key_interval_s: float, duration_s
     return path
 
 
-def run_viewer(player: Player, duration_s: float | None) -> None:
-    import mujoco
-    import mujoco.viewer
-
-    sim = player.sim
-    view = mujoco.MjData(sim.model)
-    gamepad = Gamepad.find()
-    with mujoco.viewer.launch_passive(sim.model, view, key_callback=player.press) as viewer:
-        while viewer.is_running() and (duration_s is None or player.time_s < duration_s):
-            t0 = time.time()
-            if gamepad is not None:
-                player.teleop.command = gamepad.command(player.teleop)
-            player.tick()
-            with viewer.lock():
-                view.qpos[:], view.qvel[:] = sim.datas[player.view].qpos, sim.datas[player.view].qvel
-                mujoco.mj_forward(sim.model, view)
-                viewer.cam.lookat[:] = view.qpos[:3]
-                viewer.set_texts((None, None, *player.status()))
-            viewer.sync()
-            time.sleep(max(0.0, sim.control_dt - (time.time() - t0)))
-
-
-def run_rerun(player: Player, duration_s: float) -> None:
-    """Stream the robot in view live to a rerun viewer: a gRPC server and the web viewer on :9090."""
-    import mujoco
-    import rerun as rr
-
-    from locomotion.deploy.rerun_geoms import geom_archetype, wxyz_to_xyzw
-
-    rr.init("legged-locomotion-play")
-    uri = rr.serve_grpc()
-    rr.serve_web_viewer(connect_to=uri, open_browser=False)
-    log.info(f"rerun: open http://localhost:9090 (data at {uri})")
-    m, sim = player.sim.model, player.sim
-    rr.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
-    bodies = [b for b in range(1, m.nbody) if m.body_geomnum[b]]
-    for b in bodies:
-        for g in range(m.body_geomadr[b], m.body_geomadr[b] + m.body_geomnum[b]):
-            arch = geom_archetype(rr, m, g)
-            if arch is not None:
-                path = f"world/robot/body{b}/geom{g}"
-                rr.log(
-                    path,
-                    rr.Transform3D(
-                        translation=m.geom_pos[g], quaternion=rr.Quaternion(xyzw=wxyz_to_xyzw(m.geom_quat[g]))
-                    ),
-                    static=True,
-                )
-                rr.log(path, arch, static=True)
-    while player.time_s < duration_s:
-        t0 = time.time()
-        player.tick()
-        d = sim.datas[player.view]
-        rr.set_time("sim_time", duration=player.time_s)
-        for b in bodies:
-            rr.log(
-                f"world/robot/body{b}",
-                rr.Transform3D(translation=d.xpos[b], quaternion=rr.Quaternion(xyzw=wxyz_to_xyzw(d.xquat[b]))),
-            )
-        c, s = player.teleop.command, sim.state
-        for name, v in (
-            ("vx_cmd", c[0]),
-            ("vx", s["base_lin_vel_b"][player.view, 0]),
-            ("yaw_rate_cmd", c[2]),
-            ("yaw_rate", s["base_ang_vel_b"][player.view, 2]),
-        ):
-            rr.log(f"velocity/{name}", rr.Scalars(float(v)))
-        time.sleep(max(0.0, sim.control_dt - (time.time() - t0)))
-    del mujoco
-
-
-class Gamepad:
-    """A gamepad through pygame, when pygame is installed and finds one: left stick vx/vy, right stick x yaw."""
-
-    def __init__(self, joystick):
-        self.js = joystick
-
-    @staticmethod
-    def find():
-        try:
-            import pygame  # pyright: ignore[reportMissingImports]  # optional
-        except ImportError:
-            return None
-        pygame.init()
-        pygame.joystick.init()
-        if pygame.joystick.get_count() == 0:
-            return None
-        js = pygame.joystick.Joystick(0)
-        js.init()
-        log.info(f"gamepad: {js.get_name()}")
-        return Gamepad(js)
-
-    def command(self, teleop: Teleop) -> list:
-        import pygame  # pyright: ignore[reportMissingImports]
-
-        pygame.event.pump()
-        ax = [self.js.get_axis(i) if i < self.js.get_numaxes() else 0.0 for i in range(4)]
-        scale = lambda v, rng: float(-v * (max(rng) if -v >= 0 else -min(rng)))
-        return [
-            scale(ax[1], teleop.lin_vel_x_m_s),
-            scale(ax[0], teleop.lin_vel_y_m_s),
-            scale(ax[3], teleop.ang_vel_z_rad_s),
-        ]
-
-
 def validate(cfg: PlayCfg) -> None:
     if cfg.num_robots < 1:
         raise ConfigError("num_robots", f"must be >= 1, got {cfg.num_robots}")
@@ -287,8 +181,12 @@ def play(cfg: PlayCfg) -> Player:
         x, y = player.sim.state["base_pos_w"][player.view, :2]
         log.info(f"after {player.time_s:.1f} s: robot {player.view + 1} at x {x:+.2f} m, y {y:+.2f} m")
     elif cfg.rerun:
+        from locomotion.deploy.live import run_rerun
+
         run_rerun(player, cfg.duration_s or 60.0)
     else:
+        from locomotion.deploy.live import run_viewer
+
         run_viewer(player, cfg.duration_s)
     return player
 

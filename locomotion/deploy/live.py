@@ -1,0 +1,114 @@
+"""The live front ends of `play` (deploy/play.py): MuJoCo's passive viewer, a rerun stream, a gamepad."""
+
+from __future__ import annotations
+
+import logging
+import time
+from locomotion.deploy.commands import Teleop
+
+log = logging.getLogger("play")
+
+
+def run_viewer(player, duration_s: float | None) -> None:
+    import mujoco
+    import mujoco.viewer
+
+    sim = player.sim
+    view = mujoco.MjData(sim.model)
+    gamepad = Gamepad.find()
+    with mujoco.viewer.launch_passive(sim.model, view, key_callback=player.press) as viewer:
+        while viewer.is_running() and (duration_s is None or player.time_s < duration_s):
+            t0 = time.time()
+            if gamepad is not None:
+                player.teleop.command = gamepad.command(player.teleop)
+            player.tick()
+            with viewer.lock():
+                view.qpos[:], view.qvel[:] = sim.datas[player.view].qpos, sim.datas[player.view].qvel
+                mujoco.mj_forward(sim.model, view)
+                viewer.cam.lookat[:] = view.qpos[:3]
+                viewer.set_texts((None, None, *player.status()))
+            viewer.sync()
+            time.sleep(max(0.0, sim.control_dt - (time.time() - t0)))
+
+
+def run_rerun(player, duration_s: float) -> None:
+    """Stream the robot in view live to a rerun viewer: a gRPC server and the web viewer on :9090."""
+    import mujoco
+    import rerun as rr
+
+    from locomotion.deploy.rerun_geoms import geom_archetype, wxyz_to_xyzw
+
+    rr.init("legged-locomotion-play")
+    uri = rr.serve_grpc()
+    rr.serve_web_viewer(connect_to=uri, open_browser=False)
+    log.info(f"rerun: open http://localhost:9090 (data at {uri})")
+    m, sim = player.sim.model, player.sim
+    rr.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+    bodies = [b for b in range(1, m.nbody) if m.body_geomnum[b]]
+    for b in bodies:
+        for g in range(m.body_geomadr[b], m.body_geomadr[b] + m.body_geomnum[b]):
+            arch = geom_archetype(rr, m, g)
+            if arch is not None:
+                path = f"world/robot/body{b}/geom{g}"
+                rr.log(
+                    path,
+                    rr.Transform3D(
+                        translation=m.geom_pos[g], quaternion=rr.Quaternion(xyzw=wxyz_to_xyzw(m.geom_quat[g]))
+                    ),
+                    static=True,
+                )
+                rr.log(path, arch, static=True)
+    while player.time_s < duration_s:
+        t0 = time.time()
+        player.tick()
+        d = sim.datas[player.view]
+        rr.set_time("sim_time", duration=player.time_s)
+        for b in bodies:
+            rr.log(
+                f"world/robot/body{b}",
+                rr.Transform3D(translation=d.xpos[b], quaternion=rr.Quaternion(xyzw=wxyz_to_xyzw(d.xquat[b]))),
+            )
+        c, s = player.teleop.command, sim.state
+        for name, v in (
+            ("vx_cmd", c[0]),
+            ("vx", s["base_lin_vel_b"][player.view, 0]),
+            ("yaw_rate_cmd", c[2]),
+            ("yaw_rate", s["base_ang_vel_b"][player.view, 2]),
+        ):
+            rr.log(f"velocity/{name}", rr.Scalars(float(v)))
+        time.sleep(max(0.0, sim.control_dt - (time.time() - t0)))
+    del mujoco
+
+
+class Gamepad:
+    """A gamepad through pygame, when pygame is installed and finds one: left stick vx/vy, right stick x yaw."""
+
+    def __init__(self, joystick):
+        self.js = joystick
+
+    @staticmethod
+    def find():
+        try:
+            import pygame  # pyright: ignore[reportMissingImports]  # optional
+        except ImportError:
+            return None
+        pygame.init()
+        pygame.joystick.init()
+        if pygame.joystick.get_count() == 0:
+            return None
+        js = pygame.joystick.Joystick(0)
+        js.init()
+        log.info(f"gamepad: {js.get_name()}")
+        return Gamepad(js)
+
+    def command(self, teleop: Teleop) -> list:
+        import pygame  # pyright: ignore[reportMissingImports]
+
+        pygame.event.pump()
+        ax = [self.js.get_axis(i) if i < self.js.get_numaxes() else 0.0 for i in range(4)]
+        scale = lambda v, rng: float(-v * (max(rng) if -v >= 0 else -min(rng)))
+        return [
+            scale(ax[1], teleop.lin_vel_x_m_s),
+            scale(ax[0], teleop.lin_vel_y_m_s),
+            scale(ax[3], teleop.ang_vel_z_rad_s),
+        ]

@@ -1,0 +1,226 @@
+"""The scenarios of `sim2sim` (deploy/sim2sim.py), as `evaluate` runs them in the training env:
+
+velocity_grid  evaluate's ten commands; the lin/yaw errors of the robots that never fell, and the falls
+stairs_up      spawn 0.3 m outside a pyramid_stairs tile facing its centre, walk at speed_m_s with the
+               heading held; success: over the top platform within the limit (10 s), before any fall
+stairs_down    spawn on the top platform facing out; success: back on the ground level within 20 s
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from locomotion.deploy.commands import scaled_grid
+from locomotion.deploy.policy import OnnxPolicy
+from locomotion.deploy.runner import Sim2Sim
+from locomotion.deploy.scene import PhysicsOptions
+from locomotion.errors import ConfigError
+
+HEADING_GAIN = 1.0  # as evaluate's rollout: commanded yaw rate (rad/s) per rad of heading error
+STAIRS_SPAWN_OUTSIDE_M = 0.3
+SCENARIOS = ("velocity_grid", "stairs_up", "stairs_down")
+
+
+@dataclass
+class Sim2SimCfg:
+    policy: str | None = None  # an exported .onnx (metadata inside, or policy.json beside it)
+    pretrained: str | None = None  # or a shipped policy by name (pretrained/<name>/)
+    scenario: str = "velocity_grid"
+    robots_per_command: int = 8  # robots per grid command / per step height
+    episode_length_s: float = 20.0
+    settle_s: float = 1.0
+    command_scale: float | None = None  # grid speeds x this; None: fit to the trained vx range
+    step_heights_m: list[float] = field(default_factory=lambda: [0.12])
+    speed_m_s: float = 0.5
+    stairs_time_limit_s: float | None = None  # None: 10 s up, episode_length_s down (as evaluate)
+    # physics; None: the policy's training value (its metadata)
+    timestep_s: float | None = None
+    decimation: int | None = None
+    solver_iterations: int | None = None
+    ls_iterations: int | None = None
+    cone: str | None = None
+    integrator: str | None = None
+    friction: float | None = None
+    mjcf: str | None = None  # another MJCF of the robot; None: the one it trained with
+    joint_map: dict[str, str] = field(default_factory=dict)  # policy joint -> the MJCF's joint name
+    body_map: dict[str, str] = field(default_factory=dict)  # policy body -> the MJCF's body name
+    seed: int = 1
+    output_json: str | None = None  # default: sim2sim_<scenario>.json beside the policy
+    video: str | None = None  # an .mp4 of robot 0 of the first row
+    threads: int = 1  # onnxruntime threads
+
+
+def validate(cfg: Sim2SimCfg) -> None:
+    if cfg.scenario not in SCENARIOS:
+        raise ConfigError("scenario", f"unknown scenario {cfg.scenario!r}; known: {', '.join(SCENARIOS)}")
+    for k in ("robots_per_command",):
+        if int(getattr(cfg, k)) < 1:
+            raise ConfigError(k, f"must be >= 1, got {getattr(cfg, k)}")
+    for k in ("episode_length_s", "speed_m_s", "timestep_s", "stairs_time_limit_s", "friction", "command_scale"):
+        v = getattr(cfg, k)
+        if v is not None and not (math.isfinite(v) and v > 0):
+            raise ConfigError(k, f"must be a positive number, got {v}")
+    if not 0 <= cfg.settle_s < cfg.episode_length_s:
+        raise ConfigError("settle_s", f"must be in [0, episode_length_s={cfg.episode_length_s}), got {cfg.settle_s}")
+    if any(not 0 < h <= 0.5 for h in cfg.step_heights_m):
+        raise ConfigError("step_heights_m", f"values must be in (0, 0.5], got {list(cfg.step_heights_m)}")
+
+
+def physics_options(cfg: Sim2SimCfg) -> PhysicsOptions:
+    keys = ("timestep_s", "decimation", "solver_iterations", "ls_iterations", "cone", "integrator", "friction")
+    return PhysicsOptions(**{k: getattr(cfg, k) for k in keys})
+
+
+def _recorder(sim: Sim2Sim, path: str | None):
+    if path is None:
+        return None
+    from locomotion.deploy.video import Video
+
+    return Video(sim.model, sim.datas[0], path, fps=round(1 / sim.control_dt))
+
+
+def velocity_grid(policy: OnnxPolicy, cfg: Sim2SimCfg) -> dict:
+    c = policy.meta["command"]
+    grid = scaled_grid(c["lin_vel_x_m_s"], c["ang_vel_z_rad_s"], cfg.command_scale)
+    m = cfg.robots_per_command
+    sim = Sim2Sim(
+        policy,
+        m * len(grid),
+        physics=physics_options(cfg),
+        mjcf=cfg.mjcf,
+        joint_map=cfg.joint_map,
+        body_map=cfg.body_map,
+    )
+    cmd = np.repeat(np.array([g[1:] for g in grid], float), m, 0)
+    steps, settle = round(cfg.episode_length_s / sim.control_dt), round(cfg.settle_s / sim.control_dt)
+    lin, yaw, count = np.zeros(sim.n), np.zeros(sim.n), 0
+    video = _recorder(sim, cfg.video)
+    for t in range(steps):
+        sim.step(cmd)
+        if video is not None:
+            video.frame()
+        if t < settle:
+            continue
+        s = sim.state
+        lin += np.linalg.norm(s["base_lin_vel_b"][:, :2] - cmd[:, :2], axis=1)
+        yaw += np.abs(s["base_ang_vel_b"][:, 2] - cmd[:, 2])
+        count += 1
+    if video is not None:
+        video.close()
+    rows = []
+    for i, (name, vx, vy, wz) in enumerate(grid):
+        sl = slice(i * m, (i + 1) * m)
+        ok = ~sim.fallen[sl]
+        k = int(ok.sum()) * count
+        rows.append(
+            {
+                "command": name,
+                "vx": vx,
+                "vy": vy,
+                "yaw_rate": wz,
+                "lin_vel_error_m_s": float(lin[sl][ok].sum() / k) if k else math.nan,
+                "yaw_rate_error_rad_s": float(yaw[sl][ok].sum() / k) if k else math.nan,
+                "fall_rate": float(sim.fallen[sl].mean()),
+            }
+        )
+    moving = [r for r in rows if abs(r["vx"]) <= 1.0 and (r["vx"], r["vy"]) != (0.0, 0.0)]
+    summary = {
+        "lin_vel_error_m_s": float(np.mean([r["lin_vel_error_m_s"] for r in moving])),
+        "yaw_rate_error_rad_s": float(np.mean([r["yaw_rate_error_rad_s"] for r in rows])),
+        "fall_rate": float(sim.fallen.mean()),
+        "robots": sim.n,
+        "episode_length_s": cfg.episode_length_s,
+    }
+    return {"rows": rows, "summary": summary, "physics": sim.physics}
+
+
+def stairs_terrain(meta: dict, step_height_m: float):
+    """One pyramid_stairs tile at step_height_m with the training terrain's tile geometry (evaluate's)."""
+    from terrains import TerrainConfig, TerrainGrid
+
+    base = dict(meta.get("terrain") or {})
+    params = dict((base.get("params") or {}).get("pyramid_stairs") or {})
+    params.update(step_height_min_m=step_height_m, step_height_max_m=step_height_m)
+    base.update(
+        kind="grid",
+        num_rows=1,
+        num_cols=1,
+        border_m=4.0,
+        proportions={"pyramid_stairs": 1.0},
+        params={"pyramid_stairs": params},
+        seed=7,
+        curriculum=False,
+        difficulty_range=[0.0, 0.0],
+    )
+    return TerrainGrid(TerrainConfig.from_dict(base))
+
+
+def stairs(policy: OnnxPolicy, cfg: Sim2SimCfg, *, up: bool) -> dict:
+    rows = []
+    limit = cfg.stairs_time_limit_s or (10.0 if up else cfg.episode_length_s)
+    for h in cfg.step_heights_m:
+        terrain = stairs_terrain(policy.meta, h)
+        m = cfg.robots_per_command
+        sim = Sim2Sim(
+            policy,
+            m,
+            physics=physics_options(cfg),
+            mjcf=cfg.mjcf,
+            joint_map=cfg.joint_map,
+            body_map=cfg.body_map,
+            terrain=terrain,
+        )
+        centre = terrain.origins_w[0, 0, :2]
+        top = float(terrain.height_range[1])
+        rng = np.random.default_rng(cfg.seed)
+        yaw_target = np.zeros(m)
+        for i in range(m):
+            side = i % 4  # all four sides, as evaluate
+            out = np.array([math.cos(side * math.pi / 2), math.sin(side * math.pi / 2)])
+            across = np.array([-out[1], out[0]])
+            jitter = 2 * rng.random() - 1
+            if up:
+                xy = centre + (terrain.tile_size_m / 2 + STAIRS_SPAWN_OUTSIDE_M) * out + 0.3 * jitter * across
+                yaw_target[i] = side * math.pi / 2 + math.pi
+            else:
+                xy = centre + 0.2 * jitter * across
+                yaw_target[i] = side * math.pi / 2
+            sim.place(i, xy, yaw_target[i])
+        lo, hi = policy.meta["command"]["ang_vel_z_rad_s"]
+        t_goal = np.full(m, math.nan)
+        video = _recorder(sim, cfg.video if not rows else None)
+        for k in range(round(limit / sim.control_dt)):
+            yaw = _yaw(sim.state["base_quat_w"])
+            err = (yaw_target - yaw + math.pi) % (2 * math.pi) - math.pi
+            cmd = np.stack([np.full(m, cfg.speed_m_s), np.zeros(m), np.clip(HEADING_GAIN * err, lo, hi)], 1)
+            sim.step(cmd)
+            if video is not None:
+                video.frame()
+            xy = sim.state["base_pos_w"][:, :2]
+            ground = terrain.height_at(xy[:, 0], xy[:, 1])
+            goal = ground > top - 0.5 * h if up else ground < 0.5 * h
+            t_goal[goal & ~sim.fallen & np.isnan(t_goal)] = (k + 1) * sim.control_dt
+        if video is not None:
+            video.close()
+        reached = ~np.isnan(t_goal)
+        rows.append(
+            {
+                "row": f"step_{100 * h:.0f}cm",
+                "step_height_m": h,
+                "success_rate": float(reached.mean()),
+                "fall_rate": float(sim.fallen.mean()),
+                "falls_before_goal": int((sim.fallen & ~reached).sum()),
+                "time_to_goal_s": float(np.nanmedian(t_goal)) if reached.any() else math.nan,
+                "robots": m,
+                "time_limit_s": limit,
+            }
+        )
+    return {"rows": rows, "physics": sim.physics}
+
+
+def _yaw(q):
+    w, x, y, z = q.T
+    return np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
