@@ -313,3 +313,19 @@ def test_play_streams_to_rerun_without_a_display(tiny_run):
                         "rerun=true", "duration_s=0.5"], cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert p.returncode == 0, p.stderr[-2000:]
     assert "rerun: open http://localhost:9090" in p.stderr + p.stdout
+
+
+def test_sim2sim_writes_a_rerun_file_of_robot_0(tiny_run, tmp_path):
+    from rerun.chunk import RrdReader
+
+    from locomotion.deploy.sim2sim import Sim2SimCfg, run
+
+    run(Sim2SimCfg(policy=str(tiny_run / "exported/policy.onnx"), robots_per_command=1, episode_length_s=0.5,
+                   settle_s=0.1, rrd=str(tmp_path / "s.rrd"), output_json=str(tmp_path / "s.json")))
+    paths, times = set(), set()
+    for chunk in RrdReader(tmp_path / "s.rrd").stream():
+        paths.add(chunk.entity_path)
+        if chunk.entity_path == "/velocity/vx" and not chunk.is_static:
+            times.update(chunk.to_record_batch().column("sim_time").cast("int64").to_pylist())
+    assert "/velocity/vx_cmd" in paths and any(p.startswith("/world/robot/body1/geom") for p in paths)
+    assert len(times) == 25  # one row per control period of the 0.5 s episode

@@ -33,51 +33,23 @@ def run_viewer(player, duration_s: float | None) -> None:
 
 def run_rerun(player, duration_s: float) -> None:
     """Stream the robot in view live to a rerun viewer: a gRPC server and the web viewer on :9090."""
-    import mujoco
-    import rerun as rr
+    from locomotion.deploy.rerun_geoms import RobotStream
 
-    from locomotion.deploy.rerun_geoms import geom_archetype, wxyz_to_xyzw
-
-    rr.init("legged-locomotion-play")
-    uri = rr.serve_grpc()
-    rr.serve_web_viewer(connect_to=uri, open_browser=False)
+    stream = RobotStream(player.sim.model, app_id="legged-locomotion-play")
+    uri = stream.serve()
     log.info(f"rerun: open http://localhost:9090 (data at {uri})")
-    m, sim = player.sim.model, player.sim
-    rr.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
-    bodies = [b for b in range(1, m.nbody) if m.body_geomnum[b]]
-    for b in bodies:
-        for g in range(m.body_geomadr[b], m.body_geomadr[b] + m.body_geomnum[b]):
-            arch = geom_archetype(rr, m, g)
-            if arch is not None:
-                path = f"world/robot/body{b}/geom{g}"
-                rr.log(
-                    path,
-                    rr.Transform3D(
-                        translation=m.geom_pos[g], quaternion=rr.Quaternion(xyzw=wxyz_to_xyzw(m.geom_quat[g]))
-                    ),
-                    static=True,
-                )
-                rr.log(path, arch, static=True)
     while player.time_s < duration_s:
         t0 = time.time()
         player.tick()
-        d = sim.datas[player.view]
-        rr.set_time("sim_time", duration=player.time_s)
-        for b in bodies:
-            rr.log(
-                f"world/robot/body{b}",
-                rr.Transform3D(translation=d.xpos[b], quaternion=rr.Quaternion(xyzw=wxyz_to_xyzw(d.xquat[b]))),
-            )
-        c, s = player.teleop.command, sim.state
-        for name, v in (
-            ("vx_cmd", c[0]),
-            ("vx", s["base_lin_vel_b"][player.view, 0]),
-            ("yaw_rate_cmd", c[2]),
-            ("yaw_rate", s["base_ang_vel_b"][player.view, 2]),
-        ):
-            rr.log(f"velocity/{name}", rr.Scalars(float(v)))
-        time.sleep(max(0.0, sim.control_dt - (time.time() - t0)))
-    del mujoco
+        s = player.sim.state
+        stream.log(
+            player.sim.datas[player.view],
+            player.time_s,
+            command=player.teleop.command,
+            lin_vel_b=s["base_lin_vel_b"][player.view],
+            ang_vel_b=s["base_ang_vel_b"][player.view],
+        )
+        time.sleep(max(0.0, player.sim.control_dt - (time.time() - t0)))
 
 
 class Gamepad:

@@ -1,4 +1,5 @@
-"""MuJoCo geoms and poses as rerun archetypes (shared by `replay` files and `play rerun=true` streams)."""
+"""MuJoCo geoms and poses as rerun archetypes (shared by `replay` files and `play rerun=true` streams), and
+RobotStream: one robot's MjData logged per control period (`play rerun=true`, `sim2sim rrd=`)."""
 
 from __future__ import annotations
 
@@ -32,3 +33,53 @@ def geom_archetype(rr, model, g):
             albedo_factor=color,
         )
     return None
+
+
+class RobotStream:
+    """One robot's bodies (their geoms logged once, static) and its commanded and measured velocities."""
+
+    def __init__(self, model, *, app_id: str, path: str | None = None):
+        import rerun as rr
+
+        self.rr, self.model = rr, model
+        self.rec = rr.RecordingStream(app_id)
+        if path is not None:
+            self.rec.save(path)
+        self.rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+        self.bodies = [b for b in range(1, model.nbody) if model.body_geomnum[b]]
+        for b in self.bodies:
+            for g in range(model.body_geomadr[b], model.body_geomadr[b] + model.body_geomnum[b]):
+                arch = geom_archetype(rr, model, g)
+                if arch is None:
+                    continue
+                path_g = f"world/robot/body{b}/geom{g}"
+                pose = rr.Transform3D(
+                    translation=model.geom_pos[g], quaternion=rr.Quaternion(xyzw=wxyz_to_xyzw(model.geom_quat[g]))
+                )
+                self.rec.log(path_g, pose, static=True)
+                self.rec.log(path_g, arch, static=True)
+
+    def serve(self) -> str:
+        """A gRPC server and the web viewer (port 9090) for a live stream; returns the data URI."""
+        uri = self.rec.serve_grpc()
+        self.rr.serve_web_viewer(connect_to=uri, open_browser=False)
+        return uri
+
+    def log(self, data, time_s: float, *, command, lin_vel_b, ang_vel_b) -> None:
+        rr, rec = self.rr, self.rec
+        rec.set_time("sim_time", duration=time_s)
+        for b in self.bodies:
+            pose = rr.Transform3D(translation=data.xpos[b], quaternion=rr.Quaternion(xyzw=wxyz_to_xyzw(data.xquat[b])))
+            rec.log(f"world/robot/body{b}", pose)
+        for name, v in (
+            ("vx_cmd", command[0]),
+            ("vx", lin_vel_b[0]),
+            ("vy_cmd", command[1]),
+            ("vy", lin_vel_b[1]),
+            ("yaw_rate_cmd", command[2]),
+            ("yaw_rate", ang_vel_b[2]),
+        ):
+            rec.log(f"velocity/{name}", rr.Scalars(float(v)))
+
+    def close(self) -> None:
+        self.rec.flush()

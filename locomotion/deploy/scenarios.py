@@ -50,6 +50,7 @@ class Sim2SimCfg:
     seed: int = 1
     output_json: str | None = None  # default: sim2sim_<scenario>.json beside the policy
     video: str | None = None  # an .mp4 of robot 0 of the first row
+    rrd: str | None = None  # a rerun recording of the same robot (open with `rerun <file>`)
     threads: int = 1  # onnxruntime threads
 
 
@@ -74,12 +75,40 @@ def physics_options(cfg: Sim2SimCfg) -> PhysicsOptions:
     return PhysicsOptions(**{k: getattr(cfg, k) for k in keys})
 
 
-def _recorder(sim: Sim2Sim, path: str | None):
-    if path is None:
-        return None
-    from locomotion.deploy.video import Video
+class _Recording:
+    """Robot 0 of the first row as an .mp4 (video=) and a rerun file (rrd=); either may be off."""
 
-    return Video(sim.model, sim.datas[0], path, fps=round(1 / sim.control_dt))
+    def __init__(self, sim: Sim2Sim, video: str | None, rrd: str | None):
+        self.sim, self.time_s = sim, 0.0
+        self.video = self.stream = None
+        if video:
+            from locomotion.deploy.video import Video
+
+            self.video = Video(sim.model, sim.datas[0], video, fps=round(1 / sim.control_dt))
+        if rrd:
+            from locomotion.deploy.rerun_geoms import RobotStream
+
+            self.stream = RobotStream(sim.model, app_id="legged-locomotion-sim2sim", path=rrd)
+
+    def frame(self, command: np.ndarray) -> None:
+        self.time_s += self.sim.control_dt
+        if self.video is not None:
+            self.video.frame()
+        if self.stream is not None:
+            s = self.sim.state
+            self.stream.log(
+                self.sim.datas[0],
+                self.time_s,
+                command=command[0],
+                lin_vel_b=s["base_lin_vel_b"][0],
+                ang_vel_b=s["base_ang_vel_b"][0],
+            )
+
+    def close(self) -> None:
+        if self.video is not None:
+            self.video.close()
+        if self.stream is not None:
+            self.stream.close()
 
 
 def velocity_grid(policy: OnnxPolicy, cfg: Sim2SimCfg) -> dict:
@@ -97,19 +126,17 @@ def velocity_grid(policy: OnnxPolicy, cfg: Sim2SimCfg) -> dict:
     cmd = np.repeat(np.array([g[1:] for g in grid], float), m, 0)
     steps, settle = round(cfg.episode_length_s / sim.control_dt), round(cfg.settle_s / sim.control_dt)
     lin, yaw, count = np.zeros(sim.n), np.zeros(sim.n), 0
-    video = _recorder(sim, cfg.video)
+    rec = _Recording(sim, cfg.video, cfg.rrd)
     for t in range(steps):
         sim.step(cmd)
-        if video is not None:
-            video.frame()
+        rec.frame(cmd)
         if t < settle:
             continue
         s = sim.state
         lin += np.linalg.norm(s["base_lin_vel_b"][:, :2] - cmd[:, :2], axis=1)
         yaw += np.abs(s["base_ang_vel_b"][:, 2] - cmd[:, 2])
         count += 1
-    if video is not None:
-        video.close()
+    rec.close()
     rows = []
     for i, (name, vx, vy, wz) in enumerate(grid):
         sl = slice(i * m, (i + 1) * m)
@@ -191,20 +218,18 @@ def stairs(policy: OnnxPolicy, cfg: Sim2SimCfg, *, up: bool) -> dict:
             sim.place(i, xy, yaw_target[i])
         lo, hi = policy.meta["command"]["ang_vel_z_rad_s"]
         t_goal = np.full(m, math.nan)
-        video = _recorder(sim, cfg.video if not rows else None)
+        rec = _Recording(sim, None if rows else cfg.video, None if rows else cfg.rrd)
         for k in range(round(limit / sim.control_dt)):
             yaw = _yaw(sim.state["base_quat_w"])
             err = (yaw_target - yaw + math.pi) % (2 * math.pi) - math.pi
             cmd = np.stack([np.full(m, cfg.speed_m_s), np.zeros(m), np.clip(HEADING_GAIN * err, lo, hi)], 1)
             sim.step(cmd)
-            if video is not None:
-                video.frame()
+            rec.frame(cmd)
             xy = sim.state["base_pos_w"][:, :2]
             ground = terrain.height_at(xy[:, 0], xy[:, 1])
             goal = ground > top - 0.5 * h if up else ground < 0.5 * h
             t_goal[goal & ~sim.fallen & np.isnan(t_goal)] = (k + 1) * sim.control_dt
-        if video is not None:
-            video.close()
+        rec.close()
         reached = ~np.isnan(t_goal)
         rows.append(
             {
