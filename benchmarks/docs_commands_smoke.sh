@@ -41,5 +41,18 @@ run "WANDB_MODE=offline WANDB_DIR=$S train logger=wandb $Q hydra.run.dir=$S/wand
 run "train algo.symmetry.enabled=true $Q hydra.run.dir=$S/sym"
 run "train verbose=0 $Q hydra.run.dir=$S/quiet"
 run "python -c 'from locomotion import api; run = api.train([\"num_envs=32\", \"max_iterations=2\"]); print(api.evaluate(run, envs_per_command=2, episode_length_s=2.0)[\"summary\"])'"
+run "export-policy checkpoint=$CK out_dir=$S/exported"
+run "sim2sim policy=$S/exported/policy.onnx robots_per_command=1 episode_length_s=1 settle_s=0.2"
+run "sim2sim policy=$S/exported/policy.onnx robots_per_command=1 episode_length_s=1 settle_s=0.2 timestep_s=0.002 cone=elliptic"
+run "export-policy checkpoint=$TK out_dir=$S/teacher_exported && sim2sim policy=$S/teacher_exported/policy.onnx scenario=stairs_up step_heights_m=[0.12] robots_per_command=1 stairs_time_limit_s=1"
+run "play policy=$S/exported/policy.onnx keys=WWAA duration_s=1"
+run "play checkpoint=$CK terrain=stairs keys=WW duration_s=1"
+run "play policy=$S/exported/policy.onnx rerun=true duration_s=1"
+for name in $(ls pretrained 2>/dev/null); do
+  run "sim2sim pretrained=$name robots_per_command=1 episode_length_s=1 settle_s=0.2"
+  run "evaluate pretrained=$name envs_per_command=2 episode_length_s=2 num_threads=1"
+  run "replay pretrained=$name duration_s=1 num_threads=1"
+  run "play pretrained=$name keys=W duration_s=1"
+done
 run "train bogus_key=1; test \$? -eq 2"
 echo "$((n-bad)) passed, $bad failed"
