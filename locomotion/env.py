@@ -219,7 +219,8 @@ class LocomotionEnv(VecEnv):
         self.action_term.reset(ids, self.sim.ctrl)
         self.air_time.reset(ids)
         self.obs_manager.reset(ids)
-        self.command.resample(ids)
+        self.termination_manager.reset(ids)
+        self.command.start(ids)
         self.episode_length_buf[ids] = 0
         return log
 

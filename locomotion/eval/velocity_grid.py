@@ -15,6 +15,16 @@ from locomotion.learn.ppo import TrainCfg
 from locomotion.learn.replay import reset_done_envs
 
 
+TRIPODS = ((0, 2, 4), (1, 3, 5))  # a hexapod's legs L1 L2 L3 R1 R2 R3: {L1, L3, R2} and {L2, R1, R3}
+
+
+def tripod_steps(contact: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """contact (N, 6) -> (one tripod in stance and the other in the air, some foot in the air), each (N,)."""
+    a, b = (contact[:, list(t)] for t in TRIPODS)
+    alternating = (a.all(1) & ~b.any(1)) | (b.all(1) & ~a.any(1))
+    return alternating, ~contact.all(1)
+
+
 def velocity_grid(train_cfg: TrainCfg, lin_scale: float | None = None) -> list:
     """The grid (deploy/commands.py, shared with sim2sim) scaled into the trained command range."""
     c = train_cfg.task.commands
@@ -53,6 +63,7 @@ def evaluate_velocity_grid(
     fell = torch.zeros(n, dtype=torch.bool)
     lin_err, yaw_err, speed, power, torque = (torch.zeros(n) for _ in range(5))
     air = torch.zeros(n, env.info.num_legs)
+    tripod, swinging = torch.zeros(n), torch.zeros(n)  # a hexapod's alternating-tripod steps, and steps with a swing
     count = 0
     with torch.inference_mode():
         for t in range(steps):
@@ -70,6 +81,10 @@ def evaluate_velocity_grid(
             power += (s.joint_torque * s.joint_vel).abs().sum(1) * ok
             torque += s.joint_torque.abs().mean(1) * ok
             air += (~s.foot_contact).float() * ok[:, None]
+            if env.info.num_legs == 6:
+                alternating, swing = tripod_steps(s.foot_contact)
+                tripod += alternating.float() * ok
+                swinging += swing.float() * ok
             count += 1
     rows = []
     weight = env.info.total_mass_kg * 9.81
@@ -97,6 +112,9 @@ def evaluate_velocity_grid(
                 "air_time_fraction": (air[sl].sum(0) / k).tolist() if k else [nan] * env.info.num_legs,
             }
         )
+        if env.info.num_legs == 6:  # fraction of the steps with a foot in the air where one tripod stands alone
+            sw = float((swinging[sl] * ~fell[sl]).sum())
+            rows[-1]["tripod_index"] = float((tripod[sl] * ~fell[sl]).sum()) / sw if sw else nan
     moving = [r for r in rows if abs(r["vx"]) <= 1.0 and (r["vx"], r["vy"]) != (0.0, 0.0)]
     summary = {  # NaN if every env of some command fell: then the fall rate is the story
         "lin_vel_error_m_s": float(np.mean([r["lin_vel_error_m_s"] for r in moving])),
@@ -113,6 +131,8 @@ def format_table(result) -> str:
     lines = [head, "|---|---|---|---|---|---|---|"]
     for r in result["rows"]:
         air = " ".join(f"{a:.2f}" for a in r["air_time_fraction"])
+        if "tripod_index" in r:  # a hexapod
+            air += f" (tripod {r['tripod_index']:.2f})"
         cot = "-" if math.isnan(r["cost_of_transport"]) else f"{r['cost_of_transport']:.2f}"
         lines.append(
             f"| {r['command']} | {r['lin_vel_error_m_s']:.3f} | {r['yaw_rate_error_rad_s']:.3f} | "

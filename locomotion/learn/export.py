@@ -92,8 +92,12 @@ def policy_metadata(env, run_config: dict, *, group: str = "policy") -> dict:
         env.get_observations()
     t = cfg.task
     terms = []
-    for name, _, _, dim in om.groups[group][0]:
+    for name, func, _, dim in om.groups[group][0]:
         tc = env.cfg.task.observations[group].terms[name]
+        params = OmegaConf.to_container(OmegaConf.create(dict(tc.params)), resolve=True)
+        assert isinstance(params, dict)
+        if hasattr(func, "length"):  # a history: its length even where the config left the default
+            params["length"] = int(func.length)
         terms.append(
             {
                 "name": name,
@@ -101,7 +105,7 @@ def policy_metadata(env, run_config: dict, *, group: str = "policy") -> dict:
                 "dim": int(dim),
                 "scale": float(tc.scale),
                 "clip": None if tc.clip is None else float(tc.clip),
-                "params": OmegaConf.to_container(OmegaConf.create(dict(tc.params)), resolve=True),
+                "params": params,
             }
         )
     info, model, a = env.info, env.model, env.action_term

@@ -26,6 +26,15 @@ class CommandCfg:
     turn_in_place_min_rad_s: float = 0.0  # in-place turns get |yaw rate| >= this (capped by ang_vel_z)
     small_command_threshold: float = 0.2  # |v_xy| below this is set to zero (m/s)
     base_height: list[float] | None = None  # z_ref range (m), seed 000; None: no height command
+    # direction bits (seed 003): the command is one of these directions at direction_speed_m_s in the episode's
+    # frame (the robot's heading when the episode starts: seed 003's world axes), no yaw rate; None: velocities
+    directions: list[str] | None = None  # a subset of DIRECTIONS, the bits c0-c3 in DIRECTIONS' order
+    direction_speed_m_s: float = 0.3
+    direction_change_prob: float = 0.0  # per policy step, a new direction (seed 003: 0.01)
+
+
+DIRECTIONS = ("forward", "backward", "left", "right")  # bits c0-c3; base-frame unit vectors below
+_DIRECTION_B = torch.tensor([[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -1.0]])
 
 
 def validate(c: CommandCfg, key: str = "task.commands") -> None:
@@ -38,6 +47,14 @@ def validate(c: CommandCfg, key: str = "task.commands") -> None:
         check_fraction(f"{key}.{k}", getattr(c, k))
     if c.turn_in_place_min_rad_s < 0:
         raise ConfigError(f"{key}.turn_in_place_min_rad_s", f"must be >= 0, got {c.turn_in_place_min_rad_s}")
+    if c.directions is not None:
+        bad = [d for d in c.directions if d not in DIRECTIONS]
+        if bad or not c.directions or len(set(c.directions)) != len(c.directions):
+            raise ConfigError(
+                f"{key}.directions", f"needs distinct names from {', '.join(DIRECTIONS)}; got {list(c.directions)}"
+            )
+        check_positive(f"{key}.direction_speed_m_s", c.direction_speed_m_s)
+        check_fraction(f"{key}.direction_change_prob", c.direction_change_prob)
 
 
 class VelocityCommand:
@@ -51,6 +68,38 @@ class VelocityCommand:
         self.standing = torch.zeros(num_envs, dtype=torch.bool)
         self.base_height_m = torch.zeros(num_envs)  # z_ref, used when cfg.base_height is set
         self.time_left_s = torch.zeros(num_envs)
+        # direction bits: index into DIRECTIONS (-1: none), the episode frame's yaw (the heading at its start), the
+        # direction in the world (unit xy), and the envs whose frame is taken from their heading at the next update
+        self.direction_index = torch.full((num_envs,), -1, dtype=torch.long)
+        self.frame_yaw_rad = torch.zeros(num_envs)
+        self.direction_w = torch.zeros(num_envs, 2)
+        self._aim = torch.zeros(num_envs, dtype=torch.bool)
+        self._choices = None if cfg.directions is None else torch.tensor([DIRECTIONS.index(d) for d in cfg.directions])
+
+    @property
+    def has_directions(self) -> bool:
+        return self._choices is not None
+
+    def _draw_directions(self, ids: torch.Tensor) -> None:
+        assert self._choices is not None
+        pick = torch.randint(len(self._choices), (len(ids),), generator=self.gen)
+        self.direction_index[ids] = self._choices[pick]
+        self.vel[ids, :2] = self.cfg.direction_speed_m_s * _DIRECTION_B[self.direction_index[ids]]
+        self.vel[ids, 2] = 0.0
+        self._aim_in_frame(ids)
+
+    def _aim_in_frame(self, ids: torch.Tensor) -> None:
+        """direction_w of envs ids: their direction's base-frame unit vector in their episode frame."""
+        d = _DIRECTION_B[self.direction_index[ids]]
+        c, s = torch.cos(self.frame_yaw_rad[ids]), torch.sin(self.frame_yaw_rad[ids])
+        self.direction_w[ids] = torch.stack([c * d[:, 0] - s * d[:, 1], s * d[:, 0] + c * d[:, 1]], 1)
+
+    def start(self, ids: torch.Tensor) -> None:
+        """Envs ids begin an episode: new commands; a direction command takes the episode's frame from the
+        heading at the next update."""
+        self.resample(ids)
+        if self.has_directions:
+            self._aim[ids] = True
 
     @property
     def has_base_height(self) -> bool:
@@ -74,6 +123,9 @@ class VelocityCommand:
         if self.has_base_height:
             self.base_height_m[ids] = _uniform(c.base_height, n, g)
         self.time_left_s[ids] = c.resampling_time_s
+        if self.has_directions:
+            self.standing[ids] = False
+            self._draw_directions(ids)
 
     def _turn_rates(self, n: int) -> torch.Tensor:
         """Yaw rates for in-place turns: |w| uniform in [min, largest |ang_vel_z|] (the min capped by it), with
@@ -89,6 +141,16 @@ class VelocityCommand:
         """Count down, resample expired envs, and turn heading errors into yaw-rate commands."""
         self.time_left_s -= dt
         self.resample(torch.nonzero(self.time_left_s <= 0).flatten())
+        if self.has_directions:
+            change = torch.rand(len(self.vel), generator=self.gen) < self.cfg.direction_change_prob
+            if change.any():
+                self._draw_directions(torch.nonzero(change).flatten())
+            if self._aim.any():  # a new episode's frame: the heading it starts with
+                ids = torch.nonzero(self._aim).flatten()
+                self.frame_yaw_rad[ids] = lm.yaw_from_quat(base_quat_w[ids])
+                self._aim[ids] = False
+                self._aim_in_frame(ids)
+            return
         if self.cfg.heading_command:
             err = lm.wrap_to_pi(self.heading_rad - lm.yaw_from_quat(base_quat_w))
             lo, hi = self.cfg.ang_vel_z

@@ -103,6 +103,18 @@ def velocity_command(env) -> torch.Tensor:
     return env.command.vel
 
 
+def direction_bits(env) -> torch.Tensor:
+    """Seed 003's control bits c0-c3 (forward, backward, left, right), one hot (task.commands.directions)."""
+    if not env.command.has_directions:
+        raise ValueError("observation direction_bits needs task.commands.directions")
+    return torch.nn.functional.one_hot(env.command.direction_index.clamp(min=0), 4).float()
+
+
+def yaw_in_episode_frame(env) -> torch.Tensor:
+    """The base's yaw against the direction commands' episode frame (rad): seed 003's yaw (its world x axis)."""
+    return lm.wrap_to_pi(lm.yaw_from_quat(env.state.base_quat_w) - env.command.frame_yaw_rad).unsqueeze(-1)
+
+
 def base_height_command(env) -> torch.Tensor:
     return env.command.base_height_m.unsqueeze(-1)
 
@@ -298,6 +310,8 @@ TERMS = {
         roll_pitch,
         base_height,
         velocity_command,
+        direction_bits,
+        yaw_in_episode_frame,
         base_height_command,
         joint_pos,
         joint_pos_rel,

@@ -25,7 +25,7 @@ class RewardTermCfg:
     params: dict[str, Any] = field(default_factory=dict)
 
 
-MAX_WEIGHT = 1e4  # a weight past this makes the summed reward overflow or drown every other term
+MAX_WEIGHT = 1e5  # past this the summed reward overflows or drowns every other term (seed 003 uses 10833 on metres per step)
 
 
 def validate(rewards: dict[str, RewardTermCfg], key: str = "task.rewards") -> None:
@@ -156,6 +156,50 @@ def collision(env) -> torch.Tensor:
     return torch.sum(env.state.penalized_contact.float(), dim=1)
 
 
+class _StepDisplacement:
+    """The base's xy displacement over the last policy step (m), zero on an episode's first step."""
+
+    def __init__(self, env):
+        self.prev_xy = torch.zeros(env.num_envs, 2)
+        self.fresh = torch.ones(env.num_envs, dtype=torch.bool)
+
+    def displacement(self, env) -> torch.Tensor:
+        xy = env.state.base_pos_w[:, :2]
+        d = torch.where(self.fresh[:, None], torch.zeros_like(xy), xy - self.prev_xy)
+        self.prev_xy, self.fresh = xy.clone(), torch.zeros_like(self.fresh)
+        return d
+
+    def reset(self, ids: torch.Tensor) -> None:
+        self.fresh[ids] = True
+
+
+class direction_progress(_StepDisplacement):  # noqa: N801  (a term's name is its config key)
+    """Seed 003's R0 as a rate: progress past last step's position along the commanded world direction (m/s).
+    The manager's weight x dt makes it weight x metres per step, the seed's w0 R0."""
+
+    def __call__(self, env) -> torch.Tensor:
+        return (self.displacement(env) * env.command.direction_w).sum(1) / env.step_dt
+
+
+class direction_sideways(_StepDisplacement):  # noqa: N801
+    """Seed 003's R1 as a rate: |movement across the commanded direction| (m/s), a penalty weight."""
+
+    def __call__(self, env) -> torch.Tensor:
+        d = env.command.direction_w
+        across = torch.stack([-d[:, 1], d[:, 0]], 1)
+        return (self.displacement(env) * across).sum(1).abs() / env.step_dt
+
+
+def yaw_rotation(env) -> torch.Tensor:
+    """Seed 003's R2: |yaw rate| of the base (rad/s), a penalty weight."""
+    return env.state.base_ang_vel_b[:, 2].abs()
+
+
+def mechanical_power(env) -> torch.Tensor:
+    """Seed 003's R3 as a rate: sum_i |omega_i tau_i| (W); weight x dt makes it the energy per step."""
+    return (env.state.joint_vel * env.state.joint_torque).abs().sum(1)
+
+
 def termination(env) -> torch.Tensor:
     """1 for envs that terminated (not timed out) this step. A penalty weight; the manager adds it after
     clip_reward_at_zero, so a fall costs its weight x dt whatever the step's other terms."""
@@ -184,6 +228,10 @@ TERMS = {
         feet_clearance,
         feet_stumble,
         collision,
+        direction_progress,
+        direction_sideways,
+        yaw_rotation,
+        mechanical_power,
         termination,
     )
 }

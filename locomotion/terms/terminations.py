@@ -57,7 +57,36 @@ def out_of_terrain(env) -> torch.Tensor:
     return (xy[:, 0] < x0 + m) | (xy[:, 0] > x0 + sx - m) | (xy[:, 1] < y0 + m) | (xy[:, 1] > y0 + sy - m)
 
 
-TERMS = {f.__name__: f for f in (time_out, bad_orientation, base_too_low, illegal_contact, out_of_terrain)}
+class death_wall:  # noqa: N801  (a term's name is its config key)
+    """Seed 003's "death wall": a wall start_gap_m behind the robot advances at speed_m_s along the commanded
+    direction (task.commands.directions); the episode ends when it catches the robot. It keeps its distance
+    behind the robot when the direction changes (it is re-aimed, not moved)."""
+
+    def __init__(self, env, start_gap_m: float = 1.0, speed_m_s: float = 0.1):
+        if start_gap_m <= 0 or speed_m_s < 0:
+            raise ValueError(f"death_wall needs start_gap_m > 0 and speed_m_s >= 0, got {start_gap_m}, {speed_m_s}")
+        if not env.command.has_directions:
+            raise ValueError("death_wall needs task.commands.directions")
+        self.start_gap_m, self.speed_m_s = float(start_gap_m), float(speed_m_s)
+        self.gap_m = torch.full((env.num_envs,), self.start_gap_m)  # robot minus wall, along the direction
+        self.prev_xy = torch.zeros(env.num_envs, 2)
+        self.fresh = torch.ones(env.num_envs, dtype=torch.bool)
+
+    def __call__(self, env) -> torch.Tensor:
+        xy = env.state.base_pos_w[:, :2]
+        moved = torch.where(self.fresh[:, None], torch.zeros_like(xy), xy - self.prev_xy)
+        self.prev_xy, self.fresh = xy.clone(), torch.zeros_like(self.fresh)
+        self.gap_m += (moved * env.command.direction_w).sum(1) - self.speed_m_s * env.step_dt
+        return self.gap_m <= 0.0
+
+    def reset(self, ids: torch.Tensor) -> None:
+        self.gap_m[ids] = self.start_gap_m
+        self.fresh[ids] = True
+
+
+TERMS = {
+    f.__name__: f for f in (time_out, bad_orientation, base_too_low, illegal_contact, out_of_terrain, death_wall)
+}
 
 
 class TerminationManager:
@@ -86,6 +115,12 @@ class TerminationManager:
                 terminated |= hit
         self.hits = torch.stack(hits) if hits else self.hits
         return terminated & ~fault, time_outs | fault
+
+    def reset(self, ids: torch.Tensor) -> None:
+        """Per-episode state of the class terms (the death wall's gap) for envs ids."""
+        for _, func, *_ in self.terms:
+            if hasattr(func, "reset"):
+                func.reset(ids)
 
     def log(self, ids: torch.Tensor) -> dict:
         """Fraction of the ending episodes (ids) that each term ended."""

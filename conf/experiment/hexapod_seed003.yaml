@@ -1,0 +1,6 @@
+# @package _global_
+# Seed 003's hexapod task as written (conf/task/hexapod_seed003.yaml) on our hexapod, with PPO.
+#   train +experiment=hexapod_seed003
+defaults:
+  - override /robot: hexapod
+  - override /task: hexapod_seed003

@@ -1,0 +1,139 @@
+"""Seed 003's task pieces: direction bits, its reward terms R0-R3, the death wall, the tripod-gait index."""
+
+from __future__ import annotations
+
+import math
+from types import SimpleNamespace
+
+import pytest
+import torch
+
+from locomotion.terms.commands import CommandCfg, VelocityCommand
+
+
+def _command(directions=("forward", "backward", "left", "right"), *, prob=0.0, n=400, speed=0.2):
+    cfg = CommandCfg(directions=list(directions), direction_speed_m_s=speed, direction_change_prob=prob,
+                     resampling_time_s=1e9, standing_fraction=0.0)
+    return VelocityCommand(cfg, n, torch.Generator().manual_seed(0))
+
+
+def _quat(yaw):
+    return torch.stack([torch.cos(yaw / 2), torch.zeros_like(yaw), torch.zeros_like(yaw), torch.sin(yaw / 2)], 1)
+
+
+def test_each_bit_commands_its_direction_in_the_frame_the_episode_started_in():
+    cmd = _command()
+    ids = torch.arange(400)
+    yaw0 = torch.linspace(-3, 3, 400)
+    cmd.start(ids)
+    cmd.update(0.02, _quat(yaw0))  # the frame: the heading at the first update
+    assert set(cmd.direction_index.tolist()) == {0, 1, 2, 3}  # all four drawn
+    for k, local in enumerate([(1, 0), (-1, 0), (0, 1), (0, -1)]):
+        sel = cmd.direction_index == k
+        lx, ly = local
+        expect = torch.stack([torch.cos(yaw0) * lx - torch.sin(yaw0) * ly, torch.sin(yaw0) * lx + torch.cos(yaw0) * ly], 1)
+        torch.testing.assert_close(cmd.direction_w[sel], expect[sel])
+        torch.testing.assert_close(cmd.vel[sel], torch.tensor([0.2 * lx, 0.2 * ly, 0.0]).expand(int(sel.sum()), 3))
+    # a later turn of the robot does not turn the frame
+    before = cmd.direction_w.clone()
+    cmd.update(0.02, _quat(yaw0 + 1.0))
+    torch.testing.assert_close(cmd.direction_w, before)
+
+
+def test_directions_change_at_their_per_step_rate_and_stay_in_the_episode_frame():
+    cmd = _command(prob=0.01, n=2000)
+    ids = torch.arange(2000)
+    cmd.start(ids)
+    cmd.update(0.02, _quat(torch.zeros(2000)))
+    changed = 0
+    for _ in range(100):
+        prev = cmd.direction_index.clone()
+        cmd.update(0.02, _quat(torch.full((2000,), 0.7)))
+        changed += int((cmd.direction_index != prev).sum())
+        # directions stay the frame's axes (frame yaw 0: unit x or y), whatever the robot's heading
+        assert torch.allclose(cmd.direction_w.abs().sum(1), torch.ones(2000))
+    # a redraw picks one of 4 directions: 3/4 of the 1 % draws change it
+    assert changed / (2000 * 100) == pytest.approx(0.0075, rel=0.15)
+
+
+def test_a_direction_command_is_refused_with_an_unknown_name():
+    from locomotion.errors import ConfigError
+    from locomotion.terms.commands import validate
+
+    with pytest.raises(ConfigError, match=r"^task.commands.directions: needs distinct names from forward"):
+        validate(CommandCfg(directions=["forward", "up"]))
+    with pytest.raises(ConfigError, match="direction_change_prob"):
+        validate(CommandCfg(directions=["forward"], direction_change_prob=1.5))
+
+
+def _fake_env(direction_w, dt=0.02):
+    n = len(direction_w)
+    state = SimpleNamespace(base_pos_w=torch.zeros(n, 3))
+    command = SimpleNamespace(direction_w=direction_w, has_directions=True)
+    return SimpleNamespace(num_envs=n, state=state, command=command, step_dt=dt)
+
+
+def test_progress_and_sideways_are_the_displacement_along_and_across_the_direction_per_step():
+    from locomotion.terms.rewards import direction_progress, direction_sideways
+
+    d = torch.tensor([[1.0, 0.0], [0.0, 1.0]])
+    env = _fake_env(d)
+    r0, r1 = direction_progress(env), direction_sideways(env)
+    assert r0(env).tolist() == [0.0, 0.0] and r1(env).tolist() == [0.0, 0.0]  # first step: no displacement
+    env.state.base_pos_w = torch.tensor([[0.004, 0.001, 0.0], [0.002, -0.006, 0.0]])
+    torch.testing.assert_close(r0(env) * env.step_dt, torch.tensor([0.004, -0.006]))  # metres along d
+    torch.testing.assert_close(r1(env) * env.step_dt, torch.tensor([0.001, 0.002]))  # |metres across d|
+    r0.reset(torch.tensor([0]))
+    env.state.base_pos_w = torch.tensor([[5.0, 5.0, 0.0], [0.002, -0.004, 0.0]])
+    torch.testing.assert_close(r0(env) * env.step_dt, torch.tensor([0.0, 0.002]))  # a restart is not progress
+
+
+def test_the_death_wall_catches_a_robot_that_stands_still_and_never_one_that_outwalks_it():
+    from locomotion.terms.terminations import death_wall
+
+    env = _fake_env(torch.tensor([[1.0, 0.0], [1.0, 0.0], [0.0, -1.0]]))
+    wall = death_wall(env, start_gap_m=0.3, speed_m_s=0.1)  # 3 s to catch a robot that stays
+    caught_at: list[float | None] = [None] * 3
+    for k in range(1, 400):
+        # robot 0 stands; robot 1 walks +x at 0.15 m/s; robot 2 walks +x (across its -y direction) at 0.15 m/s
+        env.state.base_pos_w = torch.tensor([[0.0, 0.0, 0.0], [0.15 * k * 0.02, 0.0, 0.0], [0.15 * k * 0.02, 0.0, 0.0]])
+        hit = wall(env)
+        for i in range(3):
+            if hit[i] and caught_at[i] is None:
+                caught_at[i] = k * 0.02
+    assert caught_at[0] == pytest.approx(3.0, abs=0.03) and caught_at[2] == pytest.approx(3.0, abs=0.03)
+    assert caught_at[1] is None
+    wall.reset(torch.tensor([0]))
+    assert wall.gap_m[0] == pytest.approx(0.3)
+
+
+def test_the_tripod_index_counts_only_one_tripod_standing_alone():
+    from locomotion.eval.velocity_grid import tripod_steps
+
+    c = torch.tensor([
+        [1, 0, 1, 0, 1, 0],  # tripod A (L1 L3 R2) stands, B swings
+        [0, 1, 0, 1, 0, 1],  # B stands
+        [1, 1, 1, 1, 1, 1],  # all down: not a swing step
+        [1, 1, 1, 0, 1, 0],  # A and one of B: a swing step, not alternating
+    ], dtype=torch.bool)
+    alternating, swing = tripod_steps(c)
+    assert alternating.tolist() == [True, True, False, False] and swing.tolist() == [True, True, False, True]
+
+
+def test_the_seed003_preset_runs_and_its_wall_ends_a_robot_that_does_not_walk():
+    from locomotion.env import LocomotionEnv
+    from locomotion.schemas import make_train_cfg
+
+    cfg = make_train_cfg(["+experiment=hexapod_seed003", "num_envs=4", "sim.num_threads=1"])
+    env = LocomotionEnv(cfg)
+    obs = env.get_observations()["policy"]
+    s = env.obs_manager.term_slices("policy")
+    assert obs[:, s["direction_bits"]].sum(1).tolist() == [1.0] * 4
+    assert s["joint_pos_rel_history"].stop - s["joint_pos_rel_history"].start == 5 * 18
+    ended = None
+    for k in range(200):  # zero actions: it stands, the wall (0.3 m at 0.1 m/s) arrives after 3 s
+        _, _, done, extras = env.step(torch.zeros(4, env.num_actions))
+        if done.any():
+            ended = k, extras["terminated"].clone()
+            break
+    assert ended is not None and math.isclose((ended[0] + 1) * env.step_dt, 3.0, abs_tol=0.3) and ended[1].any()
