@@ -24,6 +24,7 @@ from locomotion.state import EnvState
 from locomotion.terms import actions, events
 from locomotion.terms.commands import VelocityCommand
 from locomotion.terms.curriculum import TerrainCurriculum
+from locomotion.terms.goals import GoalCommand
 from locomotion.terms.observations import ObservationManager
 from locomotion.terms.randomization import DomainRandomization, is_active
 from locomotion.terms.rewards import RewardManager
@@ -94,6 +95,7 @@ class LocomotionEnv(VecEnv):
         self.joint_limits = torch.as_tensor(self.info.joint_limits, dtype=torch.float32)
 
         self.command = VelocityCommand(t.commands, self.num_envs, self.gen)
+        self.goal = GoalCommand(t.goal, self.num_envs, self.gen) if t.goal is not None else None
         self.air_time = FootAirTime(self.num_envs, self.info.num_legs)  # the feet's contact sensor state
         self.obs_manager = ObservationManager(t.observations, self.gen)
         self.reward_manager = RewardManager(t.rewards, self, t.clip_reward_at_zero)
@@ -152,6 +154,10 @@ class LocomotionEnv(VecEnv):
         fault = self._detect_faults(faults)
         self.air_time.update(self.state.foot_contact, self.step_dt)
         self.command.update(self.step_dt, self.state.base_quat_w)
+        if self.goal is not None:  # the goal steers the velocity command
+            self.goal.update(
+                self.step_dt, pos_w=self.state.base_pos_w, quat_w=self.state.base_quat_w, vel_command=self.command.vel
+            )
 
         terminated, time_outs = self.termination_manager.compute(self, fault)
         self.terminated, self.faulted = terminated, fault  # faulted envs end as time-outs (not a fall)
@@ -221,6 +227,9 @@ class LocomotionEnv(VecEnv):
         self.obs_manager.reset(ids)
         self.termination_manager.reset(ids)
         self.command.start(ids)
+        if self.goal is not None:
+            log.update(self.goal.metrics(ids))
+            self.goal.start(ids)
         self.episode_length_buf[ids] = 0
         return log
 

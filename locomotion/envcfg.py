@@ -18,11 +18,12 @@ from locomotion.errors import check_bounds, ConfigError, check_positive, check_r
 from locomotion.robot import RobotCfg
 from locomotion.sim import SimCfg
 from locomotion.terms import actions, commands, curriculum, events, observations, randomization, rewards
-from locomotion.terms import terminations
+from locomotion.terms import goals, terminations
 from locomotion.terms.actions import ActionCfg
 from locomotion.terms.commands import CommandCfg
 from locomotion.terms.curriculum import CurriculumCfg
 from locomotion.terms.events import ResetCfg
+from locomotion.terms.goals import GoalCfg
 from locomotion.terms.observations import ObsGroupCfg
 from locomotion.terms.randomization import RandomizationCfg
 from locomotion.terms.rewards import RewardTermCfg
@@ -40,6 +41,7 @@ class TaskCfg:
     name: str = "velocity"
     episode_length_s: float = 20.0
     commands: CommandCfg = field(default_factory=CommandCfg)
+    goal: GoalCfg | None = None  # goal reaching (seed 002, terms/goals.py): the goal writes the velocity command
     actions: ActionCfg = field(default_factory=ActionCfg)
     observations: dict[str, ObsGroupCfg] = field(default_factory=dict)
     rewards: dict[str, RewardTermCfg] = field(default_factory=dict)
@@ -102,11 +104,13 @@ def validate_env(cfg) -> None:
     t = cfg.task
     check_positive("task.episode_length_s", t.episode_length_s)
     commands.validate(t.commands)
+    goals.validate(t.goal)
     events.validate(t.reset)
     actions.validate(t.actions)
     observations.validate(t.observations)
     rewards.validate(t.rewards)
     terminations.validate(t.terminations)
+    goals.check_observed(t.goal, t.observations)
     robot_mod.validate(cfg.robot)
     validate_terrain(cfg.terrain)
     randomization.validate(cfg.randomization)

@@ -115,6 +115,26 @@ def yaw_in_episode_frame(env) -> torch.Tensor:
     return lm.wrap_to_pi(lm.yaw_from_quat(env.state.base_quat_w) - env.command.frame_yaw_rad).unsqueeze(-1)
 
 
+def _goal(env):
+    if env.goal is None:
+        raise ValueError("goal observations need task.goal")
+    return env.goal
+
+
+def goal_position_b(env) -> torch.Tensor:
+    """The goal in the base's yaw frame (m): x ahead, y to the left (seed 002's distance to the goal, as a vector)."""
+    return _goal(env).to_goal_b(env.state.base_pos_w, env.state.base_quat_w)
+
+
+def goal_distance(env) -> torch.Tensor:
+    return torch.linalg.norm(goal_position_b(env), dim=1, keepdim=True)
+
+
+def episode_time_left(env) -> torch.Tensor:
+    """Seconds until the episode's time-out (a timed goal task)."""
+    return ((env.max_episode_length - env.episode_length_buf) * env.step_dt).float().unsqueeze(-1)
+
+
 def base_height_command(env) -> torch.Tensor:
     return env.command.base_height_m.unsqueeze(-1)
 
@@ -312,6 +332,9 @@ TERMS = {
         velocity_command,
         direction_bits,
         yaw_in_episode_frame,
+        goal_position_b,
+        goal_distance,
+        episode_time_left,
         base_height_command,
         joint_pos,
         joint_pos_rel,

@@ -1,7 +1,10 @@
 """Reward terms: func(env, **params) -> (N,). The env sums weight * term * dt.
 
-legged_gym's velocity set first, then seed 000's set. Penalties are written as
-positive quantities; their weights in conf/task/*.yaml are negative.
+legged_gym's velocity set first, then seed 000's set, seed 003's R0-R3 and seed 002's goal terms. Penalties
+are written as positive quantities; their weights in conf/task/*.yaml are negative.
+
+Long: every reward term and the manager, as observations.py and terminations.py hold theirs: a term's name in
+a YAML file is a name in this one file.
 """
 
 from __future__ import annotations
@@ -25,7 +28,9 @@ class RewardTermCfg:
     params: dict[str, Any] = field(default_factory=dict)
 
 
-MAX_WEIGHT = 1e5  # past this the summed reward overflows or drowns every other term (seed 003 uses 10833 on metres per step)
+MAX_WEIGHT = (
+    1e5  # past this the summed reward overflows or drowns every other term (seed 003 uses 10833 on metres per step)
+)
 
 
 def validate(rewards: dict[str, RewardTermCfg], key: str = "task.rewards") -> None:
@@ -200,6 +205,46 @@ def mechanical_power(env) -> torch.Tensor:
     return (env.state.joint_vel * env.state.joint_torque).abs().sum(1)
 
 
+class goal_progress:  # noqa: N801  (a term's name is its config key)
+    """Seed 002's progress reward: how much closer to the goal the base came this step, as a rate (m/s); a new
+    goal or a new episode starts from zero."""
+
+    def __init__(self, env):
+        self.prev = torch.zeros(env.num_envs)
+        self.fresh = torch.ones(env.num_envs, dtype=torch.bool)
+
+    def __call__(self, env) -> torch.Tensor:
+        g = env.goal
+        dist = torch.linalg.norm(g.goal_w - env.state.base_pos_w[:, :2], dim=1)
+        fresh = self.fresh | g.reached  # a reached goal was redrawn: its distance is a new one
+        r = torch.where(fresh, torch.zeros_like(dist), (self.prev - dist) / env.step_dt)
+        self.prev, self.fresh = dist, torch.zeros_like(self.fresh)
+        return r
+
+    def reset(self, ids: torch.Tensor) -> None:
+        self.fresh[ids] = True
+
+
+def forward_speed(env) -> torch.Tensor:
+    """Seed 002's forward reward: the base's forward speed when positive (m/s)."""
+    return env.state.base_lin_vel_b[:, 0].clamp(min=0.0)
+
+
+def upright(env) -> torch.Tensor:
+    """Seed 002's upright reward: cosine of the base's tilt (1 upright, 0 on its side, -1 upside down)."""
+    return -env.state.projected_gravity_b[:, 2]
+
+
+def goal_reached(env) -> torch.Tensor:
+    """1 on the step the base reaches its goal."""
+    return env.goal.reached.float()
+
+
+def action_l2(env) -> torch.Tensor:
+    """Sum of squared actions (seed 002's -0.001 sum(a^2))."""
+    return torch.sum(env.action_term.action**2, dim=1)
+
+
 def termination(env) -> torch.Tensor:
     """1 for envs that terminated (not timed out) this step. A penalty weight; the manager adds it after
     clip_reward_at_zero, so a fall costs its weight x dt whatever the step's other terms."""
@@ -232,6 +277,11 @@ TERMS = {
         direction_sideways,
         yaw_rotation,
         mechanical_power,
+        goal_progress,
+        forward_speed,
+        upright,
+        goal_reached,
+        action_l2,
         termination,
     )
 }

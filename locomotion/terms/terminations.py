@@ -57,6 +57,13 @@ def out_of_terrain(env) -> torch.Tensor:
     return (xy[:, 0] < x0 + m) | (xy[:, 0] > x0 + sx - m) | (xy[:, 1] < y0 + m) | (xy[:, 1] > y0 + sy - m)
 
 
+def goal_reached(env) -> torch.Tensor:
+    """The base reached its goal (task.goal.end_on_reach); configure it as a time-out: a success."""
+    if env.goal is None:
+        raise ValueError("termination goal_reached needs task.goal")
+    return env.goal.reached
+
+
 class death_wall:  # noqa: N801  (a term's name is its config key)
     """Seed 003's "death wall": a wall start_gap_m behind the robot advances at speed_m_s along the commanded
     direction (task.commands.directions); the episode ends when it catches the robot. It keeps its distance
@@ -85,7 +92,8 @@ class death_wall:  # noqa: N801  (a term's name is its config key)
 
 
 TERMS = {
-    f.__name__: f for f in (time_out, bad_orientation, base_too_low, illegal_contact, out_of_terrain, death_wall)
+    f.__name__: f
+    for f in (time_out, bad_orientation, base_too_low, illegal_contact, out_of_terrain, goal_reached, death_wall)
 }
 
 
