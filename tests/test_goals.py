@@ -100,3 +100,25 @@ def test_bad_goal_settings_are_refused_naming_the_key():
                                                           if override.startswith("~") else []))
         with pytest.raises(ConfigError, match=match or r"^task\.observations\.policy\.terms: task\.goal is set"):
             validate_env(cfg)
+
+
+def test_the_goal_scenario_reports_success_path_pitch_and_air_time_and_refuses_a_velocity_policy(tmp_path, tiny_run):
+    from locomotion.errors import ConfigError
+    from locomotion.eval import evaluate_checkpoint
+    from locomotion.eval.config import EvaluateCfg, validate_evaluate
+    from locomotion.learn.ppo import train
+    from locomotion.schemas import make_train_cfg
+    from omegaconf import OmegaConf
+
+    run = tmp_path / "goal"
+    train(make_train_cfg(["task=goal", "num_envs=8", "algo.num_steps_per_env=4", "max_iterations=1",
+                          "max_time_min=null", "sim.num_threads=1", "torch_threads=1", "export=false"]), run)
+    result = evaluate_checkpoint(run / "model_0.pt", scenario="goal", envs_per_command=8, goal_time_limit_s=1.0,
+                                 physics="nominal", num_threads=1, output_json=str(tmp_path / "g.json"))
+    (row,) = result["rows"]
+    assert row["row"] == "flat" and row["envs"] == 8 and len(row["success_rate_per_direction"]) == 8
+    assert row["success_rate"] == 0.0  # 3 m in 1 s cannot be walked
+    assert len(row["air_time_fraction"]) == 4 and 0 <= row["mean_abs_pitch_deg"] < 90
+    cfg = OmegaConf.structured(EvaluateCfg(checkpoint=str(tiny_run / "model_0.pt"), scenario="goal"))
+    with pytest.raises(ConfigError, match=r"^scenario: goal needs a policy trained with task.goal"):
+        validate_evaluate(cfg)

@@ -8,7 +8,7 @@ import json
 import logging
 from pathlib import Path
 
-from locomotion.eval import scenarios
+from locomotion.eval import goal, scenarios
 from locomotion.eval import velocity_grid as vg
 from locomotion.eval.config import EvaluateCfg
 from locomotion.learn.policy import load_checkpoint
@@ -37,7 +37,7 @@ def evaluate_checkpoint(checkpoint, cfg: EvaluateCfg | None = None, **settings) 
         table = vg.format_table(result)
     else:
         result = scenarios.evaluate_scenario(policy, train_cfg, cfg.scenario, cfg=cfg)
-        table = scenarios.format_table(result)
+        table = goal.format_table(result) if cfg.scenario == "goal" else scenarios.format_table(result)
     result["checkpoint"] = str(checkpoint)
     log.info(table)
     out = Path(cfg.output_json or Path(checkpoint).parent / f"eval_{cfg.scenario}.json")

@@ -54,10 +54,17 @@ class EvaluateCfg:
     # each row under nominal physics, under the policy's training randomization, or both (`randomization` is
     # a config group of train, so this key has another name)
     physics: str = "both"  # nominal, training, both
+    # scenario=goal (a policy trained with task.goal): goals at this distance in this many directions around
+    # the heading, reached within the limit; on flat ground and/or 3 x 3 tiles of pyramid_stairs, discrete_blocks
+    goal_distance_m: float = bounded(3.0, POSITIVE)
+    goal_time_limit_s: float = bounded(10.0, POSITIVE)
+    goal_directions: int = bounded(8, COUNT)
+    goal_terrains: list[str] = field(default_factory=lambda: ["flat"])
 
 
 STAIRS_UP_TIME_LIMIT_S = 10.0  # EvaluateCfg.stairs_time_limit_s=null: the climb's limit
-SCENARIOS = ("velocity_grid", "stairs_up", "stairs_down", "fractal", "blocks", "push", "friction")
+SCENARIOS = ("velocity_grid", "stairs_up", "stairs_down", "fractal", "blocks", "push", "friction", "goal")
+GOAL_TERRAINS = ("flat", "pyramid_stairs", "discrete_blocks")
 _ROW_BOUNDS = {
     "step_heights_m": (0.0, 0.5, True),
     "difficulties": (0.0, 1.0, False),
@@ -71,6 +78,11 @@ def validate_evaluate(cfg) -> None:
     checkpoints.run_config_node(cfg.checkpoint)  # readable, ours, and carries the config of its run
     check_choice("scenario", cfg.scenario, SCENARIOS, what="scenario")
     check_choice("physics", cfg.physics, ("nominal", "training", "both"))
+    if cfg.scenario == "goal":
+        for t in cfg.goal_terrains:
+            check_choice("goal_terrains", t, GOAL_TERRAINS, what="goal terrain")
+        if not checkpoints.run_config_node(cfg.checkpoint).get("task", {}).get("goal"):
+            raise ConfigError("scenario", "goal needs a policy trained with task.goal (e.g. train task=goal)")
     if not cfg.layout_seeds or len(set(cfg.layout_seeds)) != len(cfg.layout_seeds):
         raise ConfigError("layout_seeds", f"needs at least one seed, no repeats; got {list(cfg.layout_seeds)}")
     if cfg.settle_s >= cfg.episode_length_s:

@@ -28,13 +28,14 @@ from dataclasses import dataclass
 from typing import Any
 
 import torch
-from omegaconf import OmegaConf
 
 from locomotion import math as lm
 from locomotion.env import LocomotionEnv
 from locomotion.eval.envs import eval_env
 from locomotion.eval.rollout import RUNNING, Outcome, rollout, row
-from locomotion.envcfg import CONF_DIR, TerrainSchema, to_typed
+from locomotion.eval.tiles import terrain_preset
+from locomotion.eval.tiles import tile_cfg as _tile_cfg
+from locomotion.envcfg import TerrainSchema
 from locomotion.eval.config import STAIRS_UP_TIME_LIMIT_S, EvaluateCfg
 from locomotion.ground import ground_height_m
 from locomotion.learn.ppo import TrainCfg
@@ -43,35 +44,6 @@ from locomotion.terms.randomization import RandomizationCfg
 TERRAIN_SCENARIOS = ("stairs_up", "stairs_down", "fractal", "blocks", "push", "friction")
 STAIRS_SPAWN_OUTSIDE_M = 0.3  # stairs_up spawns this far outside the tile edge
 PUSH_AT_S = 3.0
-
-
-def terrain_preset(name: str) -> TerrainSchema:
-    """conf/terrain/<name>.yaml as the typed schema."""
-    node = OmegaConf.merge(OmegaConf.structured(TerrainSchema), OmegaConf.load(CONF_DIR / "terrain" / f"{name}.yaml"))
-    return to_typed(node)
-
-
-def _tile_cfg(
-    train_cfg: TrainCfg, kind: str, difficulty: float, *, params: dict | None = None, tiles: int = 1, seed: int = 7
-) -> TerrainSchema:
-    """A tiles x tiles grid of one terrain type at one difficulty, with the training terrain's tile geometry
-    (conf/terrain/rough.yaml's when the run trained on a plane)."""
-    t = train_cfg.terrain
-    if t.kind != "grid" or kind not in t.params:
-        t = terrain_preset("rough")
-    p = {**(t.params.get(kind) or {}), **(params or {})}
-    return dataclasses.replace(
-        t,
-        kind="grid",
-        num_rows=tiles,
-        num_cols=tiles,
-        border_m=4.0,
-        proportions={kind: 1.0},
-        params={kind: p},
-        seed=seed,
-        curriculum=False,
-        difficulty_range=[float(difficulty), float(difficulty)],
-    )
 
 
 def _make_env(
@@ -235,8 +207,12 @@ def _rows_of(su: _Setup, scenario: str) -> list[dict]:
         for mu in c.frictions:
             outs = [_walk(su, "fractal", 1.0, layout_seed=s, friction=mu) for s in seeds]
             rows.append(row(f"friction_{mu:g}", outs, falls_after_goal=True))
+    elif scenario == "goal":
+        from locomotion.eval.goal import goal_rows
+
+        rows = goal_rows(su)
     else:
-        raise ValueError(f"unknown scenario {scenario!r}; known: {', '.join(TERRAIN_SCENARIOS)}")
+        raise ValueError(f"unknown scenario {scenario!r}; known: {', '.join(TERRAIN_SCENARIOS)}, goal")
     return rows
 
 
@@ -267,6 +243,9 @@ def evaluate_scenario(policy, train_cfg: TrainCfg, scenario: str, *, cfg: Evalua
         out["time_limit_s"] = stairs_time_limit_s(cfg, scenario)
     if scenario in ("fractal", "blocks", "friction"):
         out["min_progress_m"] = cfg.min_progress_m
+    if scenario == "goal":
+        keys = ("goal_distance_m", "goal_time_limit_s", "goal_directions", "goal_terrains")
+        out["settings"] = {k: getattr(cfg, k) for k in keys}
     return out
 
 

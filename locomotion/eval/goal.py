@@ -1,0 +1,102 @@
+"""`evaluate scenario=goal`: a goal policy (task.goal) walks to fixed goals at goal_distance_m in goal_directions
+directions around its heading, on flat ground or on 3 x 3 tiles of a terrain type.
+
+Per row (a terrain, a physics pass): success = the goal reached within goal_time_limit_s before any end of the
+episode; falls; time to goal; path length over the straight-line distance; and what exposes seal walking (seed
+002's SAC result): the mean |trunk pitch| and each foot's air-time fraction while walking to the goal.
+"""
+
+from __future__ import annotations
+
+import math
+
+import torch
+
+from locomotion import math as lm
+from locomotion.eval.tiles import tile_cfg
+from locomotion.learn.policy import reset_policy
+from locomotion.learn.replay import reset_done_envs
+
+GOAL_TILE_DIFFICULTY = 0.5
+
+
+def _rollout(su, terrain_name: str) -> dict:
+    c = su.cfg
+    k = int(c.goal_directions)
+    terrain = None if terrain_name == "flat" else tile_cfg(su.train_cfg, terrain_name, GOAL_TILE_DIFFICULTY, tiles=3)
+    env = su.make_env(terrain, c.goal_time_limit_s)
+    if env.goal is None:
+        raise ValueError("scenario=goal needs a policy trained with task.goal")
+    n = env.num_envs  # envs_per_command robots in all, the goal directions cycling over them
+    g = torch.Generator().manual_seed(c.seed)
+    yaw = (2 * torch.rand(n, generator=g) - 1) * math.pi
+    centre = (
+        torch.zeros(n, 2)
+        if env.terrain is None
+        else torch.as_tensor(env.terrain.origins_w[1, 1, :2]).float().repeat(n, 1)
+    )
+    env.place(torch.arange(n), centre, yaw)
+    bearing = yaw + 2 * math.pi * (torch.arange(n) % k) / k
+    start = env.state.base_pos_w[:, :2].clone()
+    env.goal.place(start + c.goal_distance_m * torch.stack([torch.cos(bearing), torch.sin(bearing)], 1))
+    t_goal = torch.full((n,), math.nan)
+    ended = torch.zeros(n, dtype=torch.bool)
+    fell = torch.zeros(n, dtype=torch.bool)
+    path, pitch_sum, steps = torch.zeros(n), torch.zeros(n), torch.zeros(n)
+    air = torch.zeros(n, env.info.num_legs)
+    prev_xy = start.clone()
+    obs = env.get_observations()
+    reset_policy(policy := su.policy)
+    with torch.inference_mode():
+        for t in range(int(round(c.goal_time_limit_s / env.step_dt))):
+            obs, _, done, extras = env.step(policy(obs))
+            reset_done_envs(policy, done)
+            walking = ~ended & ~done & torch.isnan(t_goal)
+            reached = env.goal.reached & ~ended & torch.isnan(t_goal)
+            t_goal[reached] = (t + 1) * env.step_dt
+            fell |= done & extras["terminated"] & torch.isnan(t_goal) & ~ended
+            ended |= done
+            xy = env.state.base_pos_w[:, :2]
+            path += torch.linalg.norm(xy - prev_xy, dim=1) * (walking | reached)
+            prev_xy = xy.clone()
+            pitch_sum += lm.roll_pitch_from_quat(env.state.base_quat_w)[:, 1].abs() * walking
+            air += (~env.state.foot_contact).float() * walking[:, None]
+            steps += walking.float()
+    ok = ~torch.isnan(t_goal)
+    per_dir = [ok[torch.arange(n) % k == i].float().mean().item() for i in range(k)]
+    moving = steps.sum().clamp(min=1)
+    return {
+        "row": terrain_name if terrain_name == "flat" else f"{terrain_name} difficulty {GOAL_TILE_DIFFICULTY:g}",
+        "success_rate": ok.float().mean().item(),
+        "success_rate_per_direction": per_dir,
+        "fall_rate": fell.float().mean().item(),
+        "time_to_goal_s": t_goal[ok].mean().item() if ok.any() else math.nan,
+        "path_over_straight": (path[ok] / c.goal_distance_m).mean().item() if ok.any() else math.nan,
+        "mean_abs_pitch_deg": math.degrees((pitch_sum.sum() / moving).item()),
+        "air_time_fraction": (air.sum(0) / moving).tolist(),
+        "envs": n,
+    }
+
+
+def goal_rows(su) -> list[dict]:
+    return [_rollout(su, name) for name in su.cfg.goal_terrains]
+
+
+def format_table(result) -> str:
+    c = result["settings"]
+    lines = [
+        f"scenario: goal ({c['goal_directions']} directions at {c['goal_distance_m']:g} m, within "
+        f"{c['goal_time_limit_s']:g} s)",
+        "| terrain | physics | success | falls | time to goal (s) | path / straight | mean abs pitch (deg) "
+        "| air-time fraction per foot | envs |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in result["rows"]:
+        t = "-" if math.isnan(r["time_to_goal_s"]) else f"{r['time_to_goal_s']:.1f}"
+        p = "-" if math.isnan(r["path_over_straight"]) else f"{r['path_over_straight']:.2f}"
+        air = " ".join(f"{a:.2f}" for a in r["air_time_fraction"])
+        lines.append(
+            f"| {r['row']} | {r['randomization']} | {100 * r['success_rate']:.1f} % | {100 * r['fall_rate']:.1f} % "
+            f"| {t} | {p} | {r['mean_abs_pitch_deg']:.1f} | {air} | {r['envs']} |"
+        )
+    return "\n".join(lines)
