@@ -122,3 +122,29 @@ def test_the_goal_scenario_reports_success_path_pitch_and_air_time_and_refuses_a
     cfg = OmegaConf.structured(EvaluateCfg(checkpoint=str(tiny_run / "model_0.pt"), scenario="goal"))
     with pytest.raises(ConfigError, match=r"^scenario: goal needs a policy trained with task.goal"):
         validate_evaluate(cfg)
+
+
+def test_the_goal_is_drawn_as_a_red_box_in_replays_and_videos(tmp_path, needs_rendering):
+    from rerun.chunk import RrdReader
+
+    from locomotion.learn.replay import RerunRecorder, VideoRecorder
+
+    env, goal = _env(n=1)
+    env.step(torch.zeros(1, 12))
+    goal.place(env.state.base_pos_w[:, :2] + torch.tensor([[0.8, 0.0]]))  # in the camera's view
+    rrd, video = RerunRecorder(env, tmp_path / "g.rrd", num_envs=1), VideoRecorder(env, tmp_path / "g.mp4")
+    for _ in range(3):
+        env.step(torch.zeros(1, 12))
+        rrd.log_step()
+        video.log_step()
+    frame = video.renderer.render()  # the last scene, the box added
+    video.renderer.update_scene(video.data, video.cam)
+    plain = video.renderer.render()  # the same scene without it
+    rrd.close()
+    video.close()
+    assert "/world/env0/goal" in {c.entity_path for c in RrdReader(tmp_path / "g.rrd").stream()}
+
+    def red(img):
+        return int(((img[..., 0] > 150) & (img[..., 1] < 80) & (img[..., 2] < 80)).sum())
+
+    assert red(frame) > 50 and red(plain) < red(frame) / 10, (red(frame), red(plain))

@@ -25,6 +25,8 @@ from locomotion.deploy.rerun_geoms import geom_archetype as _geom_archetype
 from locomotion.deploy.rerun_geoms import wxyz_to_xyzw as _wxyz_to_xyzw
 
 FORCE_ARROW_M_PER_N = 0.002
+GOAL_BOX_M = 0.1  # half size of the goal's red box (seed 002's marker)
+GOAL_RGB = [220, 30, 30]
 SCALAR_CHUNK_STEPS = 250  # policy steps of scalars buffered per send_columns (5 s at 50 Hz)
 VELOCITY_SERIES = ("vx_cmd", "vx", "vy_cmd", "vy", "yaw_rate_cmd", "yaw_rate")
 
@@ -182,6 +184,13 @@ class RerunRecorder:
                     origins=feet, vectors=s.foot_force_w[i].numpy() * FORCE_ARROW_M_PER_N, colors=[[230, 60, 60]]
                 ),
             )
+            if env.goal is not None:  # seed 002's red goal box
+                g = env.goal.goal_w[i].numpy()
+                z = float(env.terrain.height_at(g[:1], g[1:])[0]) if env.terrain is not None else 0.0
+                box = rr.Boxes3D(
+                    centers=[[g[0], g[1], z + GOAL_BOX_M]], half_sizes=[[GOAL_BOX_M] * 3], colors=[GOAL_RGB]
+                )
+                rec.log(f"world/env{i}/goal", box)
         self.scalar_rows.append(_scalar_row(env, self.k))
         self.steps += 1
         if len(self.scalar_rows) >= SCALAR_CHUNK_STEPS:
@@ -204,6 +213,23 @@ class RerunRecorder:
         self._send_scalars()
         self.rec.flush()
         self.rec.disconnect()
+
+
+def _add_goal_box(scene, env, k: int) -> None:
+    """A red box at env k's goal, added to a rendered scene (it is not part of the model)."""
+    if scene.ngeom >= scene.maxgeom:
+        return
+    g = env.goal.goal_w[k].numpy()
+    z = float(env.terrain.height_at(g[:1], g[1:])[0]) if env.terrain is not None else 0.0
+    mujoco.mjv_initGeom(
+        scene.geoms[scene.ngeom],
+        type=mujoco.mjtGeom.mjGEOM_BOX,
+        size=np.full(3, GOAL_BOX_M),
+        pos=np.array([g[0], g[1], z + GOAL_BOX_M]),
+        mat=np.eye(3).flatten(),
+        rgba=np.array([*(c / 255 for c in GOAL_RGB), 1.0], dtype=np.float32),
+    )
+    scene.ngeom += 1
 
 
 class VideoRecorder:
@@ -229,6 +255,8 @@ class VideoRecorder:
         mujoco.mj_forward(self.model, self.data)
         self.cam.lookat[:] = self.data.qpos[:3]
         self.renderer.update_scene(self.data, self.cam)
+        if self.env.goal is not None:
+            _add_goal_box(self.renderer.scene, self.env, 0)
         self.writer.append_data(self.renderer.render())
         self.frames += 1
 
