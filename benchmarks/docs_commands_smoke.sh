@@ -24,6 +24,8 @@ run "torchrun --nproc_per_node=2 --master_port=29517 -m locomotion.apps.train nu
 run "train robot=anymal_c $Q hydra.run.dir=$S/r6"
 run "train +experiment=hexapod $Q hydra.run.dir=$S/r7"
 run "train robot=a1 task.actions.kind=task_space $Q hydra.run.dir=$S/r8"
+run "train +experiment=hexapod_seed003 $Q hydra.run.dir=$S/seed003"
+run "train task=goal robot=aliengo $Q hydra.run.dir=$S/goal && evaluate checkpoint=$S/goal/model_1.pt scenario=goal envs_per_command=8 goal_time_limit_s=1 num_threads=1"
 run "train +experiment=teacher_rough terrain.num_rows=2 terrain.num_cols=5 $Q hydra.run.dir=$S/teacher"
 TK=$S/teacher/model_1.pt
 run "evaluate checkpoint=$TK scenario=stairs_up step_heights_m=[0.12] envs_per_command=2 num_threads=1"
