@@ -97,6 +97,52 @@ def test_the_runner_rebuilds_the_envs_observation_from_the_metadata_alone(tiny_r
     np.testing.assert_allclose(x, obs["policy"].numpy(), rtol=1e-4, atol=1e-5)
 
 
+class _ZeroPolicy:
+    """What the runner needs of a policy: its metadata and a callable (here: zero actions)."""
+
+    def __init__(self, meta):
+        self.meta, self.obs_dim, self.action_dim = meta, meta["observation"]["dim"], meta["action"]["dim"]
+
+    def start(self, n):
+        pass
+
+    def reset(self, ids):
+        pass
+
+    def __call__(self, obs):
+        return np.zeros((len(obs), self.action_dim), np.float32)
+
+
+@pytest.mark.parametrize("task", [["task=goal"], ["+experiment=hexapod_seed003"]])
+def test_the_runner_builds_goal_and_direction_observations_as_the_env(task):
+    """Seed 002's goal and seed 003's bits, yaw and (just after a reset, uniform) histories."""
+    import mujoco
+
+    from locomotion.deploy.runner import Sim2Sim
+    from locomotion.learn.export import policy_metadata
+
+    env = _flat_env(2, task)
+    g = torch.Generator().manual_seed(3)
+    for _ in range(10):
+        env.step(0.3 * torch.randn(2, env.num_actions, generator=g))
+    env.place(torch.arange(2), torch.tensor([[0.5, 0.0], [0.0, -0.5]]), torch.tensor([0.3, -1.2]))  # histories: uniform
+    obs = env.get_observations()["policy"]
+    sim = Sim2Sim(_ZeroPolicy(policy_metadata(env, {})), 2)  # type: ignore[arg-type]
+    for i, d in enumerate(sim.datas):
+        d.qpos[:], d.qvel[:] = env.sim.qpos[i].numpy(), env.sim.qvel[i].numpy()
+        mujoco.mj_forward(sim.model, d)
+    sim.action[:] = env.action_term.action.numpy()
+    if env.goal is not None:
+        env.goal.place(torch.tensor([[3.0, 1.0], [-2.0, 2.0]]))
+        obs = env.obs_manager.compute(env)["policy"]
+        sim.goal_w[:] = env.goal.goal_w.numpy()
+    sim.direction[:] = env.command.direction_index.clamp(min=0).numpy()
+    sim.frame_yaw[:] = env.command.frame_yaw_rad.numpy()
+    sim.time_s[:] = (env.episode_length_buf * env.step_dt).numpy()
+    x = sim.observe(env.command.vel.numpy())
+    np.testing.assert_allclose(x, obs.numpy(), rtol=1e-4, atol=1e-5)
+
+
 def test_the_runners_physics_is_the_envs_for_the_same_targets():
     """Plain MjData with the runner's actuators and the env's batch, same start and joint targets: same motion."""
     from locomotion.deploy.runner import Sim2Sim
@@ -105,20 +151,7 @@ def test_the_runners_physics_is_the_envs_for_the_same_targets():
     env = _flat_env(1)
     meta = policy_metadata(env, {})
 
-    class Zero:  # the runner needs only the metadata and a callable
-        def __init__(self):
-            self.meta, self.obs_dim, self.action_dim = meta, meta["observation"]["dim"], 12
-
-        def start(self, n):
-            pass
-
-        def reset(self, ids):
-            pass
-
-        def __call__(self, obs):
-            return np.zeros((len(obs), 12), np.float32)
-
-    sim = Sim2Sim(Zero(), 1)  # type: ignore[arg-type]
+    sim = Sim2Sim(_ZeroPolicy(meta), 1)  # type: ignore[arg-type]
     import mujoco
 
     d = sim.datas[0]

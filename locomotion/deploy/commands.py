@@ -55,14 +55,16 @@ TELEOP_KEYS = {
     ord("Q"): (2, +1),
     ord("E"): (2, -1),
 }
-KEY_RESET, KEY_NEXT_ROBOT = ord("R"), ord("N")
+KEY_RESET, KEY_NEXT_ROBOT, KEY_GOAL = ord("R"), ord("N"), ord("G")
+DIRECTION_KEYS = {ord("W"): 0, KEY_UP: 0, ord("S"): 1, KEY_DOWN: 1, ord("A"): 2, KEY_LEFT: 2, ord("D"): 3, KEY_RIGHT: 3}
 
 
 @dataclass
 class Teleop:
     """Key presses -> a velocity command within the trained ranges. Each arrow/WASD press steps vx or vy by
     lin_step_m_s, Q/E the yaw rate by yaw_step_rad_s; space stops; R asks for a reset, N for the next robot
-    in view. Unknown keys are ignored."""
+    in view, G for a new goal 3 m ahead (a goal policy). For a direction-bits policy the movement keys choose
+    the direction. Unknown keys are ignored."""
 
     lin_vel_x_m_s: tuple = (-1.0, 1.0)
     lin_vel_y_m_s: tuple = (-0.5, 0.5)
@@ -72,16 +74,23 @@ class Teleop:
     command: list = field(default_factory=lambda: [0.0, 0.0, 0.0])
     reset_requested: bool = False
     next_robot_requested: bool = False
+    goal_requested: bool = False
+    direction: int = 0  # a direction-bits policy: W/S/A/D (or arrows) choose forward, backward, left, right
+    direction_keys: bool = False  # True: the movement keys choose a direction instead of stepping velocities
 
     def press(self, key: int) -> None:
-        if key in (ord("r"), KEY_RESET):
+        k = key - 32 if ord("a") <= key <= ord("z") else key  # lower case letters as upper
+        if k == KEY_RESET:
             self.reset_requested = True
-        elif key in (ord("n"), KEY_NEXT_ROBOT):
+        elif k == KEY_GOAL:
+            self.goal_requested = True
+        elif self.direction_keys and k in DIRECTION_KEYS:
+            self.direction = DIRECTION_KEYS[k]
+        elif k == KEY_NEXT_ROBOT:
             self.next_robot_requested = True
-        elif key == KEY_SPACE:
+        elif k == KEY_SPACE:
             self.command = [0.0, 0.0, 0.0]
         else:
-            k = key - 32 if ord("a") <= key <= ord("z") else key  # lower case letters as upper
             if k not in TELEOP_KEYS:
                 return
             i, sign = TELEOP_KEYS[k]
@@ -95,4 +104,8 @@ class Teleop:
 
     def take_next_robot(self) -> bool:
         r, self.next_robot_requested = self.next_robot_requested, False
+        return r
+
+    def take_goal(self) -> bool:
+        r, self.goal_requested = self.goal_requested, False
         return r

@@ -105,7 +105,8 @@ class ObservationBuilder:
 
     SUPPORTED = (
         "base_lin_vel base_ang_vel projected_gravity roll_pitch velocity_command joint_pos joint_pos_rel joint_vel "
-        "last_action joint_pos_rel_history joint_vel_history action_history height_scan_feet height_scan_feet_noisy"
+        "last_action joint_pos_rel_history joint_vel_history action_history height_scan_feet height_scan_feet_noisy "
+        "direction_bits yaw_in_episode_frame goal_position_b goal_distance episode_time_left"
     ).split()
 
     def __init__(self, meta: dict, num_robots: int, heights: RayHeights, *, key: str = "policy"):
@@ -164,8 +165,16 @@ class ObservationBuilder:
         ground = self.heights(xy, feet[:, :, None, 2] + RAY_START_M)
         return (ground - feet[:, :, None, 2]).reshape(len(feet), -1)
 
-    def compute(self, s: dict, command: np.ndarray, action: np.ndarray) -> np.ndarray:
-        cols = []
+    def compute(self, s: dict, command: np.ndarray, action: np.ndarray, *, task: dict | None = None) -> np.ndarray:
+        """task: what a direction or goal policy is asked: direction (N,) index into forward/backward/left/right,
+        frame_yaw (N,) the episode's frame, goal_w (N, 2), time_left_s (N,)."""
+        cols, task = [], task or {}
+        goal_b = np.zeros((self.n, 2))
+        if "goal_w" in task:
+            d = task["goal_w"] - s["base_pos_w"][:, :2]
+            yaw = yaw_of(s["base_quat_w"])
+            c, sn = np.cos(yaw), np.sin(yaw)
+            goal_b = np.stack([c * d[:, 0] + sn * d[:, 1], -sn * d[:, 0] + c * d[:, 1]], 1)
         for t in self.terms:
             f = t["func"]
             if f.endswith("_history"):
@@ -185,6 +194,13 @@ class ObservationBuilder:
                         "joint_pos_rel": lambda: s["joint_pos"] - self.homing,
                         "joint_vel": lambda: s["joint_vel"],
                         "last_action": lambda: action,
+                        "direction_bits": lambda: np.eye(4)[task["direction"]],
+                        "yaw_in_episode_frame": lambda: (
+                            (yaw_of(s["base_quat_w"]) - task["frame_yaw"] + math.pi) % (2 * math.pi) - math.pi
+                        )[:, None],
+                        "goal_position_b": lambda: goal_b,
+                        "goal_distance": lambda: np.linalg.norm(goal_b, axis=1, keepdims=True),
+                        "episode_time_left": lambda: task["time_left_s"][:, None],
                     }[f]()
                 )
         x = np.concatenate(cols, axis=1)

@@ -21,7 +21,7 @@ import numpy as np
 
 from locomotion.deploy.commands import Teleop
 from locomotion.deploy.policy import OnnxPolicy
-from locomotion.deploy.runner import Sim2Sim
+from locomotion.deploy.runner import GOAL_AHEAD_M, Sim2Sim
 from locomotion.deploy.scene import PhysicsOptions
 from locomotion.errors import ConfigError
 
@@ -94,12 +94,14 @@ class Player:
 
     def __init__(self, policy: OnnxPolicy, cfg: PlayCfg, terrain=None):
         c = policy.meta["command"]
+        terms = {t["func"] for t in policy.meta["observation"]["terms"]}
         self.teleop = Teleop(
             tuple(c["lin_vel_x_m_s"]),
             tuple(c["lin_vel_y_m_s"]),
             tuple(c["ang_vel_z_rad_s"]),
             lin_step_m_s=cfg.lin_step_m_s,
             yaw_step_rad_s=cfg.yaw_step_rad_s,
+            direction_keys="direction_bits" in terms,
         )
         physics = PhysicsOptions(timestep_s=cfg.timestep_s, friction=cfg.friction)
         self.sim = Sim2Sim(
@@ -127,6 +129,11 @@ class Player:
                 self.sim.place(i, xy, yaw)
         if self.teleop.take_next_robot():
             self.view = (self.view + 1) % self.sim.n
+        if self.teleop.take_goal():  # every robot's goal 3 m ahead of where it stands and faces
+            s = self.sim.state
+            yaw = np.arctan2(2 * (s["base_quat_w"][:, 0] * s["base_quat_w"][:, 3]), 1 - 2 * s["base_quat_w"][:, 3] ** 2)
+            self.sim.goal_w[:] = s["base_pos_w"][:, :2] + GOAL_AHEAD_M * np.stack([np.cos(yaw), np.sin(yaw)], 1)
+        self.sim.direction[:] = self.teleop.direction
         cmd = np.tile(np.asarray(self.teleop.command, float), (self.sim.n, 1))
         self.sim.step(cmd)
         for i in np.flatnonzero(self.sim.fallen):
@@ -162,9 +169,9 @@ def validate(cfg: PlayCfg) -> None:
         raise ConfigError("num_robots", f"must be >= 1, got {cfg.num_robots}")
     if cfg.duration_s is not None and cfg.duration_s <= 0:
         raise ConfigError("duration_s", f"must be > 0, got {cfg.duration_s}")
-    bad = [k for k in cfg.keys.upper() if k not in "WASDQERN " and k not in ""]
+    bad = [k for k in cfg.keys.upper() if k not in "WASDQERNG "]
     if bad:
-        raise ConfigError("keys", f"unknown key(s) {''.join(sorted(set(bad)))!r}; keys: W A S D Q E R N and space")
+        raise ConfigError("keys", f"unknown key(s) {''.join(sorted(set(bad)))!r}; keys: W A S D Q E R N G and space")
 
 
 def play(cfg: PlayCfg) -> Player:

@@ -13,6 +13,9 @@ from locomotion.deploy.scene import PhysicsOptions, build_world, resolve_physics
 from locomotion.errors import ConfigError
 
 
+GOAL_AHEAD_M = 3.0  # a goal policy's first goal: this far ahead of where the robot is placed
+
+
 def quat_from_yaw(yaw: float) -> np.ndarray:
     return np.array([np.cos(yaw / 2), 0.0, 0.0, np.sin(yaw / 2)])
 
@@ -48,6 +51,12 @@ class Sim2Sim:
         self.action_clip = float(meta["action"]["clip"])
         self.action = np.zeros((num_robots, policy.action_dim))
         self.fallen = np.zeros(num_robots, bool)
+        # what a direction-bits or goal policy is asked (deploy/observations.py): set by the caller
+        self.direction = np.zeros(num_robots, int)  # 0 forward, 1 backward, 2 left, 3 right
+        self.frame_yaw = np.zeros(num_robots)
+        self.goal_w = np.zeros((num_robots, 2))
+        self.time_s = np.zeros(num_robots)
+        self.episode_length_s = float(meta.get("episode_length_s", 20.0))
         self._limits = self._orientation_limits()
         policy.start(num_robots)
         self._restarted = np.ones(num_robots, bool)
@@ -78,6 +87,8 @@ class Sim2Sim:
         mujoco.mj_forward(m, d)
         self.action[i] = 0.0
         self.fallen[i] = False
+        self.frame_yaw[i], self.time_s[i] = yaw, 0.0
+        self.goal_w[i] = np.asarray(xy, float) + GOAL_AHEAD_M * np.array([np.cos(yaw), np.sin(yaw)])
         self._restarted[i] = True
         self.policy.reset([i])
 
@@ -85,7 +96,13 @@ class Sim2Sim:
         self.state = self.robots.read()
         self.obs.update_histories(self.state, self.action, self._restarted)
         self._restarted[:] = False
-        x = self.obs.compute(self.state, command, self.action)
+        task = {
+            "direction": self.direction,
+            "frame_yaw": self.frame_yaw,
+            "goal_w": self.goal_w,
+            "time_left_s": np.clip(self.episode_length_s - self.time_s, 0.0, None),
+        }
+        x = self.obs.compute(self.state, command, self.action, task=task)
         if x.shape[1] != self.policy.obs_dim:
             raise ConfigError(
                 "policy", f"built {x.shape[1]} observation columns, the policy takes {self.policy.obs_dim}"
@@ -106,6 +123,7 @@ class Sim2Sim:
             mujoco.mj_step(self.model, d, nstep=self.decimation)
             fell[i] = self._fell(d)
         self.action = np.where(self.fallen[:, None], self.action, a)
+        self.time_s += self.control_dt
         self.fallen |= fell
         self.state = self.robots.read()
         return fell
