@@ -312,6 +312,31 @@ def randomized_params(env) -> torch.Tensor:
     return env.randomization.params
 
 
+def payload_params(env) -> torch.Tensor:
+    """The payload on the base (privileged): mass (kg), diagonal inertia (kg m^2), position in the base frame (m)."""
+    if env.randomization is None or env.cfg.randomization.payload_mass_kg is None:
+        return torch.zeros(env.num_envs, 7)
+    return env.randomization.payload
+
+
+class payload_estimate:  # noqa: N801  (a term's name is its config key)
+    """The payload's mass and diagonal inertia as a robot would estimate them (seed 004 section 6.2): each value
+    times (1 + noise_fraction U(-1, 1)), the error drawn once per episode (an estimate is biased, not jittery)."""
+
+    def __init__(self, env, noise_fraction: float = 0.1):
+        if not 0 <= noise_fraction < 1:
+            raise ValueError(f"noise_fraction must be in [0, 1), got {noise_fraction}")
+        self.noise_fraction, self.gen = float(noise_fraction), env.gen
+        self.error = torch.ones(env.num_envs, 4)
+        self.reset(torch.arange(env.num_envs))  # built at the first observation, after the first episodes began
+
+    def __call__(self, env) -> torch.Tensor:
+        return payload_params(env)[:, :4] * self.error
+
+    def reset(self, ids: torch.Tensor) -> None:
+        self.error[ids] = 1 + self.noise_fraction * (2 * torch.rand(len(ids), 4, generator=self.gen) - 1)
+
+
 TERMS = {
     f.__name__: f
     for f in (
@@ -319,6 +344,8 @@ TERMS = {
         joint_vel_history,
         action_history,
         randomized_params,
+        payload_params,
+        payload_estimate,
         height_scan_feet,
         height_scan_feet_noisy,
         height_scan_base,

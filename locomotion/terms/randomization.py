@@ -9,7 +9,10 @@ kp scale, kd scale.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
 
 import torch
 
@@ -42,6 +45,13 @@ class RandomizationCfg:
     action_latency_steps: list[int] | None = None  # delay of new targets, in physics substeps
     push_interval_s: float | None = None
     push_velocity_m_s: float = 1.0
+    # a payload on the base (seed 004 section 6.2): a mass with a diagonal inertia at a point of the base frame;
+    # the base's mass, CoM and inertia become the combined body's (`payload_params`, `payload_estimate` observe it)
+    payload_mass_kg: list[float] | None = None  # e.g. Go1 [0, 5]
+    payload_inertia_kg_m2: list[float] = field(default_factory=lambda: [0.001, 0.01])  # each diagonal entry
+    payload_x_m: list[float] = field(default_factory=lambda: [-0.1, 0.1])  # where it sits, base frame
+    payload_y_m: list[float] = field(default_factory=lambda: [-0.05, 0.05])
+    payload_z_m: list[float] = field(default_factory=lambda: [0.06, 0.06])
 
 
 def validate(rz: RandomizationCfg, key: str = "randomization") -> None:
@@ -53,6 +63,10 @@ def validate(rz: RandomizationCfg, key: str = "randomization") -> None:
     check_range(f"{key}.action_latency_steps", rz.action_latency_steps, lo_bound=0)
     if rz.push_interval_s is not None:
         check_positive(f"{key}.push_interval_s", rz.push_interval_s)
+    check_range(f"{key}.payload_mass_kg", rz.payload_mass_kg, lo_bound=0.0)
+    check_range(f"{key}.payload_inertia_kg_m2", rz.payload_inertia_kg_m2, lo_bound=0.0)
+    for k in ("payload_x_m", "payload_y_m", "payload_z_m"):
+        check_range(f"{key}.{k}", getattr(rz, k))
 
 
 def is_active(rz: RandomizationCfg) -> bool:
@@ -68,8 +82,28 @@ def is_active(rz: RandomizationCfg) -> bool:
             "kd_scale",
             "action_latency_steps",
             "push_interval_s",
+            "payload_mass_kg",
         )
     )
+
+
+def combine_payload(mass, com, inertia_b, *, m_p, r_p, inertia_p):
+    """The base and a payload as one body: (mass (n,), CoM (n, 3), principal inertia (n, 3), iquat (n, 4)).
+    mass/com: the base's, inertia_b (3, 3) its inertia tensor about its CoM in the body frame; the payload
+    m_p (n,) at r_p (n, 3) with diagonal inertia_p (n, 3). Parallel-axis theorem, then principal axes."""
+    total = mass + m_p
+    c = (mass[:, None] * com + m_p[:, None] * r_p) / total[:, None]
+
+    def shift(m, d):  # m (|d|^2 E - d d^T)
+        return m[:, None, None] * (np.einsum("ni,ni->n", d, d)[:, None, None] * np.eye(3) - d[:, :, None] * d[:, None])
+
+    j = inertia_b[None] + shift(mass, com - c) + np.eye(3) * inertia_p[:, None] + shift(m_p, r_p - c)
+    w, v = np.linalg.eigh(j)
+    v[:, :, 2] *= np.sign(np.linalg.det(v))[:, None]  # a rotation, not a reflection
+    q = np.zeros((len(total), 4))
+    for i in range(len(total)):
+        mujoco.mju_mat2Quat(q[i], v[i].flatten())
+    return total, c, w, q
 
 
 class DomainRandomization:
@@ -88,6 +122,7 @@ class DomainRandomization:
             "bias": m.actuator_biasprm[self._act, :3].copy(),
             "mass": float(m.body_mass[self._base]),
             "ipos": m.body_ipos[self._base].copy(),
+            "inertia": _inertia_tensor(m.body_inertia[self._base], m.body_iquat[self._base]),
         }
         c = cfg
         self._fields = {}
@@ -102,6 +137,11 @@ class DomainRandomization:
             self._fields["body_mass"] = sim.expand("body_mass")
         if c.com_offset_m is not None:
             self._fields["body_ipos"] = sim.expand("body_ipos")
+        if c.payload_mass_kg is not None:
+            for name in ("body_mass", "body_ipos", "body_inertia", "body_iquat"):
+                if name not in self._fields:
+                    self._fields[name] = sim.expand(name)
+        self.payload = torch.zeros(n, 7)  # mass (kg), diagonal inertia (kg m^2), position in the base frame (m)
         self.latency_steps = torch.zeros(n, dtype=torch.long)
         self.push_timer_s = torch.zeros(n)
 
@@ -135,6 +175,8 @@ class DomainRandomization:
             f["actuator_gainprm"][idx[:, None], self._act, 0] = gain
             f["actuator_biasprm"][idx[:, None], self._act, 1] = -gain
             f["actuator_biasprm"][idx[:, None], self._act, 2] = nom["bias"][None, :, 2] * kd.numpy()[:, None]
+        if c.payload_mass_kg is not None:
+            self._draw_payload(ids)
         if "body_mass" in f or "body_ipos" in f:
             self.env.sim.batch.set_const(idx)  # derived inertia quantities follow the new mass/CoM
         if c.action_latency_steps is not None:
@@ -142,6 +184,33 @@ class DomainRandomization:
             self.latency_steps[ids] = torch.randint(lo, hi + 1, (n,), generator=g)
         if c.push_interval_s is not None:
             self.push_timer_s[ids] = c.push_interval_s
+
+    def _draw_payload(self, ids: torch.Tensor) -> None:
+        c, g, n, f, nom = self.cfg, self.env.gen, len(ids), self._fields, self._nominal
+        assert c.payload_mass_kg is not None
+        idx = ids.numpy()
+        m_p = _uniform(c.payload_mass_kg, n, g)
+        inertia_p = torch.stack([_uniform(c.payload_inertia_kg_m2, n, g) for _ in range(3)], 1)
+        r_p = torch.stack([_uniform(r, n, g) for r in (c.payload_x_m, c.payload_y_m, c.payload_z_m)], 1)
+        self.payload[ids] = torch.cat([m_p[:, None], inertia_p, r_p], 1)
+        mass = np.asarray(
+            f["body_mass"][idx, self._base] if c.added_base_mass_kg is not None else np.full(n, nom["mass"])
+        )
+        com = np.asarray(
+            f["body_ipos"][idx, self._base] if c.com_offset_m is not None else np.tile(nom["ipos"], (n, 1))
+        )
+        total, com2, w, q = combine_payload(
+            mass.astype(float),
+            com.astype(float),
+            nom["inertia"],
+            m_p=m_p.double().numpy(),
+            r_p=r_p.double().numpy(),
+            inertia_p=inertia_p.double().numpy(),
+        )
+        f["body_mass"][idx, self._base] = total
+        f["body_ipos"][idx, self._base] = com2
+        f["body_inertia"][idx, self._base] = w
+        f["body_iquat"][idx, self._base] = q
 
     def push(self, dt: float) -> None:
         """Every push_interval_s, add a random horizontal velocity (m/s) to the base."""
@@ -155,3 +224,11 @@ class DomainRandomization:
         kick = self.cfg.push_velocity_m_s * (2 * torch.rand(len(due), 2, generator=self.env.gen) - 1)
         self.env.sim.qvel[due, v : v + 2] += kick.double()
         self.push_timer_s[due] = self.cfg.push_interval_s
+
+
+def _inertia_tensor(principal, iquat) -> np.ndarray:
+    """A body's inertia tensor about its CoM in the body frame, from MuJoCo's principal moments and frame."""
+    r = np.zeros(9)
+    mujoco.mju_quat2Mat(r, np.asarray(iquat, float))
+    r = r.reshape(3, 3)
+    return r @ np.diag(principal) @ r.T
