@@ -116,10 +116,10 @@ def make_gallery(out_dir: str, difficulty: float = 0.7) -> list[str]:
     for t in sorted(TERRAIN_TYPES):
         grid = TerrainGrid(gallery_config(t, difficulty))
         paths.append(render_3d(grid, os.path.join(out_dir, f"{t}.png"), title=f"{t} (d={difficulty})"))
-    mixed = TerrainConfig(
-        num_rows=5, num_cols=7, border_m=1.0, proportions={k: 1.0 for k in sorted(TERRAIN_TYPES) if k != "flat"}
-    )
-    paths.append(render_top(TerrainGrid(mixed), os.path.join(out_dir, "grid_top.png"), title="5 levels x 7 types"))
+    types = {k: 1.0 for k in sorted(TERRAIN_TYPES) if k != "flat"}
+    mixed = TerrainConfig(num_rows=5, num_cols=len(types), border_m=1.0, proportions=types)
+    title = f"5 levels x {len(types)} types"
+    paths.append(render_top(TerrainGrid(mixed), os.path.join(out_dir, "grid_top.png"), title=title))
     return paths
 
 

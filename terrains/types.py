@@ -452,3 +452,116 @@ def discrete_blocks(difficulty, rng, params) -> TileGeometry:
     else:
         boxes = np.zeros((0, 6))
     return TileGeometry(np.zeros((n + 1, n + 1)), boxes, bounds=(0.0, hmax))
+
+
+def _ring_boxes(c: float, outer: float, inner: float, *, z0: float, z1: float) -> np.ndarray:
+    """4 boxes filling the square ring inner < max(|x - c|, |y - c|) <= outer (inner 0: one box)."""
+    if inner <= 0:
+        return box_rows(x0=c - outer, x1=c + outer, y0=c - outer, y1=c + outer, z0=z0, z1=z1)
+    return box_rows(
+        x0=[c - outer, c - outer, c - outer, c + inner],
+        x1=[c + outer, c + outer, c - inner, c + outer],
+        y0=[c - outer, c + inner, c - inner, c - inner],
+        y1=[c - inner, c + outer, c + inner, c + inner],
+        z0=z0,
+        z1=z1,
+    )
+
+
+def _check_gaps(p):
+    if p["ring_width_m"] <= 0 or p["depth_m"] <= 0:
+        return "ring_width_m: ring_width_m and depth_m must be > 0"
+    return None
+
+
+def gaps_layout(p, d: float) -> tuple[float, list[tuple[float, float]]]:
+    """(gap width g, platform rings as (inner, outer) half-sizes from the tile centre). The centre platform is
+    (0, platform half-size); then a gap of g and a ring_width_m platform, repeated; the last ring reaches the
+    tile edge. Widths snap to box_resolution_m."""
+    res, c = p["box_resolution_m"], p["tile_size_m"] / 2
+    g = max(float(snap(lerp(p["gap_min_m"], p["gap_max_m"], d), res)), 0.0)
+    w = max(float(snap(p["ring_width_m"], res)), res)
+    plat = min(float(snap(max(p["platform_size_m"], p["spawn_patch_m"]) / 2, res)), c)
+    rings = [(0.0, plat)]
+    while rings[-1][1] + g < c - 1e-9:
+        inner = rings[-1][1] + g
+        outer = inner + w if inner + w + g + res < c else c  # no sliver of ground before the edge
+        rings.append((inner, min(outer, c)))
+    return g, rings
+
+
+@register_terrain(
+    "gaps",
+    defaults=dict(gap_min_m=0.05, gap_max_m=0.5, ring_width_m=1.0, depth_m=1.0, platform_size_m=1.5),
+    check=_check_gaps,
+)
+def gaps(difficulty, rng, params) -> TileGeometry:
+    """Platforms at z = 0 separated by pits (legged_gym's gap terrain, repeated): a centre platform, then square
+    rings of ring_width_m, each beyond a gap of width g = lerp(gap_min_m, gap_max_m, d) and depth depth_m; the
+    last ring reaches the tile edge. Platforms are boxes (vertical pit walls); the pit floor is heightfield."""
+    d = _check_difficulty(difficulty)
+    g, rings = gaps_layout(params, d)
+    c, depth = params["tile_size_m"] / 2, params["depth_m"]
+    boxes = np.concatenate([_ring_boxes(c, outer, inner, z0=-depth, z1=0.0) for inner, outer in rings])
+    dx, dy = centred_coords(params)
+    r = np.maximum(np.abs(dx), np.abs(dy))
+    z = np.full(dx.shape, -depth)
+    if g > 0 and len(rings) > 1:  # the heightfield rises to 0 under the outermost ring (hidden by it)
+        hs = params["horizontal_scale_m"]
+        z[r >= math.ceil(rings[-1][0] / hs - 1e-9) * hs + hs - 1e-9] = 0.0
+    else:
+        z[:] = 0.0
+    return TileGeometry(z, boxes, bounds=(-depth if g > 0 and len(rings) > 1 else 0.0, 0.0))
+
+
+def _check_stones(p):
+    if p["stone_size_min_m"] <= 0 or p["depth_m"] <= 0:
+        return "stone_size_min_m: stone_size_min_m and depth_m must be > 0"
+    if p["stone_size_max_m"] > p["tile_size_m"] / 2:
+        return "stone_size_max_m: must be <= tile_size_m/2"
+    return None
+
+
+def stones_layout(p, d: float) -> tuple[float, float]:
+    """(stone side s, gap between stones g) at difficulty d: smaller stones further apart as d grows."""
+    res = p["box_resolution_m"]
+    s = max(float(snap(lerp(p["stone_size_max_m"], p["stone_size_min_m"], d), res)), res)
+    g = max(float(snap(lerp(p["stone_gap_min_m"], p["stone_gap_max_m"], d), res)), 0.0)
+    return s, g
+
+
+@register_terrain(
+    "stepping_stones",
+    defaults=dict(
+        stone_size_min_m=0.25,
+        stone_size_max_m=0.8,
+        stone_gap_min_m=0.05,
+        stone_gap_max_m=0.3,
+        stone_height_max_m=0.05,
+        depth_m=1.0,
+        platform_size_m=1.5,
+    ),
+    check=_check_stones,
+)
+def stepping_stones(difficulty, rng, params) -> TileGeometry:
+    """Square stones of side s on a grid of pitch s + g over a pit of depth depth_m (legged_gym's stepping
+    stones): s = lerp(stone_size_max_m, stone_size_min_m, d), g = lerp(stone_gap_min_m, stone_gap_max_m, d);
+    each stone's top is U(-h, h) with h = d * stone_height_max_m; a flat centre platform at z = 0."""
+    d = _check_difficulty(difficulty)
+    s, g = stones_layout(params, d)
+    L, depth = params["tile_size_m"], params["depth_m"]
+    res = params["box_resolution_m"]
+    c = L / 2
+    plat = min(float(snap(max(params["platform_size_m"], params["spawn_patch_m"]) / 2, res)), c)
+    h = d * params["stone_height_max_m"]
+    rows = [_ring_boxes(c, plat, 0.0, z0=-depth, z1=0.0)]
+    pitch = s + g
+    starts = np.arange(0.0, L - s + 1e-9, pitch)
+    x0, y0 = (a.ravel() for a in np.meshgrid(starts, starts))
+    x1, y1 = x0 + s, y0 + s
+    outside = (x1 <= c - plat + 1e-9) | (x0 >= c + plat - 1e-9) | (y1 <= c - plat + 1e-9) | (y0 >= c + plat - 1e-9)
+    x0, x1, y0, y1 = x0[outside], x1[outside], y0[outside], y1[outside]
+    top = rng.uniform(-h, h, size=len(x0)) if h > 0 else np.zeros(len(x0))
+    rows.append(box_rows(x0=x0, x1=x1, y0=y0, y1=y1, z0=-depth, z1=top))
+    n = tile_shape(params)
+    return TileGeometry(np.full((n + 1, n + 1), -depth), np.concatenate(rows), bounds=(-depth, h))

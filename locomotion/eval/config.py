@@ -44,7 +44,7 @@ class EvaluateCfg:
         1.0, Bound(0.0, 5.0)
     )  # a student's height noise: 1 as at the end of its training, 0 clean heights
     step_heights_m: list[float] = field(default_factory=lambda: [0.08, 0.12, 0.16])
-    difficulties: list[float] = field(default_factory=lambda: [0.5, 1.0])  # fractal, blocks
+    difficulties: list[float] = field(default_factory=lambda: [0.5, 1.0])  # fractal, blocks, gaps, stepping_stones
     push_velocities_m_s: list[float] = field(default_factory=lambda: [0.5, 1.0, 1.5])
     frictions: list[float] = field(default_factory=lambda: [0.5, 0.75, 1.0, 1.25])
     # traversal scenarios (fractal, blocks, friction): success is covering this far along the heading before any
@@ -63,7 +63,18 @@ class EvaluateCfg:
 
 
 STAIRS_UP_TIME_LIMIT_S = 10.0  # EvaluateCfg.stairs_time_limit_s=null: the climb's limit
-SCENARIOS = ("velocity_grid", "stairs_up", "stairs_down", "fractal", "blocks", "push", "friction", "goal")
+SCENARIOS = (
+    "velocity_grid",
+    "stairs_up",
+    "stairs_down",
+    "fractal",
+    "blocks",
+    "push",
+    "friction",
+    "gaps",
+    "stepping_stones",
+    "goal",
+)
 GOAL_TERRAINS = ("flat", "pyramid_stairs", "discrete_blocks")
 _ROW_BOUNDS = {
     "step_heights_m": (0.0, 0.5, True),

@@ -14,7 +14,7 @@ run once per terrain layout (layout_seeds) and give the spread across layouts. E
   fractal      3 x 3 tiles of the fractal type at each difficulty, spawn on the centre tile, random
                headings; success: min_progress_m covered along the heading before any end (traversal);
                falls over the whole episode_length_s
-  blocks       the same on discrete_blocks
+  blocks       the same on discrete_blocks (gaps, stepping_stones: the same on theirs)
   push         flat ground, walking; at push_at_s a lateral base-velocity kick of each magnitude;
                success: no end of the episode in episode_length_s
   friction     fractal at difficulty 1 with every contact's friction set to each value; traversal
@@ -34,6 +34,7 @@ from locomotion.env import LocomotionEnv
 from locomotion.eval.envs import eval_env
 from locomotion.eval.rollout import RUNNING, Outcome, rollout, row
 from locomotion.eval.tiles import terrain_preset
+from terrains.types import lerp
 from locomotion.eval.tiles import tile_cfg as _tile_cfg
 from locomotion.envcfg import TerrainSchema
 from locomotion.eval.config import STAIRS_UP_TIME_LIMIT_S, EvaluateCfg
@@ -41,9 +42,16 @@ from locomotion.ground import ground_height_m
 from locomotion.learn.ppo import TrainCfg
 from locomotion.terms.randomization import RandomizationCfg
 
-TERRAIN_SCENARIOS = ("stairs_up", "stairs_down", "fractal", "blocks", "push", "friction")
+TERRAIN_SCENARIOS = ("stairs_up", "stairs_down", "fractal", "blocks", "push", "friction", "gaps", "stepping_stones")
+TRAVERSAL_KINDS = {
+    "fractal": "fractal",
+    "blocks": "discrete_blocks",
+    "gaps": "gaps",
+    "stepping_stones": "stepping_stones",
+}
 STAIRS_SPAWN_OUTSIDE_M = 0.3  # stairs_up spawns this far outside the tile edge
 PUSH_AT_S = 3.0
+GAP_RANGE = (("gap_min_m", 0.05), ("gap_max_m", 0.5))  # terrains/types.py gaps' defaults
 
 
 def _make_env(
@@ -195,8 +203,8 @@ def _rows_of(su: _Setup, scenario: str) -> list[dict]:
         for h in c.step_heights_m:
             o = _stairs(su, up=scenario == "stairs_up", step_height_m=h, limit_s=limit)
             rows.append(row(f"step_{100 * h:.0f}cm", [o], falls_after_goal=False, extra={"step_height_m": h}))
-    elif scenario in ("fractal", "blocks"):
-        kind = "fractal" if scenario == "fractal" else "discrete_blocks"
+    elif scenario in TRAVERSAL_KINDS:
+        kind = TRAVERSAL_KINDS[scenario]
         for d in c.difficulties:
             outs = [_walk(su, kind, d, layout_seed=s) for s in seeds]
             rows.append(row(f"difficulty_{d:g}", outs, falls_after_goal=True, extra=_terrain_extra(su, kind, d)))
@@ -218,6 +226,9 @@ def _rows_of(su: _Setup, scenario: str) -> list[dict]:
 
 def _terrain_extra(su: _Setup, kind: str, difficulty: float) -> dict:
     """The row's exact terrain parameter, for the table (e.g. blocks 5-20 cm)."""
+    if kind == "gaps":
+        g = lerp(*(_tile_cfg(su.train_cfg, kind, difficulty).params[kind].get(k, v) for k, v in GAP_RANGE), difficulty)
+        return {"terrain": f"gaps {100 * g:.0f} cm"}
     if kind != "discrete_blocks":
         return {"terrain": f"{kind} difficulty {difficulty:g}"}
     p = _tile_cfg(su.train_cfg, kind, difficulty).params[kind]
@@ -241,7 +252,7 @@ def evaluate_scenario(policy, train_cfg: TrainCfg, scenario: str, *, cfg: Evalua
     out = {"scenario": scenario, "rows": rows, "summary": summary, "layout_seeds": list(cfg.layout_seeds)}
     if scenario in ("stairs_up", "stairs_down"):
         out["time_limit_s"] = stairs_time_limit_s(cfg, scenario)
-    if scenario in ("fractal", "blocks", "friction"):
+    if scenario in (*TRAVERSAL_KINDS, "friction"):
         out["min_progress_m"] = cfg.min_progress_m
     if scenario == "goal":
         keys = ("goal_distance_m", "goal_time_limit_s", "goal_directions", "goal_terrains")
