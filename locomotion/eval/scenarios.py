@@ -51,7 +51,7 @@ TRAVERSAL_KINDS = {
 }
 STAIRS_SPAWN_OUTSIDE_M = 0.3  # stairs_up spawns this far outside the tile edge
 PUSH_AT_S = 3.0
-GAP_RANGE = (("gap_min_m", 0.05), ("gap_max_m", 0.5))  # terrains/types.py gaps' defaults
+GAP_RANGE = (0.05, 0.5)  # terrains/types.py gaps' default gap_min_m, gap_max_m
 
 
 def _make_env(
@@ -227,7 +227,8 @@ def _rows_of(su: _Setup, scenario: str) -> list[dict]:
 def _terrain_extra(su: _Setup, kind: str, difficulty: float) -> dict:
     """The row's exact terrain parameter, for the table (e.g. blocks 5-20 cm)."""
     if kind == "gaps":
-        g = lerp(*(_tile_cfg(su.train_cfg, kind, difficulty).params[kind].get(k, v) for k, v in GAP_RANGE), difficulty)
+        p = _tile_cfg(su.train_cfg, kind, difficulty).params[kind]
+        g = lerp(p.get("gap_min_m", GAP_RANGE[0]), p.get("gap_max_m", GAP_RANGE[1]), difficulty)
         return {"terrain": f"gaps {100 * g:.0f} cm"}
     if kind != "discrete_blocks":
         return {"terrain": f"{kind} difficulty {difficulty:g}"}
