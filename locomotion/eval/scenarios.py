@@ -34,7 +34,7 @@ from locomotion.env import LocomotionEnv
 from locomotion.eval.envs import eval_env
 from locomotion.eval.rollout import RUNNING, Outcome, rollout, row
 from locomotion.eval.tiles import terrain_preset
-from terrains.types import lerp
+from terrains.types import TERRAIN_TYPES, lerp
 from locomotion.eval.tiles import tile_cfg as _tile_cfg
 from locomotion.envcfg import TerrainSchema
 from locomotion.eval.config import STAIRS_UP_TIME_LIMIT_S, EvaluateCfg
@@ -51,7 +51,6 @@ TRAVERSAL_KINDS = {
 }
 STAIRS_SPAWN_OUTSIDE_M = 0.3  # stairs_up spawns this far outside the tile edge
 PUSH_AT_S = 3.0
-GAP_RANGE = (0.05, 0.5)  # terrains/types.py gaps' default gap_min_m, gap_max_m
 
 
 def _make_env(
@@ -228,7 +227,8 @@ def _terrain_extra(su: _Setup, kind: str, difficulty: float) -> dict:
     """The row's exact terrain parameter, for the table (e.g. blocks 5-20 cm)."""
     if kind == "gaps":
         p = _tile_cfg(su.train_cfg, kind, difficulty).params[kind]
-        g = lerp(p.get("gap_min_m", GAP_RANGE[0]), p.get("gap_max_m", GAP_RANGE[1]), difficulty)
+        p = {**TERRAIN_TYPES["gaps"].defaults, **p}
+        g = lerp(p["gap_min_m"], p["gap_max_m"], difficulty)
         return {"terrain": f"gaps {100 * g:.0f} cm"}
     if kind != "discrete_blocks":
         return {"terrain": f"{kind} difficulty {difficulty:g}"}
