@@ -218,12 +218,13 @@ def stairs(policy: OnnxPolicy, cfg: Sim2SimCfg, *, up: bool) -> dict:
             sim.place(i, xy, yaw_target[i])
         lo, hi = policy.meta["command"]["ang_vel_z_rad_s"]
         t_goal = np.full(m, math.nan)
+        fell_before_goal = np.zeros(m, bool)  # as evaluate's stairs rows: the climb is what is judged
         rec = _Recording(sim, None if rows else cfg.video, None if rows else cfg.rrd)
         for k in range(round(limit / sim.control_dt)):
             yaw = _yaw(sim.state["base_quat_w"])
             err = (yaw_target - yaw + math.pi) % (2 * math.pi) - math.pi
             cmd = np.stack([np.full(m, cfg.speed_m_s), np.zeros(m), np.clip(HEADING_GAIN * err, lo, hi)], 1)
-            sim.step(cmd)
+            fell_before_goal |= sim.step(cmd) & np.isnan(t_goal)
             rec.frame(cmd)
             xy = sim.state["base_pos_w"][:, :2]
             ground = terrain.height_at(xy[:, 0], xy[:, 1])
@@ -236,8 +237,7 @@ def stairs(policy: OnnxPolicy, cfg: Sim2SimCfg, *, up: bool) -> dict:
                 "row": f"step_{100 * h:.0f}cm",
                 "step_height_m": h,
                 "success_rate": float(reached.mean()),
-                "fall_rate": float(sim.fallen.mean()),
-                "falls_before_goal": int((sim.fallen & ~reached).sum()),
+                "fall_rate": float(fell_before_goal.mean()),  # falls after the goal are not followed
                 "time_to_goal_s": float(np.nanmedian(t_goal)) if reached.any() else math.nan,
                 "robots": m,
                 "time_limit_s": limit,
