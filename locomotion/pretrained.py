@@ -38,3 +38,15 @@ def exported_policy(name: str, key: str = "pretrained") -> Path:
     if not found:
         raise ConfigError(key, f"{d}/exported holds no .onnx")
     return found[0]
+
+
+def output_dir(near: str | Path) -> Path:
+    """Where a command writes what it makes of `near` (a checkpoint or export): beside it, except for a shipped
+    policy, whose files in the repo stay as shipped: then outputs/pretrained/<name>/."""
+    p = Path(near).resolve()
+    if PRETRAINED_DIR in p.parents:
+        name = p.relative_to(PRETRAINED_DIR).parts[0]
+        out = Path("outputs") / "pretrained" / name
+        out.mkdir(parents=True, exist_ok=True)
+        return out
+    return Path(near).parent

@@ -335,6 +335,10 @@ def test_a_shipped_policy_is_found_by_name_for_every_command(tiny_run, tmp_path,
         f"checkpoint={d / 'model_0.pt'}", "seed=2"]
     assert pretrained.exported_policy("tiny_flat") == d / "exported/policy.onnx"
     load_checkpoint(d / "model_0.pt")  # no optimizer needed to act
+    monkeypatch.chdir(tmp_path)  # what the commands make of a shipped policy goes under outputs/, not into the repo
+    assert pretrained.output_dir(d / "model_0.pt") == Path("outputs/pretrained/tiny_flat")
+    assert pretrained.output_dir(d / "exported/policy.onnx") == Path("outputs/pretrained/tiny_flat")
+    assert pretrained.output_dir(tiny_run / "model_0.pt") == tiny_run
     from locomotion.errors import ConfigError
 
     with pytest.raises(ConfigError, match=r"^pretrained: no pretrained policy 'nope'; shipped: tiny_flat$"):

@@ -80,7 +80,9 @@ def run(cfg: Sim2SimCfg) -> dict:
         result = stairs(policy, cfg, up=cfg.scenario == "stairs_up")
     result["policy"] = str(path)
     log.info(format_table(result, cfg.scenario))
-    out = Path(cfg.output_json) if cfg.output_json else path.parent / f"sim2sim_{cfg.scenario}.json"
+    from locomotion.pretrained import output_dir
+
+    out = Path(cfg.output_json) if cfg.output_json else output_dir(path) / f"sim2sim_{cfg.scenario}.json"
     out.write_text(json.dumps(result, indent=2))
     log.info(f"wrote {out}")
     return result

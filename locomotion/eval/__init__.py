@@ -40,7 +40,9 @@ def evaluate_checkpoint(checkpoint, cfg: EvaluateCfg | None = None, **settings) 
         table = goal.format_table(result) if cfg.scenario == "goal" else scenarios.format_table(result)
     result["checkpoint"] = str(checkpoint)
     log.info(table)
-    out = Path(cfg.output_json or Path(checkpoint).parent / f"eval_{cfg.scenario}.json")
+    from locomotion.pretrained import output_dir
+
+    out = Path(cfg.output_json or output_dir(checkpoint) / f"eval_{cfg.scenario}.json")
     out.write_text(json.dumps(result, indent=2))
     log.info(f"wrote {out}")
     return result

@@ -55,7 +55,9 @@ def replay(cfg: ReplayCfg) -> dict:
         train_cfg.task.commands.heading_command = False
     env = LocomotionEnv(train_cfg)
     policy = load_policy(cfg.checkpoint, env, train_cfg)
-    out = Path(cfg.out_dir or Path(cfg.checkpoint).parent)
+    from locomotion.pretrained import output_dir
+
+    out = Path(cfg.out_dir or output_dir(cfg.checkpoint))
     recorders, paths = [], {}
     if cfg.rrd:
         recorders.append(RerunRecorder(env, out / "replay.rrd", num_envs=cfg.num_envs))
