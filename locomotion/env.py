@@ -135,6 +135,16 @@ class LocomotionEnv(VecEnv):
         self.obs_manager.update(self, ids)
         self._obs = self.obs_manager.compute(self)
 
+    def restart(self, ids: torch.Tensor) -> None:
+        """Start envs ids' episodes over outside the step's bookkeeping: no curriculum step, nothing logged,
+        the other envs' observations unchanged (the gymnasium face's next-step autoreset and reset_mask)."""
+        self._reset_envs(ids, faulted=torch.ones(len(ids), dtype=torch.bool))  # "faulted": no curriculum step
+        self.state = EnvState.read(self.sim, self.info, prev_joint_vel=None, dt_policy=self.step_dt)
+        self.obs_manager.fill(self, ids)
+        fresh = self.obs_manager.compute(self)
+        for group, x in fresh.items():
+            self._obs[group][ids] = x[ids]
+
     # ------------------------------------------------------------------ helpers for terms
     def base_height_m(self) -> torch.Tensor:
         """Base height above the ground directly under it (m)."""

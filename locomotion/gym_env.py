@@ -1,13 +1,24 @@
 """gymnasium.vector.VectorEnv face over the same LocomotionEnv step, for other RL libraries.
 
-Observations are the 'policy' group as a Box; the other groups come in info["obs_groups"].
-Envs reset inside step (autoreset mode SAME_STEP): the returned obs of an ended env is
-its first obs of the next episode, and info["final_obs"] holds its last one.
+    import gymnasium as gym
+    envs = gym.make_vec("locomotion.gym_env:locomotion/Go1-Velocity-v0", num_envs=256)   # or GymVectorEnv(cfg)
+
+Observations are the 'policy' group as a Box; the other groups come in info["obs_groups"]. Autoreset modes
+(https://farama.org/Vector-Autoreset-Mode):
+- "next_step" (the default, what gymnasium's wrappers expect): the step that ends an episode returns its true
+  last observation; the next step ignores that env's action and returns the first observation of a new
+  episode with reward 0 and both flags false. The batched physics steps every env, so that env is started
+  over once more after the step (`LocomotionEnv.restart`: no curriculum step, nothing logged).
+- "same_step" (rsl-rl's convention): the ended env's returned observation is already its next episode's first;
+  info["final_obs"][i] is its last one.
+array_type="torch" returns torch tensors and takes them, with no copies (the env is torch on the CPU).
 """
 
 from __future__ import annotations
 
-from typing import Any
+import os
+from collections.abc import Sequence
+from typing import Any, cast
 
 import gymnasium as gym
 import numpy as np
@@ -15,44 +26,208 @@ import torch
 from gymnasium.vector import AutoresetMode
 
 from locomotion.env import LocomotionEnv
+from locomotion.errors import check_choice
+
+AUTORESET_MODES = {"next_step": AutoresetMode.NEXT_STEP, "same_step": AutoresetMode.SAME_STEP}
+ARRAY_TYPES = ("numpy", "torch")
+RENDER_MODES = ("rgb_array",)
 
 
 class GymVectorEnv(gym.vector.VectorEnv):
-    metadata = {"autoreset_mode": AutoresetMode.SAME_STEP, "render_modes": []}
-
-    def __init__(self, cfg):
+    def __init__(
+        self,
+        cfg,
+        *,
+        autoreset_mode: str = "next_step",
+        render_mode: str | None = None,
+        array_type: str = "numpy",
+        render_size: tuple[int, int] = (240, 320),
+    ):
+        """cfg: an EnvCfg or EnvCfg-shaped config (locomotion.envcfg.make_env_cfg); render_size: (height, width)."""
+        check_choice("autoreset_mode", autoreset_mode, list(AUTORESET_MODES))
+        check_choice("array_type", array_type, list(ARRAY_TYPES))
+        if render_mode is not None:
+            check_choice("render_mode", render_mode, list(RENDER_MODES))
         self.env = LocomotionEnv(cfg)
         self.env.return_final_obs = True
         self.num_envs = self.env.num_envs
+        self.autoreset_mode = AUTORESET_MODES[autoreset_mode]
+        self.render_mode, self.array_type, self._render_size = render_mode, array_type, render_size
+        self.metadata = {
+            "autoreset_mode": self.autoreset_mode,
+            "render_modes": list(RENDER_MODES),
+            "render_fps": int(round(1.0 / self.env.step_dt)),
+        }
         obs_dim = self.env.get_observations()["policy"].shape[-1]
-        clip = float(self.env.action_term.clip)
+        low, high = (b.numpy() for b in self.env.action_term.bounds())
         self.single_observation_space = gym.spaces.Box(-np.inf, np.inf, (obs_dim,), np.float32)
-        self.single_action_space = gym.spaces.Box(-clip, clip, (self.env.num_actions,), np.float32)
+        self.single_action_space = gym.spaces.Box(low, high, dtype=np.float32)
         self.observation_space = gym.vector.utils.batch_space(self.single_observation_space, self.num_envs)
         self.action_space = gym.vector.utils.batch_space(self.single_action_space, self.num_envs)
+        self._pending = torch.zeros(self.num_envs, dtype=torch.bool)  # next_step: ended last step, start over now
+        self._renderer = None
 
-    def reset(self, *, seed=None, options=None):
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        """All envs start over; options={"reset_mask": (N,) bool} starts over only those (gymnasium's API)."""
+        super().reset(seed=seed)  # seeds self.np_random
         if seed is not None:
             self.env.gen.manual_seed(int(seed))
-        self.env.reset_all()
-        return self._policy(self.env.get_observations()), {}
+        mask = None if options is None else options.get("reset_mask")
+        if mask is None:
+            self.env.reset_all()
+            self._pending[:] = False
+        else:
+            ids = torch.nonzero(torch.as_tensor(np.asarray(mask), dtype=torch.bool)).flatten()
+            if len(ids):
+                self.env.restart(ids)
+            self._pending[ids] = False
+        obs = self.env.get_observations()
+        return self._out(obs["policy"]), {"obs_groups": self._groups(obs)}
 
     def step(self, actions):
-        obs, rew, dones, extras = self.env.step(torch.as_tensor(np.asarray(actions), dtype=torch.float32))
-        terminated = extras["terminated"].numpy()
-        truncated = extras["time_outs"].numpy()
-        # gymnasium's info dict: values of any kind
-        info: dict[str, Any] = {"obs_groups": {k: v.numpy() for k, v in obs.items() if k != "policy"}}
-        if "final_obs" in extras:
-            done = dones.numpy()
-            final = np.full(self.num_envs, None, dtype=object)
-            pol = extras["final_obs"]["policy"].numpy()
-            for i in np.flatnonzero(done):
-                final[i] = pol[i]
-            info["final_obs"] = final
-            info["_final_obs"] = done
-        return self._policy(obs), rew.numpy().astype(np.float32), terminated, truncated, info
+        obs, reward, _, extras = self.env.step(torch.as_tensor(actions, dtype=torch.float32))
+        terminated, truncated = extras["terminated"].clone(), extras["time_outs"].clone()
+        reward = reward.clone()
+        groups = _tensors(obs)
+        info: dict[str, Any] = {}
+        if self.autoreset_mode == AutoresetMode.NEXT_STEP:
+            ids = torch.nonzero(self._pending).flatten()
+            if len(ids):
+                self.env.restart(ids)
+                groups = _tensors(self.env.get_observations())
+                reward[ids], terminated[ids], truncated[ids] = 0.0, False, False
+            done = terminated | truncated
+            if bool(done.any()):  # the ended envs show their true last observation
+                groups = {k: torch.where(done[:, None], extras["final_obs"][k], v) for k, v in groups.items()}
+            self._pending = done
+        elif "final_obs" in extras:
+            done = terminated | truncated
+            info["final_obs"], info["_final_obs"] = (
+                self._final_obs(extras["final_obs"]["policy"], done),
+                self._out(done),
+            )
+        policy = groups.pop("policy")
+        info["obs_groups"] = {k: self._out(v) for k, v in groups.items()}
+        return self._out(policy), self._out(reward), self._out(terminated), self._out(truncated), info
 
-    @staticmethod
-    def _policy(obs):
-        return obs["policy"].numpy()
+    def render(self):
+        """One frame per env, (H, W, 3) uint8 each, rendered when an item is read (a lazy sequence)."""
+        if self.render_mode is None:
+            return None
+        if self._renderer is None:
+            self._renderer = _Renderer(self.env, *self._render_size)
+        return _Frames(self._renderer, self.num_envs)
+
+    def close(self, **kwargs):
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None
+        super().close(**kwargs)
+
+    # ------------------------------------------------------------------ internals
+    def _out(self, x: torch.Tensor):
+        return x if self.array_type == "torch" else x.numpy()
+
+    def _groups(self, obs) -> dict:
+        return {k: self._out(v) for k, v in obs.items() if k != "policy"}
+
+    def _final_obs(self, last: torch.Tensor, done: torch.Tensor):
+        if self.array_type == "torch":
+            return last  # (N, D): rows of envs that did not end hold their current observation
+        final = np.full(self.num_envs, None, dtype=object)  # gymnasium's SyncVectorEnv layout
+        for i in np.flatnonzero(done.numpy()):
+            final[i] = last[i].numpy()
+        return final
+
+
+def _tensors(obs) -> dict[str, torch.Tensor]:
+    return {str(k): cast(torch.Tensor, v) for k, v in obs.items()}
+
+
+class _Renderer:
+    """Frames of one env at a time: its qpos into one MjData, a camera following its base."""
+
+    def __init__(self, env: LocomotionEnv, height: int, width: int):
+        os.environ.setdefault("MUJOCO_GL", "egl")
+        import mujoco
+
+        self.env, self.mujoco = env, mujoco
+        self.model = env.sim.batch.get_model(0)
+        self.data = mujoco.MjData(self.model)
+        self.renderer = mujoco.Renderer(self.model, height, width)
+        self.cam = mujoco.MjvCamera()
+        self.cam.type = mujoco.mjtCamera.mjCAMERA_FREE
+        self.cam.distance, self.cam.elevation, self.cam.azimuth = 1.6, -20.0, 135.0
+
+    def frame(self, i: int) -> np.ndarray:
+        self.data.qpos[:] = self.env.sim.qpos[i].numpy()
+        self.mujoco.mj_forward(self.model, self.data)
+        self.cam.lookat[:] = self.data.qpos[self.env.info.base_qpos_adr : self.env.info.base_qpos_adr + 3]
+        self.renderer.update_scene(self.data, self.cam)
+        return self.renderer.render().copy()
+
+    def close(self) -> None:
+        self.renderer.close()
+
+
+class _Frames(Sequence):
+    def __init__(self, renderer: _Renderer, n: int):
+        self.renderer, self.n = renderer, n
+
+    def __len__(self) -> int:
+        return self.n
+
+    def __getitem__(self, i):  # pyright: ignore[reportIncompatibleMethodOverride]
+        if isinstance(i, slice):
+            return [self[j] for j in range(*i.indices(self.n))]
+        if not -self.n <= i < self.n:
+            raise IndexError(i)
+        return self.renderer.frame(i % self.n)
+
+
+# ---------------------------------------------------------------------- gymnasium ids
+ROBOTS = {"go1": "Go1", "a1": "A1", "aliengo": "Aliengo", "anymal_c": "AnymalC", "spot": "Spot", "hexapod": "Hexapod"}
+TASKS = {  # id part -> (task preset, terrain preset or None)
+    "Velocity": ("velocity", None),
+    "VelocitySeed000": ("velocity_seed000", None),
+    "Goal": ("goal", None),
+    "RoughTeacher": ("rough_teacher", "rough"),
+}
+
+
+def make_vector(
+    num_envs: int = 64,
+    *,
+    robot: str = "go1",
+    task: str = "velocity",
+    terrain: str | None = None,
+    randomization: str | None = None,
+    overrides: dict | None = None,
+    **face,
+) -> GymVectorEnv:
+    """gym.make_vec's entry point: conf/ presets plus dotted overrides ({"sim.num_threads": 1}); face: the
+    GymVectorEnv options (autoreset_mode, render_mode, array_type, render_size)."""
+    from locomotion.envcfg import make_env_cfg
+
+    cfg = make_env_cfg(robot, task, terrain, randomization=randomization, num_envs=num_envs, **(overrides or {}))
+    return GymVectorEnv(cfg, **face)
+
+
+def register_envs() -> list[str]:
+    """locomotion/<Robot>-<Task>-v0 for each robot and task preset, plus the hexapod's seed 003 task."""
+    pairs = [(r, t) for r in ROBOTS for t in TASKS]
+    ids = []
+    for robot, task_id in [*((r, t) for r, t in pairs), ("hexapod", "Seed003")]:
+        task, terrain = TASKS.get(task_id, ("hexapod_seed003", None))
+        env_id = f"locomotion/{ROBOTS[robot]}-{task_id}-v0"
+        if env_id not in gym.registry:
+            gym.register(
+                env_id,
+                vector_entry_point="locomotion.gym_env:make_vector",
+                kwargs={"robot": robot, "task": task, "terrain": terrain},
+            )
+        ids.append(env_id)
+    return ids
+
+
+ENV_IDS = register_envs()

@@ -56,6 +56,8 @@ class ActionTerm:
     physics_rate = False
     info: RobotInfo
     actuator_ids: torch.Tensor
+    dim: int
+    clip: float
 
     def reset(self, ids: torch.Tensor, ctrl: torch.Tensor | None = None) -> None:
         """Clear envs ids' actions; with ctrl, their actuators hold the homing pose until the first action
@@ -68,6 +70,12 @@ class ActionTerm:
 
     def _reset(self, ids: torch.Tensor) -> None:
         raise NotImplementedError
+
+    def bounds(self) -> tuple[torch.Tensor, torch.Tensor]:
+        """(dim,) low and high of the actions that change what the robot is asked to do: beyond them the
+        term clips (the action space a bounded actor such as SAC's tanh should cover)."""
+        c = torch.full((self.dim,), float(self.clip))
+        return -c, c
 
 
 class JointPositionAction(ActionTerm):
@@ -109,6 +117,15 @@ class JointPositionAction(ActionTerm):
     def prepare_model(self, model) -> None:
         """Position actuators as the robot describes them: nothing to change."""
 
+    def bounds(self) -> tuple[torch.Tensor, torch.Tensor]:
+        """The clip, tightened to the joint limits: a target past a limit asks for nothing more."""
+        limits = torch.as_tensor(self.info.joint_limits, dtype=torch.float32)
+        lo, hi = (limits[:, 0] - self.default) / self.scale, (limits[:, 1] - self.default) / self.scale
+        c = float(self.clip)
+        lo = torch.where(torch.isfinite(lo), lo, -c).clamp(-c, c)
+        hi = torch.where(torch.isfinite(hi), hi, c).clamp(-c, c)
+        return lo, hi
+
     def _reset(self, ids: torch.Tensor) -> None:
         self.action[ids] = 0.0
         self.last_action[ids] = 0.0
@@ -119,6 +136,7 @@ class TorqueAction(JointPositionAction):
     """tau = effort_limit * clip(a, -1, 1), held for the whole policy step."""
 
     torque_mode = True
+    bounds = ActionTerm.bounds  # +-1: the effort limits, not the joint limits
 
     def __init__(self, cfg: ActionCfg, *, info: RobotInfo, num_envs: int, robot_cfg: RobotCfg, **_):
         super().__init__(cfg, info=info, num_envs=num_envs, robot_cfg=robot_cfg)

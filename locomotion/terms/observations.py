@@ -274,6 +274,10 @@ class _History:
         if len(reset_ids):
             self.buffer[reset_ids] = cur[reset_ids].unsqueeze(1)
 
+    def fill(self, env, ids: torch.Tensor) -> None:
+        """Envs ids start over: their whole history is their current value; the others' stay as they are."""
+        self.buffer[ids] = self.current(env)[ids].unsqueeze(1)
+
     def __call__(self, env) -> torch.Tensor:
         """(N, length * D): steps t, t-1, ..., newest first."""
         return self.buffer[:, : self.length].flatten(1)
@@ -425,6 +429,11 @@ class ObservationManager:
             self._build(env)
         for term in self._updating:
             term.update(env, reset_ids)
+
+    def fill(self, env, ids: torch.Tensor) -> None:
+        """Envs ids restarted outside a step: their histories start from their current state, nothing else moves."""
+        for term in self._updating:
+            term.fill(env, ids)
 
     def reset(self, ids: torch.Tensor) -> None:
         """Per-episode state of the class terms (the height noise's offsets) for envs ids."""
