@@ -141,9 +141,9 @@ class LocomotionEnv(VecEnv):
         self._reset_envs(ids, faulted=torch.ones(len(ids), dtype=torch.bool))  # "faulted": no curriculum step
         self.state = EnvState.read(self.sim, self.info, prev_joint_vel=None, dt_policy=self.step_dt)
         self.obs_manager.fill(self, ids)
-        fresh = self.obs_manager.compute(self)
-        for group, x in fresh.items():
-            self._obs[group][ids] = x[ids]
+        fresh, mask = self.obs_manager.compute(self), torch.zeros(self.num_envs, 1, dtype=torch.bool)
+        mask[ids] = True  # new tensors, not writes into the old: observations already handed out stay as they were
+        self._obs = {group: torch.where(mask, fresh[group], x) for group, x in self._obs.items()}
 
     # ------------------------------------------------------------------ helpers for terms
     def base_height_m(self) -> torch.Tensor:

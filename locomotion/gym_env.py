@@ -11,6 +11,8 @@ Observations are the 'policy' group as a Box; the other groups come in info["obs
   over once more after the step (`LocomotionEnv.restart`: no curriculum step, nothing logged).
 - "same_step" (rsl-rl's convention): the ended env's returned observation is already its next episode's first;
   info["final_obs"][i] is its last one.
+- "disabled": as next_step, and the caller starts ended envs over with reset(options={"reset_mask": done})
+  (an ended env stepped without that is started over as in next_step).
 array_type="torch" returns torch tensors and takes them, with no copies (the env is torch on the CPU).
 """
 
@@ -28,7 +30,11 @@ from gymnasium.vector import AutoresetMode
 from locomotion.env import LocomotionEnv
 from locomotion.errors import check_choice
 
-AUTORESET_MODES = {"next_step": AutoresetMode.NEXT_STEP, "same_step": AutoresetMode.SAME_STEP}
+AUTORESET_MODES = {
+    "next_step": AutoresetMode.NEXT_STEP,
+    "same_step": AutoresetMode.SAME_STEP,
+    "disabled": AutoresetMode.DISABLED,
+}
 ARRAY_TYPES = ("numpy", "torch")
 RENDER_MODES = ("rgb_array",)
 
@@ -42,8 +48,11 @@ class GymVectorEnv(gym.vector.VectorEnv):
         render_mode: str | None = None,
         array_type: str = "numpy",
         render_size: tuple[int, int] = (240, 320),
+        obs_groups_in_info: bool = True,
     ):
-        """cfg: an EnvCfg or EnvCfg-shaped config (locomotion.envcfg.make_env_cfg); render_size: (height, width)."""
+        """cfg: an EnvCfg or EnvCfg-shaped config (locomotion.envcfg.make_env_cfg); render_size: (height, width);
+        obs_groups_in_info=False leaves the other observation groups out of info (for tools that read every info
+        key as one per-env array, such as torchrl's GymWrapper)."""
         check_choice("autoreset_mode", autoreset_mode, list(AUTORESET_MODES))
         check_choice("array_type", array_type, list(ARRAY_TYPES))
         if render_mode is not None:
@@ -53,6 +62,7 @@ class GymVectorEnv(gym.vector.VectorEnv):
         self.num_envs = self.env.num_envs
         self.autoreset_mode = AUTORESET_MODES[autoreset_mode]
         self.render_mode, self.array_type, self._render_size = render_mode, array_type, render_size
+        self.obs_groups_in_info = obs_groups_in_info
         self.metadata = {
             "autoreset_mode": self.autoreset_mode,
             "render_modes": list(RENDER_MODES),
@@ -82,7 +92,7 @@ class GymVectorEnv(gym.vector.VectorEnv):
                 self.env.restart(ids)
             self._pending[ids] = False
         obs = self.env.get_observations()
-        return self._out(obs["policy"]), {"obs_groups": self._groups(obs)}
+        return self._out(obs["policy"]), self._info(_tensors(obs))
 
     def step(self, actions):
         obs, reward, _, extras = self.env.step(torch.as_tensor(actions, dtype=torch.float32))
@@ -90,7 +100,7 @@ class GymVectorEnv(gym.vector.VectorEnv):
         reward = reward.clone()
         groups = _tensors(obs)
         info: dict[str, Any] = {}
-        if self.autoreset_mode == AutoresetMode.NEXT_STEP:
+        if self.autoreset_mode != AutoresetMode.SAME_STEP:
             ids = torch.nonzero(self._pending).flatten()
             if len(ids):
                 self.env.restart(ids)
@@ -106,9 +116,8 @@ class GymVectorEnv(gym.vector.VectorEnv):
                 self._final_obs(extras["final_obs"]["policy"], done),
                 self._out(done),
             )
-        policy = groups.pop("policy")
-        info["obs_groups"] = {k: self._out(v) for k, v in groups.items()}
-        return self._out(policy), self._out(reward), self._out(terminated), self._out(truncated), info
+        info.update(self._info(groups))
+        return self._out(groups["policy"]), self._out(reward), self._out(terminated), self._out(truncated), info
 
     def render(self):
         """One frame per env, (H, W, 3) uint8 each, rendered when an item is read (a lazy sequence)."""
@@ -122,14 +131,17 @@ class GymVectorEnv(gym.vector.VectorEnv):
         if self._renderer is not None:
             self._renderer.close()
             self._renderer = None
+        self.env.close()
         super().close(**kwargs)
 
     # ------------------------------------------------------------------ internals
     def _out(self, x: torch.Tensor):
         return x if self.array_type == "torch" else x.numpy()
 
-    def _groups(self, obs) -> dict:
-        return {k: self._out(v) for k, v in obs.items() if k != "policy"}
+    def _info(self, groups: dict[str, torch.Tensor]) -> dict:
+        if not self.obs_groups_in_info:
+            return {}
+        return {"obs_groups": {k: self._out(v) for k, v in groups.items() if k != "policy"}}
 
     def _final_obs(self, last: torch.Tensor, done: torch.Tensor):
         if self.array_type == "torch":

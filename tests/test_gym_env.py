@@ -68,13 +68,16 @@ def test_seeded_resets_repeat_and_seed_np_random():
 
 
 def test_reset_mask_starts_over_only_the_masked_envs():
-    env = timed_env()
+    env = timed_env(autoreset_mode="disabled")
+    assert env.metadata["autoreset_mode"] == gym.vector.AutoresetMode.DISABLED
     env.reset(seed=0)
     for _ in range(3):
         before, *_ = env.step(zero_actions(env))
+    kept = before.copy()
     after, _ = env.reset(options={"reset_mask": np.array([True, False, True, False])})
     assert after[[0, 2], -1] == pytest.approx(0.2)
     assert np.array_equal(after[[1, 3]], before[[1, 3]])
+    assert np.array_equal(before, kept)  # what a step handed out is not rewritten by a later reset
 
 
 def test_action_space_is_the_policys_real_range():
