@@ -272,6 +272,38 @@ def _pretrained_or_skip(name="go1_flat"):
     return checkpoint(name), exported_policy(name)
 
 
+def test_every_shipped_policy_loads_and_matches_its_card():
+    """Each pretrained/<name>: its card's files exist, its export passes the metadata checks, its checkpoint is
+    the card's iteration, and the ONNX model and the TorchScript one give the same actions."""
+    import json
+
+    import numpy as np
+    import torch
+
+    from locomotion.deploy.policy import OnnxPolicy
+    from locomotion.pretrained import PRETRAINED_DIR, checkpoint, exported_policy, names
+
+    assert names(), "nothing shipped in pretrained/"
+    for name in names():
+        card = json.loads((PRETRAINED_DIR / name / "card.json").read_text())
+        assert card["name"] == name and card["evaluation"]
+        for rel in card["export"].values():
+            assert (PRETRAINED_DIR / name / rel).is_file(), (name, rel)
+        assert checkpoint(name).name == f"model_{card['iteration']}.pt"
+        policy = OnnxPolicy(exported_policy(name))
+        policy.start(3)
+        obs = np.random.default_rng(0).normal(size=(3, policy.obs_dim)).astype(np.float32)
+        onnx_actions = policy(obs)
+        script = torch.jit.load(str(PRETRAINED_DIR / name / card["export"]["pt"]))
+        args = [torch.from_numpy(obs)]
+        if policy.state_shape is not None:
+            layers, hidden = policy.state_shape
+            args += [torch.zeros(layers, 3, hidden) for _ in range(len(policy.meta["policy"]["inputs"]) - 1)]
+        out = script(*args)
+        torch_actions = (out[0] if isinstance(out, tuple) else out).detach().numpy()
+        np.testing.assert_allclose(onnx_actions, torch_actions, atol=1e-4, err_msg=name)
+
+
 @pytest.mark.slow
 def test_sim2sim_and_evaluate_agree_on_the_same_policy_and_commands():
     from locomotion.deploy.sim2sim import Sim2SimCfg, run
