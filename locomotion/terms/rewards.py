@@ -18,6 +18,7 @@ import torch
 from locomotion import math as lm
 from locomotion.errors import ConfigError
 from locomotion.ground import ground_height_m
+from locomotion.sensors.odometry import StepDisplacement
 from locomotion.terms import registry
 
 
@@ -161,24 +162,7 @@ def collision(env) -> torch.Tensor:
     return torch.sum(env.state.penalized_contact.float(), dim=1)
 
 
-class _StepDisplacement:
-    """The base's xy displacement over the last policy step (m), zero on an episode's first step."""
-
-    def __init__(self, env):
-        self.prev_xy = torch.zeros(env.num_envs, 2)
-        self.fresh = torch.ones(env.num_envs, dtype=torch.bool)
-
-    def displacement(self, env) -> torch.Tensor:
-        xy = env.state.base_pos_w[:, :2]
-        d = torch.where(self.fresh[:, None], torch.zeros_like(xy), xy - self.prev_xy)
-        self.prev_xy, self.fresh = xy.clone(), torch.zeros_like(self.fresh)
-        return d
-
-    def reset(self, ids: torch.Tensor) -> None:
-        self.fresh[ids] = True
-
-
-class direction_progress(_StepDisplacement):  # noqa: N801  (a term's name is its config key)
+class direction_progress(StepDisplacement):  # noqa: N801  (a term's name is its config key)
     """Seed 003's R0 as a rate: progress past last step's position along the commanded world direction (m/s).
     The manager's weight x dt makes it weight x metres per step, the seed's w0 R0."""
 
@@ -186,7 +170,7 @@ class direction_progress(_StepDisplacement):  # noqa: N801  (a term's name is it
         return (self.displacement(env) * env.command.direction_w).sum(1) / env.step_dt
 
 
-class direction_sideways(_StepDisplacement):  # noqa: N801
+class direction_sideways(StepDisplacement):  # noqa: N801
     """Seed 003's R1 as a rate: |movement across the commanded direction| (m/s), a penalty weight."""
 
     def __call__(self, env) -> torch.Tensor:

@@ -10,6 +10,7 @@ from typing import Any
 import torch
 
 from locomotion import math as lm
+from locomotion.sensors.odometry import StepDisplacement
 from locomotion.terms import registry
 
 
@@ -76,19 +77,16 @@ class death_wall:  # noqa: N801  (a term's name is its config key)
             raise ValueError("death_wall needs task.commands.directions")
         self.start_gap_m, self.speed_m_s = float(start_gap_m), float(speed_m_s)
         self.gap_m = torch.full((env.num_envs,), self.start_gap_m)  # robot minus wall, along the direction
-        self.prev_xy = torch.zeros(env.num_envs, 2)
-        self.fresh = torch.ones(env.num_envs, dtype=torch.bool)
+        self.odometry = StepDisplacement(env)
 
     def __call__(self, env) -> torch.Tensor:
-        xy = env.state.base_pos_w[:, :2]
-        moved = torch.where(self.fresh[:, None], torch.zeros_like(xy), xy - self.prev_xy)
-        self.prev_xy, self.fresh = xy.clone(), torch.zeros_like(self.fresh)
+        moved = self.odometry.displacement(env)
         self.gap_m += (moved * env.command.direction_w).sum(1) - self.speed_m_s * env.step_dt
         return self.gap_m <= 0.0
 
     def reset(self, ids: torch.Tensor) -> None:
         self.gap_m[ids] = self.start_gap_m
-        self.fresh[ids] = True
+        self.odometry.reset(ids)
 
 
 TERMS = {
