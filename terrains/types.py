@@ -359,6 +359,20 @@ def pyramid_stairs(difficulty, rng, params) -> TileGeometry:
     return TileGeometry(np.zeros((nn + 1, nn + 1)), boxes, bounds=(0.0, n * h))
 
 
+def _ring_boxes(c: float, outer: float, inner: float, *, z0: float, z1: float) -> np.ndarray:
+    """4 boxes filling the square ring inner < max(|x - c|, |y - c|) <= outer (inner 0: one box)."""
+    if inner <= 0:
+        return box_rows(x0=c - outer, x1=c + outer, y0=c - outer, y1=c + outer, z0=z0, z1=z1)
+    return box_rows(
+        x0=[c - outer, c - outer, c - outer, c + inner],
+        x1=[c + outer, c + outer, c - inner, c + outer],
+        y0=[c - outer, c + inner, c - inner, c - inner],
+        y1=[c - inner, c + outer, c + inner, c + inner],
+        z0=z0,
+        z1=z1,
+    )
+
+
 @register_terrain("pyramid_stairs_inverted", defaults=_STAIRS_DEFAULTS, check=_check_stairs)
 def pyramid_stairs_inverted(difficulty, rng, params) -> TileGeometry:
     """Stairs down into a central pit. Ring k (0..n-1) between squares of half-size
@@ -372,21 +386,7 @@ def pyramid_stairs_inverted(difficulty, rng, params) -> TileGeometry:
     hs = params["horizontal_scale_m"]
     c = L / 2
     bottom = -n * h
-    rows = []
-    for k in range(n):
-        eo = c - k * w  # outer half-size
-        ei = c - (k + 1) * w  # inner half-size
-        top = -k * h
-        rows.append(
-            box_rows(
-                x0=[c - eo, c - eo, c - eo, c + ei],
-                x1=[c + eo, c + eo, c - ei, c + eo],
-                y0=[c - eo, c + ei, c - ei, c - ei],
-                y1=[c - ei, c + eo, c + ei, c + ei],
-                z0=bottom,
-                z1=top,
-            )
-        )
+    rows = [_ring_boxes(c, c - k * w, c - (k + 1) * w, z0=bottom, z1=-k * h) for k in range(n)]
     boxes = np.concatenate(rows) if rows else np.zeros((0, 6))
     dx, dy = centred_coords(params)
     r = np.maximum(np.abs(dx), np.abs(dy))
@@ -452,20 +452,6 @@ def discrete_blocks(difficulty, rng, params) -> TileGeometry:
     else:
         boxes = np.zeros((0, 6))
     return TileGeometry(np.zeros((n + 1, n + 1)), boxes, bounds=(0.0, hmax))
-
-
-def _ring_boxes(c: float, outer: float, inner: float, *, z0: float, z1: float) -> np.ndarray:
-    """4 boxes filling the square ring inner < max(|x - c|, |y - c|) <= outer (inner 0: one box)."""
-    if inner <= 0:
-        return box_rows(x0=c - outer, x1=c + outer, y0=c - outer, y1=c + outer, z0=z0, z1=z1)
-    return box_rows(
-        x0=[c - outer, c - outer, c - outer, c + inner],
-        x1=[c + outer, c + outer, c - inner, c + outer],
-        y0=[c - outer, c + inner, c - inner, c - inner],
-        y1=[c - inner, c + outer, c + inner, c + inner],
-        z0=z0,
-        z1=z1,
-    )
 
 
 def _check_gaps(p):
