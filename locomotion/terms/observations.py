@@ -99,6 +99,29 @@ def base_height(env) -> torch.Tensor:
     return env.base_height_m().unsqueeze(-1)
 
 
+def base_quat(env) -> torch.Tensor:
+    """The base's orientation quaternion (w, x, y, z), world frame, w >= 0 (seed 001's observation)."""
+    q = env.state.base_quat_w
+    return torch.where(q[:, :1] < 0, -q, q)
+
+
+class foot_pos_leg:  # noqa: N801  (a term's name is its config key)
+    """Each foot's position in its leg frame (m): base axes, origin at the leg's thigh joint, the frame of
+    task-space actions (seed 001's observed foot positions), legs in the robot's order."""
+
+    def __init__(self, env):
+        from locomotion.kinematics import LegKinematics
+
+        self.hip_pos_b = LegKinematics(env.model, env.info).hip_pos_b  # (L, 3)
+
+    def __call__(self, env) -> torch.Tensor:
+        s = env.state
+        n, legs = s.foot_pos_w.shape[:2]
+        rel_w = (s.foot_pos_w - s.base_pos_w[:, None]).reshape(-1, 3)
+        q = s.base_quat_w.repeat_interleave(legs, 0)
+        return (lm.quat_rotate_inverse(q, rel_w).view(n, legs, 3) - self.hip_pos_b).flatten(1)
+
+
 def velocity_command(env) -> torch.Tensor:
     return env.command.vel
 
@@ -353,6 +376,7 @@ TERMS = {
         height_scan_feet,
         height_scan_feet_noisy,
         height_scan_base,
+        foot_pos_leg,
         foot_normals,
         leg_contact,
         base_lin_vel,
@@ -360,6 +384,7 @@ TERMS = {
         projected_gravity,
         roll_pitch,
         base_height,
+        base_quat,
         velocity_command,
         direction_bits,
         yaw_in_episode_frame,

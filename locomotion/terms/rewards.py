@@ -209,6 +209,29 @@ class goal_progress:  # noqa: N801  (a term's name is its config key)
         self.fresh[ids] = True
 
 
+def lin_vel_x_error(env) -> torch.Tensor:
+    """Seed 001's r_velocity: |v_x - v_target| (m/s), base frame, v_target the command's vx; a penalty weight."""
+    return (env.state.base_lin_vel_b[:, 0] - env.command.vel[:, 0]).abs()
+
+
+def quat_error(env) -> torch.Tensor:
+    """Seed 001's r_orientation: ||q - identity|| of the base's quaternion (q and -q are one orientation:
+    the nearer of the two); 0 level and facing the world's x axis."""
+    q = env.state.base_quat_w
+    one = torch.tensor([1.0, 0.0, 0.0, 0.0])
+    return torch.minimum(torch.linalg.norm(q - one, dim=1), torch.linalg.norm(q + one, dim=1))
+
+
+def joint_power(env) -> torch.Tensor:
+    """Seed 001's r_energy: sum_i tau_i qdot_i (W), signed as written (a joint braking gives it back)."""
+    return (env.state.joint_torque * env.state.joint_vel).sum(1)
+
+
+def speed_target(env) -> torch.Tensor:
+    """Seed 001's r_alive: the episode's target speed v_target (the command's vx, m/s) for every step alive."""
+    return env.command.vel[:, 0]
+
+
 def forward_speed(env) -> torch.Tensor:
     """Seed 002's forward reward: the base's forward speed when positive (m/s)."""
     return env.state.base_lin_vel_b[:, 0].clamp(min=0.0)
@@ -262,6 +285,10 @@ TERMS = {
         yaw_rotation,
         mechanical_power,
         goal_progress,
+        lin_vel_x_error,
+        quat_error,
+        joint_power,
+        speed_target,
         forward_speed,
         upright,
         goal_reached,
