@@ -16,6 +16,8 @@ torques from the state before every physics substep (`substep`).
 
 The leg frame of leg l: origin at the leg's second joint at zero angles (the thigh joint of a quadruped,
 the femur joint of the hexapod), axes of the base.
+
+Long: five action spaces, one short class each, sharing their reset and actuation.
 """
 
 from __future__ import annotations
@@ -72,10 +74,8 @@ class ActionTerm:
         raise NotImplementedError
 
     def bounds(self) -> tuple[torch.Tensor, torch.Tensor]:
-        """(dim,) low and high of the actions that change what the robot is asked to do: beyond them the
-        term clips (the action space a bounded actor such as SAC's tanh should cover)."""
-        c = torch.full((self.dim,), float(self.clip))
-        return -c, c
+        """(dim,) low, high: past them the term clips (the range a bounded actor such as SAC's should cover)."""
+        return torch.full((self.dim,), -float(self.clip)), torch.full((self.dim,), float(self.clip))
 
 
 class JointPositionAction(ActionTerm):
@@ -119,12 +119,9 @@ class JointPositionAction(ActionTerm):
 
     def bounds(self) -> tuple[torch.Tensor, torch.Tensor]:
         """The clip, tightened to the joint limits: a target past a limit asks for nothing more."""
-        limits = torch.as_tensor(self.info.joint_limits, dtype=torch.float32)
-        lo, hi = (limits[:, 0] - self.default) / self.scale, (limits[:, 1] - self.default) / self.scale
-        c = float(self.clip)
-        lo = torch.where(torch.isfinite(lo), lo, -c).clamp(-c, c)
-        hi = torch.where(torch.isfinite(hi), hi, c).clamp(-c, c)
-        return lo, hi
+        lim = (torch.as_tensor(self.info.joint_limits, dtype=torch.float32) - self.default[:, None]) / self.scale
+        lim = torch.nan_to_num(lim, posinf=self.clip, neginf=-self.clip).clamp(-self.clip, self.clip)
+        return lim[:, 0], lim[:, 1]
 
     def _reset(self, ids: torch.Tensor) -> None:
         self.action[ids] = 0.0
