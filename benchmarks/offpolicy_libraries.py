@@ -1,7 +1,5 @@
 """Soft Actor-Critic from three libraries (stable-baselines3, skrl, torchrl) on the gymnasium vector env.
 
-    .venv/bin/pip install -e ".[offpolicy-bench]"                                  # the three libraries, once
-
     .venv/bin/python benchmarks/offpolicy_libraries.py --all                      # the three, one after the other
     .venv/bin/python benchmarks/offpolicy_libraries.py --library sb3              # or skrl, torchrl
     .venv/bin/python benchmarks/offpolicy_libraries.py --all --num-envs 1024 --gradient-steps 4 --minutes 20

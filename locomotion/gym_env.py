@@ -124,10 +124,7 @@ class GymVectorEnv(gym.vector.VectorEnv):
         if self.render_mode is None:
             return None
         if self._renderer is None:
-            os.environ.setdefault("MUJOCO_GL", "egl")
-            from locomotion.learn.replay import EnvCamera
-
-            self._renderer = EnvCamera(self.env, *self._render_size)
+            self._renderer = _Renderer(self.env, *self._render_size)
         return _Frames(self._renderer, self.num_envs)
 
     def close(self, **kwargs):
@@ -159,8 +156,34 @@ def _tensors(obs) -> dict[str, torch.Tensor]:
     return {str(k): cast(torch.Tensor, v) for k, v in obs.items()}
 
 
+class _Renderer:
+    """Frames of one env at a time: its qpos into one MjData, a camera following its base."""
+
+    def __init__(self, env: LocomotionEnv, height: int, width: int):
+        os.environ.setdefault("MUJOCO_GL", "egl")
+        import mujoco
+
+        self.env, self.mujoco = env, mujoco
+        self.model = env.sim.batch.get_model(0)
+        self.data = mujoco.MjData(self.model)
+        self.renderer = mujoco.Renderer(self.model, height, width)
+        self.cam = mujoco.MjvCamera()
+        self.cam.type = mujoco.mjtCamera.mjCAMERA_FREE
+        self.cam.distance, self.cam.elevation, self.cam.azimuth = 1.6, -20.0, 135.0
+
+    def frame(self, i: int) -> np.ndarray:
+        self.data.qpos[:] = self.env.sim.qpos[i].numpy()
+        self.mujoco.mj_forward(self.model, self.data)
+        self.cam.lookat[:] = self.data.qpos[self.env.info.base_qpos_adr : self.env.info.base_qpos_adr + 3]
+        self.renderer.update_scene(self.data, self.cam)
+        return self.renderer.render().copy()
+
+    def close(self) -> None:
+        self.renderer.close()
+
+
 class _Frames(Sequence):
-    def __init__(self, renderer, n: int):
+    def __init__(self, renderer: _Renderer, n: int):
         self.renderer, self.n = renderer, n
 
     def __len__(self) -> int:

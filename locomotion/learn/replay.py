@@ -232,34 +232,6 @@ def _add_goal_box(scene, env, k: int) -> None:
     scene.ngeom += 1
 
 
-class EnvCamera:
-    """Frames of one env of a LocomotionEnv at a time: its qpos into one MjData, a camera following its base
-    (the training-time video, the gymnasium face's render())."""
-
-    def __init__(self, env, height: int, width: int):
-        self.env = env
-        self.model = env.sim.batch.get_model(0)
-        self.data = mujoco.MjData(self.model)
-        self.renderer = mujoco.Renderer(self.model, height, width)
-        self.cam = mujoco.MjvCamera()
-        self.cam.type = mujoco.mjtCamera.mjCAMERA_FREE
-        self.cam.distance, self.cam.elevation, self.cam.azimuth = 1.6, -20.0, 135.0
-
-    def frame(self, i: int) -> np.ndarray:
-        """(H, W, 3) uint8 of env i now, its goal drawn when the task has one."""
-        self.data.qpos[:] = self.env.sim.qpos[i].numpy()
-        mujoco.mj_forward(self.model, self.data)
-        b = self.env.info.base_qpos_adr
-        self.cam.lookat[:] = self.data.qpos[b : b + 3]
-        self.renderer.update_scene(self.data, self.cam)
-        if self.env.goal is not None:
-            _add_goal_box(self.renderer.scene, self.env, i)
-        return self.renderer.render().copy()
-
-    def close(self) -> None:
-        self.renderer.close()
-
-
 class VideoRecorder:
     """MP4 of env 0 with a camera that tracks its base (MUJOCO_GL=egl for headless machines)."""
 
@@ -268,18 +240,29 @@ class VideoRecorder:
 
         self.env, self.path = env, Path(path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        self.camera = EnvCamera(env, height, width)
+        self.model = env.sim.batch.get_model(0)
+        self.data = mujoco.MjData(self.model)
+        self.renderer = mujoco.Renderer(self.model, height, width)
+        self.cam = mujoco.MjvCamera()
+        self.cam.type = mujoco.mjtCamera.mjCAMERA_FREE
+        self.cam.distance, self.cam.elevation, self.cam.azimuth = 1.6, -20.0, 135.0
         self.fps = fps or int(round(1.0 / env.step_dt))
         self.writer = imageio.get_writer(str(self.path), fps=self.fps, codec="libx264", quality=7, macro_block_size=16)
         self.frames = 0
 
     def log_step(self):
-        self.writer.append_data(self.camera.frame(0))
+        self.data.qpos[:] = self.env.sim.qpos[0].numpy()
+        mujoco.mj_forward(self.model, self.data)
+        self.cam.lookat[:] = self.data.qpos[:3]
+        self.renderer.update_scene(self.data, self.cam)
+        if self.env.goal is not None:
+            _add_goal_box(self.renderer.scene, self.env, 0)
+        self.writer.append_data(self.renderer.render())
         self.frames += 1
 
     def close(self):
         self.writer.close()
-        self.camera.close()
+        self.renderer.close()
 
 
 def reset_done_envs(policy, done: torch.Tensor) -> None:
