@@ -123,9 +123,9 @@ class Face(gym.vector.VectorWrapper):
     """What every library sees: actions in [-1, 1]^A mapped onto the env's box, info without the nested
     "obs_groups" dict, episode statistics. action_map "box": affine onto [low, high] (the docs' face: a tanh
     actor covers every reachable target; 0 is the box centre); "centered": a * max(|low|, |high|) clipped to the
-    box (0 is the default pose)."""
+    box (0 is the default pose), or a * action_bound where that is given (action units around the default pose)."""
 
-    def __init__(self, env: GymVectorEnv, action_map: str = "box"):
+    def __init__(self, env: GymVectorEnv, action_map: str = "box", action_bound: float | None = None):
         super().__init__(env)
         self.autoreset_mode = env.autoreset_mode  # torchrl's GymWrapper reads it as an attribute
         low = torch.as_tensor(env.single_action_space.low)
@@ -134,6 +134,8 @@ class Face(gym.vector.VectorWrapper):
             self._mid, self._half = (high + low) / 2, (high - low) / 2
         else:
             self._mid, self._half = torch.zeros_like(low), torch.maximum(low.abs(), high.abs())
+            if action_bound is not None:
+                self._half = torch.full_like(low, action_bound)
         self._low, self._high = low, high
         shape = env.single_action_space.shape
         self.single_action_space = gym.spaces.Box(-1.0, 1.0, shape, np.float32)
@@ -159,11 +161,11 @@ def make_face(a, autoreset_mode: str) -> tuple[GymVectorEnv, Face]:
         num_envs=a.num_envs,
         robot="go1",
         task="velocity",
-        overrides={"sim.num_threads": a.threads},
+        overrides={"sim.num_threads": a.threads, **dict(kv.split("=", 1) for kv in a.override)},
         autoreset_mode=autoreset_mode,
         array_type="torch",
     )
-    return gv, Face(gv, a.action_map)
+    return gv, Face(gv, a.action_map, a.action_bound)
 
 
 def warmup_steps(a) -> int:
@@ -612,7 +614,7 @@ RUNNERS = {"sb3": run_sb3, "skrl": run_skrl, "torchrl": run_torchrl}
 def settings(a) -> dict:
     keys = (
         "num_envs batch_size gradient_steps buffer_size lr gamma tau minutes threads warmup bench_updates "
-        "eval_seconds ent_coef_init action_map seed device"
+        "eval_seconds ent_coef_init action_map action_bound override seed device"
     )
     return {k: getattr(a, k) for k in keys.split()} | {"hidden": list(HIDDEN), "warmup_batched_steps": warmup_steps(a)}
 
@@ -707,6 +709,8 @@ def main():
     p.add_argument("--eval-seconds", type=float, default=10.0, help="sim time of the deterministic evaluation")
     p.add_argument("--ent-coef-init", type=float, default=1.0, help="initial entropy coefficient (then learned)")
     p.add_argument("--action-map", choices=("box", "centered"), default="box", help="[-1, 1] -> env actions")
+    p.add_argument("--action-bound", type=float, default=None, help="centered: |action| <= this (action units)")
+    p.add_argument("--override", action="append", default=[], help="env config key=value (repeatable)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--device", default="cpu")
     p.add_argument("--out", default="outputs/offpolicy_libraries.jsonl", help="JSON lines, appended")

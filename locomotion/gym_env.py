@@ -60,6 +60,7 @@ class GymVectorEnv(gym.vector.VectorEnv):
         self.env = LocomotionEnv(cfg)
         self.env.return_final_obs = True
         self.num_envs = self.env.num_envs
+        self.device = self.env.device  # where its tensors live (read by skrl's wrappers)
         self.autoreset_mode = AUTORESET_MODES[autoreset_mode]
         self.render_mode, self.array_type, self._render_size = render_mode, array_type, render_size
         self.obs_groups_in_info = obs_groups_in_info

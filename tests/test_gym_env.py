@@ -129,3 +129,55 @@ def test_stock_vector_wrappers_run_on_it(tmp_path):
     env.close()
     assert lengths == [EPISODE_STEPS] * 8  # two episodes of each of 4 envs, their true length
     assert list(tmp_path.glob("*.mp4")), "RecordVideo wrote no video"
+
+
+def test_an_outside_library_trains_on_the_face():
+    """skrl's SAC, through its own gymnasium wrapper and trainer, on gym.make_vec's env (next_step autoreset):
+    it collects, updates its networks, and its actions stay in the face's action space."""
+    from skrl.agents.torch.sac import SAC, SAC_CFG
+    from skrl.envs.wrappers.torch import wrap_env
+    from skrl.memories.torch import RandomMemory
+    from skrl.models.torch import DeterministicMixin, GaussianMixin, Model
+    from skrl.trainers.torch import SequentialTrainer
+
+    class Actor(GaussianMixin, Model):
+        def __init__(self, obs_space, act_space, device):
+            Model.__init__(self, observation_space=obs_space, action_space=act_space, device=device)
+            GaussianMixin.__init__(self, clip_actions=True)
+            self.net = torch.nn.Sequential(torch.nn.Linear(self.num_observations, 32), torch.nn.ELU(),
+                                           torch.nn.Linear(32, self.num_actions))
+            self.log_std = torch.nn.Parameter(torch.zeros(self.num_actions))
+
+        def compute(self, inputs, role=""):
+            return self.net(inputs["observations"]), {"log_std": self.log_std}
+
+    class Critic(DeterministicMixin, Model):
+        def __init__(self, obs_space, act_space, device):
+            Model.__init__(self, observation_space=obs_space, action_space=act_space, device=device)
+            DeterministicMixin.__init__(self)
+            self.net = torch.nn.Sequential(torch.nn.Linear(self.num_observations + self.num_actions, 32),
+                                           torch.nn.ELU(), torch.nn.Linear(32, 1))
+
+        def compute(self, inputs, role=""):
+            return self.net(torch.cat([inputs["observations"], inputs["taken_actions"]], dim=-1)), {}
+
+    envs = gym.make_vec("locomotion/Go1-Velocity-v0", num_envs=4, vectorization_mode="vector_entry_point",
+                        overrides={"sim.num_threads": 1})
+    env = wrap_env(envs, wrapper="gymnasium", verbose=False)
+    dev = env.device
+    models = {"policy": Actor(env.observation_space, env.action_space, dev)}
+    for k in ("critic_1", "critic_2", "target_critic_1", "target_critic_2"):
+        models[k] = Critic(env.observation_space, env.action_space, dev)
+    memory = RandomMemory(memory_size=200, num_envs=4, device=dev)
+    cfg = SAC_CFG(batch_size=32, learning_starts=10, random_timesteps=10,
+                  experiment={"write_interval": 0, "checkpoint_interval": 0})  # type: ignore[arg-type]
+    agent = SAC(models=models, memory=memory, observation_space=env.observation_space,
+                action_space=env.action_space, device=dev, cfg=cfg)
+    before = [p.detach().clone() for p in models["policy"].parameters()]
+    SequentialTrainer(cfg={"timesteps": 40, "headless": True, "disable_progressbar": True}, env=env,
+                      agents=agent).train()
+    assert len(memory) == 40 * 4
+    assert any(not torch.equal(b, p) for b, p in zip(before, models["policy"].parameters()))  # it learned
+    actions, _ = agent.act(env.reset()[0], None, timestep=0, timesteps=1)
+    assert envs.single_action_space.contains(actions[0].numpy().astype(np.float32))
+    env.close()

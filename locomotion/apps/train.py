@@ -1,6 +1,7 @@
-"""`train`: PPO on the batched env (locomotion/learn/ppo.py).
+"""`train`: PPO (locomotion/learn/ppo.py) or SAC (algo=sac, locomotion/learn/sac.py) on the batched env.
 
 train                                   # Go1, flat ground, joystick velocity commands
+train algo=sac num_envs=256             # stable-baselines3's SAC instead of rsl-rl's PPO
 train resume=outputs/<run>/model_99.pt  # continue a (killed) run: iteration, optimizer, normalizer, RNG
 """
 
@@ -23,7 +24,12 @@ log = logging.getLogger(__name__)
 def train(cfg: DictConfig):
     """The run dir; with evaluate_at_end, the final checkpoint's sweep metric (what a sweeper minimizes)."""
     _threads_for_this_job(cfg)
-    out = train_ppo(cfg, run_dir(cfg, "train"))
+    if cfg.algo.name == "sac":
+        from locomotion.learn.sac import train as train_sac
+
+        out = train_sac(cfg, run_dir(cfg, "train"))
+    else:
+        out = train_ppo(cfg, run_dir(cfg, "train"))
     if not cfg.evaluate_at_end or int(os.environ.get("RANK", "0")) != 0:
         return out
     from locomotion.eval import evaluate_checkpoint

@@ -116,3 +116,31 @@ def run_dir_lock(run_dir: Path) -> Iterator[None]:
         yield
     finally:
         lock.close()
+
+
+def check_checkpoint_fits(key: str, path: str, cfg) -> None:
+    """A checkpoint to resume or start from was trained on this robot, with this action term and the same
+    observation columns for the actor and the critic (else its weights would not fit, or mean other things)."""
+    from locomotion.terms import observations
+
+    other = stored_config(path, key)
+    if not other:
+        return  # an older checkpoint without its config: its weights are checked when loaded
+    if other.get("robot", {}).get("name") not in (None, cfg.robot.name):
+        raise ConfigError(
+            key, f"checkpoint was trained on robot {other['robot']['name']!r}, this run is robot {cfg.robot.name!r}"
+        )
+    task = other.get("task", {})
+    if task.get("actions", {}).get("kind") not in (None, cfg.task.actions.kind):
+        raise ConfigError(
+            key, f"checkpoint drives actions {task['actions']['kind']!r}, this run {cfg.task.actions.kind!r}"
+        )
+    for group in ("policy", "critic"):
+        theirs = task.get("observations", {}).get(group)
+        if theirs is not None and group in cfg.task.observations:
+            observations.check_same_layout(
+                f"task.observations.{group}",
+                cfg.task.observations[group],
+                theirs,
+                whose=f"the {key} checkpoint's {group}",
+            )

@@ -24,6 +24,12 @@ def load_policy(checkpoint: str | Path, env, train_cfg: TrainCfg):
     from locomotion.learn.runner import Runner
 
     ckpt = checkpoints.read_checkpoint(checkpoint)
+    if train_cfg.algo.name == "sac":  # plain torch: no stable-baselines3 needed to use it
+        from locomotion.learn.sac import make_policy
+
+        policy = make_policy(env, train_cfg.algo)
+        policy.load_state_dict(ckpt["actor_state_dict"])
+        return policy.eval()
     if "student_state_dict" in ckpt:
         infos = ckpt["infos"]
         dcfg = to_typed(OmegaConf.merge(OmegaConf.structured(DistillCfg), infos["distill"]))

@@ -34,17 +34,17 @@ from locomotion.errors import (
 from locomotion.learn import checkpoints, trackers
 from locomotion.learn import symmetry
 from locomotion.learn.symmetry import SymmetryCfg, rsl_rl_symmetry_cfg
-from locomotion.terms import observations
 
 log = logging.getLogger(__name__)
 
 
 @dataclass
 class AlgoCfg:
-    """rsl-rl PPO settings (conf/algo/ppo.yaml). Keys under `ppo` go to rsl_rl.algorithms.PPO verbatim:
-    any keyword of its constructor (checked against its signature), numbers inside PPO_BOUNDS."""
+    """The learning algorithm: rsl-rl PPO (conf/algo/ppo.yaml) or stable-baselines3 SAC (conf/algo/sac.yaml,
+    learn/sac.py). Keys under `ppo` go to rsl_rl.algorithms.PPO verbatim: any keyword of its constructor
+    (checked against its signature), numbers inside PPO_BOUNDS; keys under `sac` to stable_baselines3.SAC."""
 
-    name: str = "ppo"
+    name: str = "ppo"  # ppo or sac
     num_steps_per_env: int = bounded(24, COUNT)
     actor_hidden_dims: list[int] = field(default_factory=lambda: [256, 128, 64])
     critic_hidden_dims: list[int] = field(default_factory=lambda: [256, 128, 64])
@@ -53,6 +53,8 @@ class AlgoCfg:
     init_noise_std: float = bounded(1.0, POSITIVE)
     ppo: dict[str, Any] = field(default_factory=dict)
     symmetry: SymmetryCfg = field(default_factory=SymmetryCfg)  # left-right mirror augmentation (learn/symmetry.py)
+    sac: dict[str, Any] = field(default_factory=dict)
+    action_bound: float = bounded(3.0, POSITIVE)  # sac: tanh's +-1 is +-this many action units from the default pose
 
 
 @dataclass
@@ -148,35 +150,18 @@ def mixed_precision(ppo: dict, device: str) -> bool:
     return native_bf16(device) if value == "auto" else bool(value)
 
 
-def check_checkpoint_fits(key: str, path: str, cfg) -> None:
-    """A checkpoint to resume or start from was trained on this robot, with this action term and the same
-    observation columns for the actor and the critic (else its weights would not fit, or mean other things)."""
-    other = checkpoints.stored_config(path, key)
-    if not other:
-        return  # an older checkpoint without its config: its weights are checked when loaded
-    if other.get("robot", {}).get("name") not in (None, cfg.robot.name):
-        raise ConfigError(
-            key, f"checkpoint was trained on robot {other['robot']['name']!r}, this run is robot {cfg.robot.name!r}"
-        )
-    task = other.get("task", {})
-    if task.get("actions", {}).get("kind") not in (None, cfg.task.actions.kind):
-        raise ConfigError(
-            key, f"checkpoint drives actions {task['actions']['kind']!r}, this run {cfg.task.actions.kind!r}"
-        )
-    for group in ("policy", "critic"):
-        theirs = task.get("observations", {}).get(group)
-        if theirs is not None and group in cfg.task.observations:
-            observations.check_same_layout(
-                f"task.observations.{group}",
-                cfg.task.observations[group],
-                theirs,
-                whose=f"the {key} checkpoint's {group}",
-            )
+ALGOS = ("ppo", "sac")
 
 
 def validate_train(cfg) -> None:
     validate_env(cfg)
-    validate_algo(cfg.algo, cfg.num_envs * cfg.algo.num_steps_per_env)
+    check_choice("algo.name", cfg.algo.name, list(ALGOS))
+    if cfg.algo.name == "sac":
+        from locomotion.learn.sac import validate_sac
+
+        validate_sac(cfg)
+    else:
+        validate_algo(cfg.algo, cfg.num_envs * cfg.algo.num_steps_per_env)
     trackers.check_logger(cfg.logger)
     if cfg.algo.symmetry.enabled:  # every term and the action mirror, the robot is symmetric: before any run dir
         symmetry.check_config(to_typed(cfg))
@@ -186,7 +171,7 @@ def validate_train(cfg) -> None:
         raise ConfigError("init_from", "give resume (continue a run) or init_from (start from its weights), not both")
     for key in ("resume", "init_from"):
         if cfg[key] is not None:
-            check_checkpoint_fits(key, cfg[key], cfg)
+            checkpoints.check_checkpoint_fits(key, cfg[key], cfg)
 
 
 def checkpoint_train_cfg(path: str | Path, key: str = "checkpoint") -> DictConfig:

@@ -6,7 +6,6 @@ one progress line per iteration, and a metrics.csv beside the TensorBoard logs."
 from __future__ import annotations
 
 import contextlib
-import csv
 import io
 import logging
 import os
@@ -199,24 +198,7 @@ class Runner(OnPolicyRunner):
             ) from e
 
     def _append_row(self, path: Path) -> None:
-        row = self._rows[-1]
-        keys = list(dict.fromkeys(k for r in self._rows for k in r))
-        new = not path.exists()
-        if not new:
-            with open(path) as f:
-                header = f.readline().strip().split(",")
-            if header != keys:  # a new column appeared: rewrite the whole file
-                existing = list(csv.DictReader(open(path)))
-                keys = list(dict.fromkeys(header + keys))
-                with open(path, "w", newline="") as f:
-                    w = csv.DictWriter(f, keys)
-                    w.writeheader()
-                    w.writerows(existing)
-        with open(path, "a", newline="") as f:
-            w = csv.DictWriter(f, keys, extrasaction="ignore")
-            if new:
-                w.writeheader()
-            w.writerow(row)
+        trackers.append_csv_row(path, self._rows)
 
     # ------------------------------------------------------------------ checkpoints
     def save(self, path: str, infos: dict | None = None) -> None:

@@ -7,6 +7,8 @@ evaluate table of evaluate_at_end into the TensorBoard events."""
 
 from __future__ import annotations
 
+import csv
+
 import importlib.util
 import io
 import shutil
@@ -100,3 +102,25 @@ def log_evaluation(run_dir: Path, summary: dict, table: str, *, step: int) -> No
         for k, v in summary.items():
             if isinstance(v, (int, float)):
                 w.add_scalar(f"Eval/{k}", float(v), global_step=step)
+
+
+def append_csv_row(path: Path, rows: list[dict]) -> None:
+    """Append rows[-1] to the CSV at path; a column that appears late rewrites the file with it."""
+    row = rows[-1]
+    keys = list(dict.fromkeys(k for r in rows for k in r))
+    new = not path.exists()
+    if not new:
+        with open(path) as f:
+            header = f.readline().strip().split(",")
+        if header != keys:  # a new column appeared: rewrite the whole file
+            existing = list(csv.DictReader(open(path)))
+            keys = list(dict.fromkeys(header + keys))
+            with open(path, "w", newline="") as f:
+                w = csv.DictWriter(f, keys)
+                w.writeheader()
+                w.writerows(existing)
+    with open(path, "a", newline="") as f:
+        w = csv.DictWriter(f, keys, extrasaction="ignore")
+        if new:
+            w.writeheader()
+        w.writerow(row)
