@@ -4,13 +4,13 @@
 #   train num_envs=512 algo.ppo.learning_rate=3e-4 seed=1
 defaults:
   - train_schema
+  - _self_       # first: a group may set a run setting (algo=sac sets num_envs); the command line still wins
   - robot: go1
   - task: velocity
   - terrain: flat
   - algo: ppo
   - randomization: none
   - override hydra/job_logging: locomotion
-  - _self_
 
 num_envs: 1024
 seed: 0

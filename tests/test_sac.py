@@ -35,11 +35,14 @@ def test_bad_sac_settings_are_one_line_errors_naming_the_key(override, key):
     assert str(e.value).startswith(f"{key}: ") and "\n" not in str(e.value)
 
 
-def test_sac_preset_unclips_the_reward_and_maps_tanh_onto_the_default_pose():
+def test_sac_preset_penalizes_falls_and_maps_tanh_onto_the_default_pose():
     cfg = make_train_cfg(["algo=sac"])
     validate_train(cfg)
-    assert cfg.algo.name == "sac" and cfg.task.clip_reward_at_zero is False
-    assert make_train_cfg([]).task.clip_reward_at_zero is True  # PPO's default task is untouched
+    assert cfg.algo.name == "sac" and cfg.task.rewards.termination.weight == -100.0
+    assert cfg.task.clip_reward_at_zero is True and cfg.task.rewards.tracking_lin_vel.weight == 1.0
+    assert "termination" not in make_train_cfg([]).task.rewards  # PPO's default task is untouched
+    assert cfg.num_envs == 256 and make_train_cfg([]).num_envs == 1024
+    assert make_train_cfg(["algo=sac", "num_envs=64"]).num_envs == 64  # the command line still wins
     low, high = torch.tensor([-2.0, -5.0, -1.0]), torch.tensor([4.0, 1.0, 6.0])
     amap = ActionMap(low, high, bound=3.0)
     assert torch.equal(amap(torch.zeros(1, 3)), torch.zeros(1, 3))  # 0: the default pose
@@ -127,3 +130,21 @@ def test_resume_restores_networks_optimizers_entropy_normalizer_counters_and_buf
     np.testing.assert_array_equal(ra.timeouts, rb.timeouts)
     again.learn(3, None)  # and it goes on from there
     assert again.iteration == 3 and b.num_timesteps == a.num_timesteps + 4 * 8
+
+
+def test_export_policy_and_evaluate_take_a_sac_checkpoint(sac_run, tmp_path):
+    """export-policy writes the SAC policy with its metadata, and ONNX Runtime gives the checkpoint's actions."""
+    import json
+
+    import onnxruntime as ort
+
+    from locomotion.apps.export_policy import export_checkpoint
+    from locomotion.learn.policy import load_checkpoint
+
+    paths = export_checkpoint(sac_run / "model_2.pt", tmp_path)
+    meta = json.loads(open(paths["json"]).read())
+    assert meta["policy"] == {"kind": "mlp", "inputs": ["obs"], "outputs": ["actions"]} and meta["action"]["dim"] == 12
+    policy, _ = load_checkpoint(sac_run / "model_2.pt")
+    obs = torch.randn(5, meta["observation"]["dim"])
+    onnx = ort.InferenceSession(paths["onnx"]).run(None, {"obs": obs.numpy()})[0]
+    np.testing.assert_allclose(onnx, policy(obs).detach().numpy(), atol=1e-5)

@@ -1,8 +1,10 @@
 # @package _global_
 # stable-baselines3 SAC (locomotion/learn/sac.py; the library pick and these settings: docs/algorithms.md).
-#   train algo=sac num_envs=256 max_time_min=30
+#   train algo=sac max_time_min=30
+num_envs: 256   # the update is the bottleneck: 256 envs, 1 update per batched step (docs/algorithms.md)
 task:
-  clip_reward_at_zero: false  # clipped at zero, the random warm-up's returns are all 0: nothing to learn from
+  rewards:   # a fall costs 100 x dt = 2: with the reward clipped at zero and no penalty, SAC's random warm-up
+    termination: {weight: -100.0}   # returns are all 0; unclipped, it learns to fall at once (docs/algorithms.md)
 algo:
   name: sac
   num_steps_per_env: 24        # batched env steps per iteration (a progress line, a metrics.csv row)
@@ -22,5 +24,5 @@ algo:
     train_freq: 1
     gradient_steps: 1          # updates per batched env step (num_envs transitions)
     n_steps: 1                 # n-step returns (SB3's NStepReplayBuffer)
-    ent_coef: auto_1.0
+    ent_coef: auto_0.001       # the rewards are per step (x dt, ~0.03 at best): an initial 1.0 drowns them
     target_entropy: auto

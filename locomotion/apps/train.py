@@ -1,7 +1,7 @@
 """`train`: PPO (locomotion/learn/ppo.py) or SAC (algo=sac, locomotion/learn/sac.py) on the batched env.
 
 train                                   # Go1, flat ground, joystick velocity commands
-train algo=sac num_envs=256             # stable-baselines3's SAC instead of rsl-rl's PPO
+train algo=sac                          # stable-baselines3's SAC instead of rsl-rl's PPO
 train resume=outputs/<run>/model_99.pt  # continue a (killed) run: iteration, optimizer, normalizer, RNG
 """
 
