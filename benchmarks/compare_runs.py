@@ -3,7 +3,8 @@
     .venv/bin/python benchmarks/compare_runs.py out.png LABEL=RUN_DIR [LABEL=RUN_DIR ...]
 
 Each RUN_DIR is a `train` run dir that `evaluate` has been run on (it reads eval_velocity_grid.json there).
-The PNG has return, tracking errors and episode length against env-steps; the Markdown table on stdout has
+The PNG has return, tracking errors and episode length against env-steps, and <out>_wall.png the same against
+wall-clock minutes; the Markdown table on stdout has
 the run's length and the evaluation summary, with mean |torque| averaged over the grid's commands.
 """
 import json
@@ -43,8 +44,11 @@ def main(argv) -> int:
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     for label, d in runs:
         print(row(label, d))
-    plot_runs([str(d) for _, d in runs], out, labels=[label for label, _ in runs], x="env_steps")
-    print(out)
+    labels = [label for label, _ in runs]
+    plot_runs([str(d) for _, d in runs], out, labels=labels, x="env_steps")
+    wall = str(Path(out).with_name(Path(out).stem + "_wall.png"))
+    plot_runs([str(d) for _, d in runs], wall, labels=labels, x="wall_time_s")
+    print(out, wall)
     return 0
 
 

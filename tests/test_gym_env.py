@@ -174,7 +174,8 @@ def test_an_outside_library_trains_on_the_face():
     agent = SAC(models=models, memory=memory, observation_space=env.observation_space,
                 action_space=env.action_space, device=dev, cfg=cfg)
     before = [p.detach().clone() for p in models["policy"].parameters()]
-    SequentialTrainer(cfg={"timesteps": 40, "headless": True, "disable_progressbar": True}, env=env,
+    SequentialTrainer(cfg={"timesteps": 40, "headless": True, "disable_progressbar": True,
+                           "close_environment_at_exit": False}, env=env,
                       agents=agent).train()
     assert len(memory) == 40 * 4
     assert any(not torch.equal(b, p) for b, p in zip(before, models["policy"].parameters()))  # it learned
