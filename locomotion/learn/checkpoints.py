@@ -42,6 +42,12 @@ def atomic_save(obj, path: str | Path) -> None:
         raise
 
 
+def write_error(path, e: OSError, last_checkpoint: str | None) -> RunError:
+    """The one-line error of a checkpoint that could not be written, naming the last one to resume from."""
+    last = f"{last_checkpoint} is intact: resume={last_checkpoint}" if last_checkpoint else "no earlier checkpoint"
+    return RunError(f"cannot write checkpoint {path}: {e.strerror or e}; {last}")
+
+
 def rng_state(env) -> dict:
     return {
         "torch": torch.get_rng_state(),

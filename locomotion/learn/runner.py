@@ -215,10 +215,7 @@ class Runner(OnPolicyRunner):
         try:
             checkpoints.atomic_save(saved, path)
         except OSError as e:
-            last = f"{self.last_checkpoint} is intact: resume={self.last_checkpoint}" if self.last_checkpoint else ""
-            raise RunError(
-                f"cannot write checkpoint {path}: {e.strerror or e}; {last or 'no earlier checkpoint'}"
-            ) from e
+            raise checkpoints.write_error(path, e, self.last_checkpoint) from e
         self.last_checkpoint = path
         self.logger.save_model(path, self.current_learning_iteration)  # W&B, Neptune: upload it
 

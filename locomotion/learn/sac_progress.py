@@ -157,10 +157,7 @@ class Progress(BaseCallback):
                 sac.save_state(self.model_, self.deterministic_policy(), iteration=it, infos=infos), path
             )
         except OSError as e:
-            last = f"{self.last_checkpoint} is intact: resume={self.last_checkpoint}" if self.last_checkpoint else ""
-            raise RunError(
-                f"cannot write checkpoint {path}: {e.strerror or e}; {last or 'no earlier checkpoint'}"
-            ) from e
+            raise checkpoints.write_error(path, e, self.last_checkpoint) from e
         self.last_checkpoint = path
 
     def resume(self, path: str) -> None:
