@@ -22,6 +22,7 @@ from locomotion.schemas import compose as _compose
 _VALIDATORS = {
     "train": "locomotion.learn.ppo:validate_train",
     "distill": "locomotion.learn.distill:validate_distill",
+    "adapt": "locomotion.learn.adapt:validate_adapt",
     "evaluate": "locomotion.eval.config:validate_evaluate",
     "replay": "locomotion.eval.replay:validate_replay",
     "terrain_export": "locomotion.terrain_export:validate",
@@ -56,6 +57,16 @@ def distill(overrides: list[str] | tuple[str, ...] | DictConfig = (), *, run_dir
     path = Path(run_dir) if run_dir else new_run_dir("distill")
     path.mkdir(parents=True, exist_ok=True)
     return distill_student(cfg, path)
+
+
+def adapt(overrides: list[str] | tuple[str, ...] | DictConfig = (), *, run_dir: str | Path | None = None) -> Path:
+    """RMA's phase 2 (`adapt teacher=<phase-1 checkpoint> <overrides>`); returns its run dir."""
+    from locomotion.learn.adapt import adapt as adapt_module
+
+    cfg = overrides if isinstance(overrides, DictConfig) else compose("adapt", overrides)
+    path = Path(run_dir) if run_dir else new_run_dir("adapt")
+    path.mkdir(parents=True, exist_ok=True)
+    return adapt_module(cfg, path)
 
 
 def evaluate(checkpoint: str | Path, **settings) -> dict:

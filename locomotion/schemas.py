@@ -15,6 +15,7 @@ from omegaconf import OmegaConf
 
 from locomotion.envcfg import CONF_DIR, TERM_KEY
 from locomotion.eval.config import EvaluateCfg
+from locomotion.learn.adapt import AdaptCfg
 from locomotion.learn.distill import DistillCfg
 from locomotion.learn.ppo import TrainCfg
 from locomotion.eval.replay import ReplayCfg
@@ -44,6 +45,7 @@ OmegaConf.register_new_resolver("job_dirname", job_dirname, replace=True)
 SCHEMAS = {
     "train": TrainCfg,
     "distill": DistillCfg,
+    "adapt": AdaptCfg,
     "evaluate": EvaluateCfg,
     "replay": ReplayCfg,
     "terrain_export": TerrainExportCfg,

@@ -39,7 +39,7 @@ def test_the_export_metadata_describes_the_policy_and_onnx_agrees_with_torch(tin
     assert r["joint_names"][0] == "FR_hip_joint" and len(r["joint_names"]) == meta["action"]["dim"] == 12
     assert r["homing_pose_rad"][:3] == [-0.1, 0.8, -1.5] and r["kp_nm_per_rad"][0] == 35.0
     assert meta["physics"]["timestep_s"] == 0.005 and meta["physics"]["decimation"] == 4
-    assert meta["policy"] == {"kind": "mlp", "inputs": ["obs"], "outputs": ["actions"]}
+    assert meta["policy"] == {"kind": "mlp", "inputs": ["obs"], "outputs": ["actions"], "state": []}
     assert len(meta["config_sha256"]) == 64
 
     from locomotion.learn.policy import load_checkpoint
@@ -293,12 +293,9 @@ def test_every_shipped_policy_loads_and_matches_its_card():
         policy = OnnxPolicy(exported_policy(name))
         policy.start(3)
         obs = np.random.default_rng(0).normal(size=(3, policy.obs_dim)).astype(np.float32)
+        args = [torch.from_numpy(obs)] + [torch.from_numpy(s.copy()) for s in policy.state]  # start()'s values
         onnx_actions = policy(obs)
         script = torch.jit.load(str(PRETRAINED_DIR / name / card["export"]["pt"]))
-        args = [torch.from_numpy(obs)]
-        if policy.state_shape is not None:
-            layers, hidden = policy.state_shape
-            args += [torch.zeros(layers, 3, hidden) for _ in range(len(policy.meta["policy"]["inputs"]) - 1)]
         out = script(*args)
         torch_actions = (out[0] if isinstance(out, tuple) else out).detach().numpy()
         np.testing.assert_allclose(onnx_actions, torch_actions, atol=1e-4, err_msg=name)

@@ -100,6 +100,8 @@ def test_bad_goal_settings_are_refused_naming_the_key():
                                                           if override.startswith("~") else []))
         with pytest.raises(ConfigError, match=match or r"^task\.observations\.policy\.terms: task\.goal is set"):
             validate_env(cfg)
+    # a velocity policy sees its goal through the command the goal writes: it may be fine-tuned on goals
+    validate_env(make_train_cfg(["+experiment=teacher_rough", "+task.goal={}"]))
 
 
 def test_the_goal_scenario_reports_success_path_pitch_and_air_time_and_refuses_a_velocity_policy(tmp_path, tiny_run):

@@ -143,7 +143,7 @@ def test_export_policy_and_evaluate_take_a_sac_checkpoint(sac_run, tmp_path):
 
     paths = export_checkpoint(sac_run / "model_2.pt", tmp_path)
     meta = json.loads(open(paths["json"]).read())
-    assert meta["policy"] == {"kind": "mlp", "inputs": ["obs"], "outputs": ["actions"]} and meta["action"]["dim"] == 12
+    assert meta["policy"] == {"kind": "mlp", "inputs": ["obs"], "outputs": ["actions"], "state": []} and meta["action"]["dim"] == 12
     policy, _ = load_checkpoint(sac_run / "model_2.pt")
     obs = torch.randn(5, meta["observation"]["dim"])
     onnx = ort.InferenceSession(paths["onnx"]).run(None, {"obs": obs.numpy()})[0]

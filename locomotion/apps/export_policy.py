@@ -29,7 +29,7 @@ def export_checkpoint(checkpoint: str | Path, out_dir: str | Path | None = None)
     name = "student" if "student_state_dict" in ckpt else "policy"
     run_config = OmegaConf.to_container(checkpoints.run_config_node(checkpoint), resolve=True)
     assert isinstance(run_config, dict)  # a run config is a mapping (run_config_node checks)
-    return export_policy(policy, out, policy_metadata(env, run_config), name=name)
+    return export_policy(policy, out, policy_metadata(env, run_config, model=policy), name=name)
 
 
 @dataclass

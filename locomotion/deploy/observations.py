@@ -15,7 +15,7 @@ import numpy as np
 
 from locomotion.errors import ConfigError
 
-HISTORY_MAX = 5
+HISTORY_MAX = 50  # terms/observations.py's _History.MAX_LEN
 RAY_START_M = 5.0  # rays start this far above the foot
 
 
@@ -105,7 +105,8 @@ class ObservationBuilder:
 
     SUPPORTED = (
         "base_lin_vel base_ang_vel projected_gravity roll_pitch velocity_command joint_pos joint_pos_rel joint_vel "
-        "last_action joint_pos_rel_history joint_vel_history action_history height_scan_feet height_scan_feet_noisy "
+        "last_action joint_pos_rel_history joint_vel_history action_history base_ang_vel_history projected_gravity_history "
+        "height_scan_feet height_scan_feet_noisy "
         "direction_bits yaw_in_episode_frame goal_position_b goal_distance episode_time_left"
     ).split()
 
@@ -137,6 +138,8 @@ class ObservationBuilder:
             "joint_pos_rel_history": lambda: s["joint_pos"] - self.homing,
             "joint_vel_history": lambda: s["joint_vel"],
             "action_history": lambda: action,
+            "base_ang_vel_history": lambda: s["base_ang_vel_b"],
+            "projected_gravity_history": lambda: s["projected_gravity_b"],
         }[func]()
 
     def update_histories(self, s: dict, action: np.ndarray, restarted: np.ndarray) -> None:

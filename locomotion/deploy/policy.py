@@ -37,6 +37,19 @@ def _read_metadata(path: Path, session, key: str) -> dict:
     return meta
 
 
+def _state_specs(meta: dict) -> list[dict]:
+    """The policy's state inputs (learn/export.py); exports from before `policy.state` name a recurrent one."""
+    if "state" in meta["policy"]:
+        return list(meta["policy"]["state"])
+    rec = meta.get("recurrent")
+    if not rec:
+        return []
+    names = [n.removesuffix("_in") for n in meta["policy"]["inputs"][1:]]
+    return [
+        {"name": n, "shape": [int(rec["layers"]), int(rec["hidden"])], "batch_axis": 1, "initial": 0.0} for n in names
+    ]
+
+
 class OnnxPolicy:
     """obs (B, D) float32 -> actions (B, A); a recurrent policy keeps one state per robot (reset(ids))."""
 
@@ -57,8 +70,7 @@ class OnnxPolicy:
         self._check_model(key)
         self.obs_dim = int(self.meta["observation"]["dim"])
         self.action_dim = int(self.meta["action"]["dim"])
-        rec = self.meta.get("recurrent")
-        self.state_shape = None if not rec else (int(rec["layers"]), int(rec["hidden"]))
+        self.state_specs = _state_specs(self.meta)
         self.state: list[np.ndarray] = []
 
     def _check_model(self, key: str) -> None:
@@ -83,16 +95,19 @@ class OnnxPolicy:
             )
 
     def start(self, num_robots: int) -> None:
-        """A clear recurrent state for num_robots robots."""
+        """Each state input at its starting value for num_robots robots (a GRU's zeros, RMA's z and age)."""
         self.num_robots = num_robots
-        if self.state_shape is not None:
-            layers, hidden = self.state_shape
-            n = len(self.meta["policy"]["inputs"]) - 1
-            self.state = [np.zeros((layers, num_robots, hidden), np.float32) for _ in range(n)]
+        self.state = []
+        for spec in self.state_specs:
+            shape = list(spec["shape"])
+            shape.insert(spec["batch_axis"], num_robots)
+            self.state.append(np.full(shape, float(spec["initial"]), np.float32))
 
     def reset(self, ids) -> None:
-        for s in self.state:
-            s[:, ids] = 0.0
+        for s, spec in zip(self.state, self.state_specs, strict=True):
+            index = [slice(None)] * s.ndim
+            index[spec["batch_axis"]] = ids
+            s[tuple(index)] = float(spec["initial"])
 
     def __call__(self, obs: np.ndarray) -> np.ndarray:
         feed = {"obs": np.asarray(obs, np.float32)}

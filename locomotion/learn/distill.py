@@ -246,7 +246,7 @@ def _distill(cfg: DictConfig, run_dir: Path, t_start: float) -> Path:
         paths = export_policy(
             runner.alg.get_policy(),
             run_dir / "exported",
-            policy_metadata(env, runner.resolved_cfg or {}),
+            policy_metadata(env, runner.resolved_cfg or {}, model=runner.alg.get_policy()),
             name="student",
         )
         log.info(f"exported {paths['pt']} and {paths['onnx']} (metadata: {paths['json']})")

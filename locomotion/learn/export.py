@@ -4,11 +4,18 @@ metadata a runner outside this env needs (docs/deploy.md). One path for every po
   mlp      obs [batch, D] -> actions [batch, A]
   gru      obs, h_in [layers, batch, H] -> actions, h_out        (the recurrent DAgger student)
   lstm     obs, h_in, c_in -> actions, h_out, c_out
+  rma      obs, z_in [batch, Z], age_in [batch, 1] -> actions, z_out, age_out   (RMA phase 2: phi every k steps;
+           a robot starts with z 0 and age k, so phi runs at its first step; learn/rma.py)
+
+An RMA phase-1 policy (it reads the true env parameters) exports as `mlp` with those parameters' terms after
+its proprioception, a phase-2 policy its adaptation history's.
 
 The metadata (`policy.json` beside the model, and the same JSON under the ONNX metadata_props key
 `locomotion_policy`) names the observation terms in order with their columns, scales, clips and params,
 the joints in action order, the homing pose, the action's kind/scale/clip, kp/kd and effort limits, the
 physics timestep and decimation, the height-scan pattern, the command layout and the training config's hash.
+
+Long: one module for every kind a runner outside this env may load, so their metadata cannot drift apart.
 """
 
 from __future__ import annotations
@@ -70,9 +77,73 @@ class _Lstm(_Gru):
         return self.head(self.mlp(x.squeeze(0))), h, c
 
 
+class _LatentMlp(_Mlp):
+    """RMA phase 1: obs = [proprioception, the latent group's input], z = latent_net(latent input)."""
+
+    def __init__(self, model):
+        super().__init__(model)
+        self.split = int(model.obs_dim)
+        self.latent_normalizer = copy.deepcopy(model.latent_normalizer).cpu().eval()
+        self.latent_net = copy.deepcopy(model.latent_net).cpu().eval()
+
+    def z(self, obs: torch.Tensor) -> torch.Tensor:
+        return self.latent_net(self.latent_normalizer(obs[:, self.split :]))
+
+    def act(self, obs: torch.Tensor, z: torch.Tensor) -> torch.Tensor:
+        return self.head(self.mlp(torch.cat([self.normalizer(obs[:, : self.split]), z], dim=1)))
+
+    def forward(self, obs: torch.Tensor) -> torch.Tensor:
+        return self.act(obs, self.z(obs))
+
+
+class _Rma(_LatentMlp):
+    """RMA phase 2: phi re-estimates z when a robot's age (steps since it last ran) reaches every_k_steps."""
+
+    def __init__(self, model):
+        super().__init__(model)
+        self.every_k_steps = float(model.every_k_steps)
+
+    def forward(  # type: ignore[override]
+        self, obs: torch.Tensor, z_in: torch.Tensor, age_in: torch.Tensor
+    ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        due = age_in >= self.every_k_steps
+        z = torch.where(due, self.z(obs), z_in)
+        age = torch.where(due, torch.zeros_like(age_in), age_in) + 1.0
+        return self.act(obs, z), z, age
+
+
+def _kind(model) -> str:
+    if hasattr(model, "every_k_steps"):
+        return "rma"
+    if hasattr(model, "latent_net"):
+        return "latent_mlp"
+    return _recurrent(model) or "mlp"
+
+
+def policy_groups(model) -> list[str]:
+    """The observation groups a model reads, in the order its exported input concatenates them."""
+    groups = list(getattr(model, "obs_groups", None) or ["policy"])
+    latent = getattr(model, "latent_group", None)
+    return groups + [latent] if latent else groups
+
+
 def _io(kind: str) -> tuple[list[str], list[str]]:
-    state = {"mlp": [], "gru": ["h"], "lstm": ["h", "c"]}[kind]
+    state = {"mlp": [], "latent_mlp": [], "gru": ["h"], "lstm": ["h", "c"], "rma": ["z", "age"]}[kind]
     return ["obs"] + [f"{s}_in" for s in state], ["actions"] + [f"{s}_out" for s in state]
+
+
+def _state_specs(kind: str, module) -> list[dict]:
+    """Each state input: its shape without the batch axis, where the batch axis goes, its value at a start."""
+    if kind in ("gru", "lstm"):
+        rnn = module.rnn
+        spec = {"shape": [rnn.num_layers, rnn.hidden_size], "batch_axis": 1, "initial": 0.0}
+        return [{"name": n, **spec} for n in ("h", "c")[: 1 if kind == "gru" else 2]]
+    if kind == "rma":
+        return [
+            {"name": "z", "shape": [int(module.latent_net[-1].out_features)], "batch_axis": 0, "initial": 0.0},
+            {"name": "age", "shape": [1], "batch_axis": 0, "initial": module.every_k_steps},
+        ]
+    return []
 
 
 def config_hash(cfg) -> str:
@@ -81,9 +152,10 @@ def config_hash(cfg) -> str:
     return hashlib.sha256(text.encode()).hexdigest()
 
 
-def policy_metadata(env, run_config: dict, *, group: str = "policy") -> dict:
+def policy_metadata(env, run_config: dict, *, model=None) -> dict:
     """What the policy reads and drives, from the env it acts in (its EnvCfg: robot, sim, task, terrain);
-    run_config (the resolved config a checkpoint stores) gives the hash."""
+    run_config (the resolved config a checkpoint stores) gives the hash; model, the observation groups it reads
+    (default: `policy`)."""
     import mujoco
 
     cfg = env.cfg
@@ -92,7 +164,11 @@ def policy_metadata(env, run_config: dict, *, group: str = "policy") -> dict:
         env.get_observations()
     t = cfg.task
     terms = []
-    for name, func, _, dim in om.groups[group][0]:
+    for group, name, func, dim in (
+        (g, name, func, dim)
+        for g in (policy_groups(model) if model is not None else ["policy"])
+        for name, func, _, dim in om.groups[g][0]
+    ):
         tc = env.cfg.task.observations[group].terms[name]
         params = OmegaConf.to_container(OmegaConf.create(dict(tc.params)), resolve=True)
         assert isinstance(params, dict)
@@ -101,6 +177,7 @@ def policy_metadata(env, run_config: dict, *, group: str = "policy") -> dict:
         terms.append(
             {
                 "name": name,
+                "group": group,
                 "func": tc.func or name,
                 "dim": int(dim),
                 "scale": float(tc.scale),
@@ -184,25 +261,31 @@ def export_policy(model, out_dir: str | Path, metadata: dict, *, name: str = "po
     """Writes <name>.pt (TorchScript), <name>.onnx and <name>.json into out_dir; returns their paths."""
     import onnx
 
-    kind = _recurrent(model) or "mlp"
-    module = {"mlp": _Mlp, "gru": _Gru, "lstm": _Lstm}[kind](model).eval()
+    kind = _kind(model)
+    classes = {"mlp": _Mlp, "latent_mlp": _LatentMlp, "gru": _Gru, "lstm": _Lstm, "rma": _Rma}
+    module = classes[kind](model).eval()
     inputs, outputs = _io(kind)
     obs_dim = int(metadata["observation"]["dim"])
+    states = _state_specs(kind, module)
     dummy = [torch.zeros(1, obs_dim)]
-    if kind != "mlp":
+    for st in states:
+        shape = list(st["shape"])
+        shape.insert(st["batch_axis"], 1)
+        dummy.append(torch.full(shape, float(st["initial"])))
+    recurrent = None
+    if kind in ("gru", "lstm"):
         rnn = module.rnn
-        dummy += [torch.zeros(rnn.num_layers, 1, rnn.hidden_size) for _ in inputs[1:]]
-        metadata = {**metadata, "recurrent": {"kind": kind, "layers": rnn.num_layers, "hidden": rnn.hidden_size}}
-    else:
-        metadata = {**metadata, "recurrent": None}
-    metadata = {**metadata, "policy": {"kind": kind, "inputs": inputs, "outputs": outputs}}
+        recurrent = {"kind": kind, "layers": rnn.num_layers, "hidden": rnn.hidden_size}
+    metadata = {**metadata, "recurrent": recurrent}
+    metadata = {**metadata, "policy": {"kind": kind, "inputs": inputs, "outputs": outputs, "state": states}}
     with torch.no_grad():
         expect = module(*dummy)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     paths = {k: out / f"{name}.{k}" for k in ("pt", "onnx", "json")}
     torch.jit.script(module).save(str(paths["pt"]))
-    batch_axis = {n: ({1: "batch"} if n[0] in "hc" and n != "obs" else {0: "batch"}) for n in inputs + outputs}
+    axis = {st["name"]: st["batch_axis"] for st in states}
+    batch_axis = {n: {axis.get(n.rsplit("_", 1)[0], 0): "batch"} for n in inputs + outputs}
     torch.onnx.export(
         module,
         tuple(dummy),

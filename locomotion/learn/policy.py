@@ -1,5 +1,5 @@
-"""A trained policy back from its checkpoint: a `train` teacher or a `distill` student, deterministic,
-on an env built from the checkpoint's own config."""
+"""A trained policy back from its checkpoint: a `train` teacher, a `distill` student or an `adapt` (RMA)
+policy, deterministic, on an env built from the checkpoint's own config."""
 
 from __future__ import annotations
 
@@ -30,7 +30,15 @@ def load_policy(checkpoint: str | Path, env, train_cfg: TrainCfg):
         policy = make_policy(env, train_cfg.algo)
         policy.load_state_dict(ckpt["actor_state_dict"])
         return policy.eval()
-    if "student_state_dict" in ckpt:
+    if "adapt" in (ckpt.get("infos") or {}):  # RMA phase 2: phi and the frozen phase-1 policy
+        from locomotion.learn.adapt import AdaptCfg, rsl_rl_adapt_cfg
+
+        infos = ckpt["infos"]
+        acfg = to_typed(OmegaConf.merge(OmegaConf.structured(AdaptCfg), infos["adapt"]))
+        teacher_cfg = to_typed(OmegaConf.merge(OmegaConf.structured(TrainCfg), infos["teacher_config"]))
+        runner = Runner(env, rsl_rl_adapt_cfg(acfg, teacher_cfg), log_dir=None)
+        runner.load(str(checkpoint), load_cfg={"student": True, "teacher": True, "iteration": False})
+    elif "student_state_dict" in ckpt:
         infos = ckpt["infos"]
         dcfg = to_typed(OmegaConf.merge(OmegaConf.structured(DistillCfg), infos["distill"]))
         teacher_cfg = to_typed(OmegaConf.merge(OmegaConf.structured(TrainCfg), infos["teacher_config"]))

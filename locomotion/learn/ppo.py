@@ -32,7 +32,8 @@ from locomotion.errors import (
     check_layer_sizes,
 )
 from locomotion.learn import checkpoints, trackers
-from locomotion.learn import symmetry
+from locomotion.learn import rma, symmetry
+from locomotion.learn.rma import EnvEncoderCfg
 from locomotion.learn.symmetry import SymmetryCfg, rsl_rl_symmetry_cfg
 
 log = logging.getLogger(__name__)
@@ -55,6 +56,7 @@ class AlgoCfg:
     symmetry: SymmetryCfg = field(default_factory=SymmetryCfg)  # left-right mirror augmentation (learn/symmetry.py)
     sac: dict[str, Any] = field(default_factory=dict)
     action_bound: float = bounded(3.0, POSITIVE)  # sac: tanh's +-1 is +-this many action units from the default pose
+    env_encoder: EnvEncoderCfg | None = None  # RMA phase 1: the actor reads an encoding of the env parameters
 
 
 @dataclass
@@ -163,6 +165,8 @@ def validate_train(cfg) -> None:
     else:
         validate_algo(cfg.algo, cfg.num_envs * cfg.algo.num_steps_per_env)
     trackers.check_logger(cfg.logger)
+    if cfg.algo.env_encoder is not None:
+        rma.check_env_encoder(cfg)
     if cfg.algo.symmetry.enabled:  # every term and the action mirror, the robot is symmetric: before any run dir
         symmetry.check_config(to_typed(cfg))
     if cfg.device != "cpu" and not cfg.device.startswith("cuda"):
@@ -199,6 +203,10 @@ def rsl_rl_cfg(cfg: TrainCfg) -> dict:
         "obs_normalization": bool(a.obs_normalization),
     }
     actor = model(a.actor_hidden_dims)
+    actor_groups = ["policy"]
+    if a.env_encoder is not None:
+        actor.update(rma.encoder_actor_cfg(a.env_encoder))
+        actor_groups.append(a.env_encoder.group)
     actor["distribution_cfg"] = {
         "class_name": "GaussianDistribution",
         "init_std": float(a.init_noise_std),
@@ -207,7 +215,7 @@ def rsl_rl_cfg(cfg: TrainCfg) -> dict:
     return {
         "num_steps_per_env": int(a.num_steps_per_env),
         "save_interval": int(cfg.save_interval),
-        "obs_groups": {"actor": ["policy"], "critic": ["critic"]},
+        "obs_groups": {"actor": actor_groups, "critic": ["critic"]},
         "algorithm": {"class_name": "PPO", **ppo},
         "actor": actor,
         "critic": model(a.critic_hidden_dims),
@@ -278,7 +286,9 @@ def _train(cfg: DictConfig, run_dir: Path, rank: int, world: int, t_start: float
         from locomotion.learn.export import export_policy, policy_metadata
 
         paths = export_policy(
-            runner.alg.get_policy(), run_dir / "exported", policy_metadata(env, runner.resolved_cfg or {})
+            runner.alg.get_policy(),
+            run_dir / "exported",
+            policy_metadata(env, runner.resolved_cfg or {}, model=runner.alg.get_policy()),
         )
         log.info(f"exported {paths['pt']} and {paths['onnx']} (metadata: {paths['json']})")
     return run_dir

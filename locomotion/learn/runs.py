@@ -20,6 +20,7 @@ RUN_ROOTS = ("outputs", "multirun")
 CHECKPOINT_KEYS = {
     "train": {"resume": "train", "init_from": "train"},
     "distill": {"teacher": "train", "resume": "student"},
+    "adapt": {"teacher": "train", "resume": "student"},
     "evaluate": {"checkpoint": None},
     "replay": {"checkpoint": None},
 }

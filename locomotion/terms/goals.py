@@ -48,13 +48,18 @@ def validate(g: GoalCfg | None, key: str = "task.goal") -> None:
         )
 
 
+# what tells a policy where its goal is: the goal itself, or the velocity command the goal writes (a velocity
+# policy, e.g. the rough teacher, fine-tuned on goals: +task.goal={} init_from=<its checkpoint>)
+GOAL_OBSERVATIONS = ("goal_position_b", "goal_distance", "velocity_command")
+
+
 def check_observed(goal: GoalCfg | None, groups: dict, key: str = "task.observations.policy.terms") -> None:
     """A goal task whose policy does not observe the goal cannot be learned: refused before it trains."""
     if goal is None or "policy" not in groups:
         return
     funcs = {(t.func or name) for name, t in groups["policy"].terms.items()}
-    if not funcs & {"goal_position_b", "goal_distance"}:
-        raise ConfigError(key, "task.goal is set but the policy observes no goal_position_b / goal_distance")
+    if not funcs & set(GOAL_OBSERVATIONS):
+        raise ConfigError(key, f"task.goal is set but the policy observes none of {', '.join(GOAL_OBSERVATIONS)}")
 
 
 class GoalCommand:

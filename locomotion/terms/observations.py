@@ -280,13 +280,13 @@ class _History:
     positions, 2 x 12 velocities and actions). An env that starts an episode has a history of its first
     state; `update` runs once per step, after the resets."""
 
-    MAX_LEN = 5
+    MAX_LEN = 50  # RMA's adaptation module reads 0.5-1 s of history (learn/rma.py)
 
     def __init__(self, env, length: int = 3):
         if not 1 <= length <= self.MAX_LEN:
             raise ValueError(f"history length must be in [1, {self.MAX_LEN}], got {length}")
         self.length = length
-        self.buffer = self.current(env).unsqueeze(1).repeat(1, self.MAX_LEN, 1)
+        self.buffer = self.current(env).unsqueeze(1).repeat(1, length, 1)
 
     def current(self, env) -> torch.Tensor:
         raise NotImplementedError
@@ -303,7 +303,7 @@ class _History:
 
     def __call__(self, env) -> torch.Tensor:
         """(N, length * D): steps t, t-1, ..., newest first."""
-        return self.buffer[:, : self.length].flatten(1)
+        return self.buffer.flatten(1)
 
 
 class joint_pos_rel_history(_History):  # noqa: N801
@@ -327,6 +327,16 @@ class action_history(_History):  # noqa: N801
 
     def current(self, env) -> torch.Tensor:
         return env.action_term.action
+
+
+class base_ang_vel_history(_History):  # noqa: N801
+    def current(self, env) -> torch.Tensor:
+        return env.state.base_ang_vel_b
+
+
+class projected_gravity_history(_History):  # noqa: N801
+    def current(self, env) -> torch.Tensor:
+        return env.state.projected_gravity_b
 
 
 def randomized_params(env) -> torch.Tensor:
@@ -370,6 +380,8 @@ TERMS = {
         joint_pos_rel_history,
         joint_vel_history,
         action_history,
+        base_ang_vel_history,
+        projected_gravity_history,
         randomized_params,
         payload_params,
         payload_estimate,

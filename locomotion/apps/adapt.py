@@ -1,0 +1,25 @@
+"""`adapt`: RMA's phase 2, the adaptation module of a phase-1 policy (locomotion/learn/adapt.py, learn/rma.py).
+
+adapt teacher=outputs/<phase-1 run>/model_<it>.pt [max_time_min=15]
+adapt teacher=... resume=outputs/<adapt run>/model_<it>.pt
+"""
+
+from __future__ import annotations
+
+from omegaconf import DictConfig
+
+from locomotion.apps._cli import run, run_dir
+from locomotion.learn.adapt import adapt as adapt_module
+from locomotion.learn.adapt import validate_adapt
+
+
+def adapt(cfg: DictConfig):
+    return adapt_module(cfg, run_dir(cfg, "adapt"))
+
+
+def main():
+    run("adapt", adapt, validate_adapt)
+
+
+if __name__ == "__main__":
+    main()

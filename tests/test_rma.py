@@ -1,0 +1,130 @@
+"""RMA (learn/rma.py, learn/adapt.py): the phase-1 actor reads the env parameters through its encoder, phase 2
+fits phi to the frozen encoder's z without touching the policy, phi runs every k steps while acting, and the
+exports (TorchScript, ONNX, the deploy runner's state) act as the checkpoint does."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+from tensordict import TensorDict
+
+TINY = ["num_envs=8", "max_time_min=null", "torch_threads=1"]
+
+
+@pytest.fixture(scope="module")
+def phase1(tmp_path_factory):
+    from locomotion.learn.ppo import train
+    from locomotion.schemas import make_train_cfg
+
+    run = tmp_path_factory.mktemp("rma") / "phase1"
+    cfg = make_train_cfg(
+        ["+experiment=rma_flat", *TINY, "algo.num_steps_per_env=4", "max_iterations=1", "sim.num_threads=1"]
+    )
+    train(cfg, run)
+    return run / "model_0.pt"
+
+
+def _adapt_cfg(teacher, *extra):
+    from locomotion.schemas import compose
+
+    return compose(
+        "adapt", [f"teacher={teacher}", *TINY, "num_threads=1", "algo.num_steps_per_env=8", "max_iterations=6", *extra]
+    )
+
+
+@pytest.fixture(scope="module")
+def phase2(phase1, tmp_path_factory):
+    from locomotion.learn.adapt import adapt, validate_adapt
+
+    cfg = _adapt_cfg(phase1, "adaptation.every_k_steps=3", "save_interval=3")
+    validate_adapt(cfg)
+    run = tmp_path_factory.mktemp("rma") / "phase2"
+    run.mkdir()
+    adapt(cfg, run)
+    return run
+
+
+def test_the_phase1_actor_acts_on_the_encoding_of_the_env_parameters(phase1):
+    from locomotion.learn.policy import load_checkpoint
+
+    policy, _ = load_checkpoint(phase1)
+    obs = TensorDict({"policy": torch.randn(4, policy.obs_dim), "env_params": torch.rand(4, 8) * 2}, batch_size=[4])
+    base = policy(obs)
+    other = obs.clone()
+    other["env_params"] = obs["env_params"] + 1.0
+    assert not torch.allclose(policy(other), base)  # mu reaches the action ...
+    assert torch.allclose(policy(other), policy.act_on_z(obs, policy.encode(other)))  # ... only through z = e(mu)
+
+
+def test_phase2_fits_phi_to_z_and_leaves_the_policy_as_phase1_trained_it(phase1, phase2):
+    import csv
+
+    ckpt1 = torch.load(phase1, weights_only=False)
+    ckpt2 = torch.load(phase2 / "model_5.pt", weights_only=False)
+    actor, student = ckpt1["actor_state_dict"], ckpt2["student_state_dict"]
+    policy_keys = [k for k in student if not k.startswith(("latent_net.", "latent_normalizer."))]
+    assert policy_keys and all(torch.equal(student[k], actor[k]) for k in policy_keys)
+    rows = list(csv.DictReader(open(phase2 / "metrics.csv")))
+    latent = [float(r["latent"]) for r in rows]
+    assert len(latent) == 6 and latent[-1] < 0.5 * latent[0], latent
+
+
+def test_phi_runs_every_k_steps_and_at_the_first_step_of_an_episode():
+    from locomotion.learn.rma import AdaptedActor
+
+    obs = TensorDict({"policy": torch.randn(3, 5), "adaptation": torch.randn(3, 7)}, batch_size=[3])
+    groups = {"student": ["policy", "adaptation"]}
+    model = AdaptedActor(obs, groups, "student", 2, every_k_steps=3, latent_dim=4, hidden_dims=[8])
+    estimates = []
+    for t in range(7):
+        obs["adaptation"] = torch.randn(3, 7)
+        model(obs)
+        estimates.append(model.z_held.clone())  # pyright: ignore[reportOptionalMemberAccess]
+        if t == 3:
+            model.reset(torch.tensor([False, True, False]))
+    changed = [not torch.equal(estimates[t], estimates[t - 1]) for t in range(1, 7)]
+    assert changed == [False, False, True, True, False, True]  # steps 3 (k) and 6 (2k); env 1 again at 4
+    assert torch.equal(estimates[4][[0, 2]], estimates[3][[0, 2]]) and not torch.equal(estimates[4][1], estimates[3][1])
+
+
+def test_the_rma_export_and_the_deploy_runner_act_as_the_checkpoint_over_steps(phase2):
+    from locomotion.deploy.policy import OnnxPolicy
+    from locomotion.learn.policy import load_checkpoint
+
+    policy, _ = load_checkpoint(phase2 / "model_5.pt")
+    policy.reset()
+    script = torch.jit.load(str(phase2 / "exported" / "policy.pt"))
+    onnx = OnnxPolicy(phase2 / "exported" / "policy.onnx")
+    assert onnx.meta["policy"]["kind"] == "rma" and onnx.meta["policy"]["state"][1]["initial"] == 3.0
+    onnx.start(2)
+    z, age = torch.zeros(2, 8), torch.full((2, 1), 3.0)
+    gen = torch.Generator().manual_seed(0)
+    dims = [policy.obs_dim, policy.latent_input_dim]
+    for _ in range(5):
+        obs = TensorDict(
+            {"policy": torch.randn(2, dims[0], generator=gen), "adaptation": torch.randn(2, dims[1], generator=gen)},
+            batch_size=[2],
+        )
+        flat = torch.cat([obs["policy"], obs["adaptation"]], 1)
+        with torch.no_grad():
+            expect = policy(obs)
+            actions, z, age = script(flat, z, age)
+        np.testing.assert_allclose(actions.numpy(), expect.numpy(), atol=1e-5)
+        np.testing.assert_allclose(onnx(flat.numpy()), expect.numpy(), atol=1e-4)
+
+
+def test_rma_settings_are_refused_in_one_line(phase1, tiny_run):
+    from locomotion.errors import ConfigError
+    from locomotion.learn.adapt import validate_adapt
+    from locomotion.learn.ppo import validate_train
+    from locomotion.schemas import make_train_cfg
+
+    with pytest.raises(ConfigError, match=r"^teacher: .* without algo\.env_encoder"):
+        validate_adapt(_adapt_cfg(tiny_run / "model_0.pt"))
+    with pytest.raises(ConfigError, match=r"^algo\.env_encoder\.group: 'mu' must be an observation group"):
+        validate_train(make_train_cfg(["+experiment=rma_flat", "algo.env_encoder.group=mu"]))
+    with pytest.raises(ConfigError, match=r"^algo\.symmetry\.enabled: not with algo\.env_encoder"):
+        validate_train(make_train_cfg(["+experiment=rma_flat", "algo.symmetry.enabled=true"]))
+    with pytest.raises(ConfigError, match=r"^adaptation\.every_k_steps"):
+        validate_adapt(_adapt_cfg(phase1, "adaptation.every_k_steps=0"))
