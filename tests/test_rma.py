@@ -128,3 +128,30 @@ def test_rma_settings_are_refused_in_one_line(phase1, tiny_run):
         validate_train(make_train_cfg(["+experiment=rma_flat", "algo.symmetry.enabled=true"]))
     with pytest.raises(ConfigError, match=r"^adaptation\.every_k_steps"):
         validate_adapt(_adapt_cfg(phase1, "adaptation.every_k_steps=0"))
+
+
+def test_the_dynamics_scenario_holds_one_parameter_per_row_and_refuses_bad_rows(phase1):
+    from locomotion.errors import ConfigError
+    from locomotion.eval import evaluate_checkpoint
+    from locomotion.eval.dynamics import parse_row, row_randomization
+    from locomotion.eval.envs import eval_env
+    from locomotion.learn.policy import run_config
+    from locomotion.terms.observations import randomized_params
+
+    env = eval_env(
+        run_config(phase1), num_envs=3, duration_s=1.0, seed=0, threads=1,
+        randomization=row_randomization("motor_strength=0.6"),
+    )
+    mu = randomized_params(env)
+    assert torch.allclose(mu[:, 1], torch.full((3,), 0.6)) and torch.allclose(mu[:, 2], torch.zeros(3))
+    limits = env.sim.expand("actuator_forcerange")
+    nominal = env.model.actuator_forcerange[env.info.actuator_ids]
+    assert np.allclose(limits[:, env.info.actuator_ids], 0.6 * nominal[None])  # the torque limits, scaled
+    for bad in ("mass=3", "friction", "friction=x", "friction=-1"):
+        with pytest.raises(ConfigError, match=r"^dynamics: "):
+            parse_row(bad)
+    result = evaluate_checkpoint(
+        phase1, scenario="dynamics", dynamics=["nominal", "friction=0.1"], envs_per_command=1,
+        episode_length_s=2.0, num_threads=1, output_json="/dev/null",
+    )
+    assert [r["row"] for r in result["rows"]] == ["nominal", "friction=0.1"]

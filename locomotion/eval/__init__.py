@@ -35,6 +35,11 @@ def evaluate_checkpoint(checkpoint, cfg: EvaluateCfg | None = None, **settings) 
             height_noise_scale=cfg.height_noise_scale,
         )
         table = vg.format_table(result)
+    elif cfg.scenario == "dynamics":
+        from locomotion.eval import dynamics
+
+        result = dynamics.evaluate_dynamics(policy, train_cfg, cfg)
+        table = dynamics.format_table(result)
     else:
         result = scenarios.evaluate_scenario(policy, train_cfg, cfg.scenario, cfg=cfg)
         table = goal.format_table(result) if cfg.scenario == "goal" else scenarios.format_table(result)

@@ -60,6 +60,22 @@ class EvaluateCfg:
     goal_time_limit_s: float = bounded(10.0, POSITIVE)
     goal_directions: int = bounded(8, COUNT)
     goal_terrains: list[str] = field(default_factory=lambda: ["flat"])
+    # scenario=dynamics (eval/dynamics.py): the velocity grid with one physical parameter held per row; these
+    # rows: RMA's training range's ends (conf/randomization/rma.yaml) and beyond
+    dynamics: list[str] = field(
+        default_factory=lambda: [
+            "nominal",
+            "friction=0.2",
+            "friction=1.5",
+            "friction=0.1",
+            "motor_strength=0.7",
+            "motor_strength=1.3",
+            "motor_strength=0.6",
+            "added_base_mass_kg=-1",
+            "added_base_mass_kg=3",
+            "added_base_mass_kg=5",
+        ]
+    )
 
 
 STAIRS_UP_TIME_LIMIT_S = 10.0  # EvaluateCfg.stairs_time_limit_s=null: the climb's limit
@@ -74,6 +90,7 @@ SCENARIOS = (
     "gaps",
     "stepping_stones",
     "goal",
+    "dynamics",
 )
 GOAL_TERRAINS = ("flat", "pyramid_stairs", "discrete_blocks")
 _ROW_BOUNDS = {
@@ -94,6 +111,13 @@ def validate_evaluate(cfg) -> None:
             check_choice("goal_terrains", t, GOAL_TERRAINS, what="goal terrain")
         if not checkpoints.run_config_node(cfg.checkpoint).get("task", {}).get("goal"):
             raise ConfigError("scenario", "goal needs a policy trained with task.goal (e.g. train task=goal)")
+    if cfg.scenario == "dynamics":
+        from locomotion.eval.dynamics import parse_row
+
+        if not cfg.dynamics:
+            raise ConfigError("dynamics", "needs at least one row (nominal or <parameter>=<value>)")
+        for text in cfg.dynamics:
+            parse_row(str(text))
     if not cfg.layout_seeds or len(set(cfg.layout_seeds)) != len(cfg.layout_seeds):
         raise ConfigError("layout_seeds", f"needs at least one seed, no repeats; got {list(cfg.layout_seeds)}")
     if cfg.settle_s >= cfg.episode_length_s:

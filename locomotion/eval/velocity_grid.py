@@ -42,9 +42,11 @@ def evaluate_velocity_grid(
     seed: int = 1,
     commands=VELOCITY_GRID,
     height_noise_scale: float = 1.0,
+    randomization=None,
 ) -> dict:
     """Tracking errors, falls, torque, cost of transport and air time per command, robots that fell excluded
-    from the metrics; training noise off, a student's height noise at height_noise_scale."""
+    from the metrics; training noise off, a student's height noise at height_noise_scale; randomization (a
+    RandomizationCfg) replaces the training one when given."""
     m = envs_per_command
     env = eval_env(
         train_cfg,
@@ -53,6 +55,7 @@ def evaluate_velocity_grid(
         seed=seed,
         threads=num_threads,
         height_noise_scale=height_noise_scale,
+        randomization=randomization,
     )
     cmd = torch.tensor([c[1:] for c in commands], dtype=torch.float32).repeat_interleave(m, 0)
     env.command.set(cmd)
