@@ -137,3 +137,46 @@ def test_the_seed003_preset_runs_and_its_wall_ends_a_robot_that_does_not_walk():
             ended = k, extras["terminated"].clone()
             break
     assert ended is not None and math.isclose((ended[0] + 1) * env.step_dt, 3.0, abs_tol=0.3) and ended[1].any()
+
+
+def test_the_directions_scenario_holds_each_bit_without_the_wall_and_a_standing_robot_covers_no_ground():
+    from locomotion.envcfg import to_typed
+    from locomotion.eval.config import EvaluateCfg
+    from locomotion.eval.directions import evaluate_directions
+    from locomotion.schemas import make_train_cfg
+
+    train_cfg = to_typed(make_train_cfg(["+experiment=hexapod_seed003"]))
+    cfg = EvaluateCfg(checkpoint="-", envs_per_command=2, episode_length_s=4.0, num_threads=1)
+
+    def stand(obs):  # zero actions: the homing pose
+        return torch.zeros(obs["policy"].shape[0], 18)
+
+    result = evaluate_directions(stand, train_cfg, cfg)
+    assert [r["direction"] for r in result["rows"]] == list(train_cfg.task.commands.directions)
+    for r in result["rows"]:
+        # 4 s standing: the wall (3 s away) would have ended it, so it is off; no progress, every foot down
+        assert r["success_rate"] == 0.0 and r["fall_rate"] == 0.0 and abs(r["progress_m"]) < 0.1
+        assert min(r["contact_fraction"]) > 0.95 and r["heading_drift_deg"] < 5.0
+
+
+def test_the_death_wall_is_drawn_behind_the_robot_across_its_direction_and_closes_in(tmp_path):
+    from rerun.chunk import RrdReader
+
+    from locomotion.env import LocomotionEnv
+    from locomotion.learn.markers import task_boxes
+    from locomotion.learn.replay import RerunRecorder
+    from locomotion.schemas import make_train_cfg
+
+    env = LocomotionEnv(make_train_cfg(["+experiment=hexapod_seed003", "num_envs=2", "sim.num_threads=1"]))
+    rrd = RerunRecorder(env, tmp_path / "w.rrd", num_envs=1)
+    behind = []
+    for _ in range(25):  # 0.5 s standing: the wall (0.1 m/s) closes 5 cm
+        env.step(torch.zeros(2, env.num_actions))
+        rrd.log_step()
+        (wall,) = [b for b in task_boxes(env, 0) if b.name == "death_wall"]
+        d = env.command.direction_w[0].numpy()
+        behind.append(float((env.state.base_pos_w[0, :2].numpy() - wall.center_w[:2]) @ d))
+        assert math.isclose(wall.yaw_rad, math.atan2(d[1], d[0]), abs_tol=1e-6)  # its face across the direction
+    rrd.close()
+    assert behind[0] > 0 and math.isclose(behind[0] - behind[-1], 0.1 * 24 * env.step_dt, abs_tol=0.01)
+    assert "/world/env0/death_wall" in {c.entity_path for c in RrdReader(tmp_path / "w.rrd").stream()}

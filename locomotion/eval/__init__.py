@@ -35,6 +35,11 @@ def evaluate_checkpoint(checkpoint, cfg: EvaluateCfg | None = None, **settings) 
             height_noise_scale=cfg.height_noise_scale,
         )
         table = vg.format_table(result)
+    elif cfg.scenario == "directions":
+        from locomotion.eval import directions
+
+        result = directions.evaluate_directions(policy, train_cfg, cfg)
+        table = directions.format_table(result)
     elif cfg.scenario == "dynamics":
         from locomotion.eval import dynamics
 

@@ -60,6 +60,9 @@ class EvaluateCfg:
     goal_time_limit_s: float = bounded(10.0, POSITIVE)
     goal_directions: int = bounded(8, COUNT)
     goal_terrains: list[str] = field(default_factory=lambda: ["flat"])
+    # scenario=directions (eval/directions.py, a direction-bits policy): each bit held for episode_length_s
+    direction_min_progress_m: float = bounded(2.0, POSITIVE)
+    direction_max_heading_drift_deg: float = bounded(30.0, POSITIVE)
     # scenario=dynamics (eval/dynamics.py): the velocity grid with one physical parameter held per row; these
     # rows: RMA's training range's ends (conf/randomization/rma.yaml) and beyond
     dynamics: list[str] = field(
@@ -91,6 +94,7 @@ SCENARIOS = (
     "stepping_stones",
     "goal",
     "dynamics",
+    "directions",
 )
 GOAL_TERRAINS = ("flat", "pyramid_stairs", "discrete_blocks")
 _ROW_BOUNDS = {
@@ -111,6 +115,10 @@ def validate_evaluate(cfg) -> None:
             check_choice("goal_terrains", t, GOAL_TERRAINS, what="goal terrain")
         if not checkpoints.run_config_node(cfg.checkpoint).get("task", {}).get("goal"):
             raise ConfigError("scenario", "goal needs a policy trained with task.goal (e.g. train task=goal)")
+    if cfg.scenario == "directions" and not (
+        checkpoints.run_config_node(cfg.checkpoint).get("task", {}).get("commands", {}).get("directions")
+    ):
+        raise ConfigError("scenario", "directions needs a policy trained with task.commands.directions (seed 003)")
     if cfg.scenario == "dynamics":
         from locomotion.eval.dynamics import parse_row
 

@@ -6,6 +6,7 @@ The recorder runs a policy on a LocomotionEnv and, per policy step, logs for K e
   world/env{i}/{body}/geom{j}         static primitives/meshes in the body frame
   world/env{i}/contact_forces         foot ground-reaction forces as arrows
   world/env{i}/height_scan            the star-pattern samples around each foot, coloured by height
+  world/env{i}/goal, death_wall       a task's markers (learn/markers.py)
   plots/velocity/env{i}/...           commanded vs measured base velocity (vx, vy m/s, yaw rate rad/s, base frame)
   plots/...                           env 0: reward terms, joint positions and targets, torques, foot heights
                                       and contacts
@@ -23,10 +24,9 @@ import torch
 
 from locomotion.deploy.rerun_geoms import geom_archetype as _geom_archetype
 from locomotion.deploy.rerun_geoms import wxyz_to_xyzw as _wxyz_to_xyzw
+from locomotion.learn import markers
 
 FORCE_ARROW_M_PER_N = 0.002
-GOAL_BOX_M = 0.1  # half size of the goal's red box (seed 002's marker)
-GOAL_RGB = [220, 30, 30]
 SCALAR_CHUNK_STEPS = 250  # policy steps of scalars buffered per send_columns (5 s at 50 Hz)
 VELOCITY_SERIES = ("vx_cmd", "vx", "vy_cmd", "vy", "yaw_rate_cmd", "yaw_rate")
 
@@ -184,13 +184,7 @@ class RerunRecorder:
                     origins=feet, vectors=s.foot_force_w[i].numpy() * FORCE_ARROW_M_PER_N, colors=[[230, 60, 60]]
                 ),
             )
-            if env.goal is not None:  # seed 002's red goal box
-                g = env.goal.goal_w[i].numpy()
-                z = float(env.terrain.height_at(g[:1], g[1:])[0]) if env.terrain is not None else 0.0
-                box = rr.Boxes3D(
-                    centers=[[g[0], g[1], z + GOAL_BOX_M]], half_sizes=[[GOAL_BOX_M] * 3], colors=[GOAL_RGB]
-                )
-                rec.log(f"world/env{i}/goal", box)
+            markers.log_rerun(rr, rec, i, boxes=markers.task_boxes(env, i))  # a goal box, a death wall
         self.scalar_rows.append(_scalar_row(env, self.k))
         self.steps += 1
         if len(self.scalar_rows) >= SCALAR_CHUNK_STEPS:
@@ -213,23 +207,6 @@ class RerunRecorder:
         self._send_scalars()
         self.rec.flush()
         self.rec.disconnect()
-
-
-def _add_goal_box(scene, env, k: int) -> None:
-    """A red box at env k's goal, added to a rendered scene (it is not part of the model)."""
-    if scene.ngeom >= scene.maxgeom:
-        return
-    g = env.goal.goal_w[k].numpy()
-    z = float(env.terrain.height_at(g[:1], g[1:])[0]) if env.terrain is not None else 0.0
-    mujoco.mjv_initGeom(
-        scene.geoms[scene.ngeom],
-        type=mujoco.mjtGeom.mjGEOM_BOX,
-        size=np.full(3, GOAL_BOX_M),
-        pos=np.array([g[0], g[1], z + GOAL_BOX_M]),
-        mat=np.eye(3).flatten(),
-        rgba=np.array([*(c / 255 for c in GOAL_RGB), 1.0], dtype=np.float32),
-    )
-    scene.ngeom += 1
 
 
 class VideoRecorder:
@@ -255,8 +232,7 @@ class VideoRecorder:
         mujoco.mj_forward(self.model, self.data)
         self.cam.lookat[:] = self.data.qpos[:3]
         self.renderer.update_scene(self.data, self.cam)
-        if self.env.goal is not None:
-            _add_goal_box(self.renderer.scene, self.env, 0)
+        markers.add_to_scene(self.renderer.scene, markers.task_boxes(self.env, 0))
         self.writer.append_data(self.renderer.render())
         self.frames += 1
 

@@ -157,6 +157,18 @@ class VelocityCommand:
             yaw_rate = torch.clamp(self.cfg.heading_stiffness * err, lo, hi)
             self.vel[:, 2] = torch.where(self.standing, torch.zeros_like(yaw_rate), yaw_rate)
 
+    def set_directions(self, index: torch.Tensor, frame_yaw_rad: torch.Tensor) -> None:
+        """Fix each env's direction (an index into DIRECTIONS) in the frame of yaw frame_yaw_rad (evaluation):
+        no resampling until reset."""
+        self.direction_index[:] = index
+        self.vel[:, :2] = self.cfg.direction_speed_m_s * _DIRECTION_B[index]
+        self.vel[:, 2] = 0.0
+        self.time_left_s[:] = float("inf")
+        self.standing[:] = False
+        self.frame_yaw_rad[:] = frame_yaw_rad
+        self._aim[:] = False
+        self._aim_in_frame(torch.arange(len(index)))
+
     def set(self, vel: torch.Tensor, base_height_m: torch.Tensor | None = None) -> None:
         """Fix the command (evaluation): disables resampling and heading steering until reset."""
         self.vel[:] = vel
