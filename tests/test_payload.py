@@ -66,3 +66,21 @@ def test_the_payload_estimate_is_the_truth_within_its_noise_and_fixed_within_an_
     s = clean.obs_manager.term_slices("policy")["payload_estimate"]
     assert clean.randomization is not None
     torch.testing.assert_close(clean.get_observations()["policy"][:, s], clean.randomization.payload[:, :4])
+
+
+def test_evaluate_puts_its_payload_on_every_robot_of_a_scenario_row():
+    from locomotion.envcfg import to_typed
+    from locomotion.eval.scenarios import _make_env
+    from locomotion.schemas import make_train_cfg
+
+    train_cfg = to_typed(make_train_cfg(["randomization=teacher"]))
+    plain = _make_env(train_cfg, 2, None, duration_s=1.0, seed=0, threads=1)
+    loaded = _make_env(train_cfg, 2, None, duration_s=1.0, seed=0, threads=1, payload_mass_kg=2.5,
+                       randomization=train_cfg.randomization)
+    base = plain.info.base_body_id
+    m0 = plain.sim.batch.get_model(0).body_subtreemass[base]
+    assert plain.randomization is None  # the nominal pass: nothing drawn
+    assert loaded.randomization is not None and torch.allclose(loaded.randomization.payload[:, 0], torch.full((2,), 2.5))
+    for i in range(2):  # the training pass keeps its own added mass (-1..2 kg) beside the 2.5 kg
+        added = float(loaded.randomization.params[i, 2])
+        assert loaded.sim.batch.get_model(i).body_subtreemass[base] == pytest.approx(m0 + added + 2.5)

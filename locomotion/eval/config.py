@@ -54,6 +54,9 @@ class EvaluateCfg:
     # each row under nominal physics, under the policy's training randomization, or both (`randomization` is
     # a config group of train, so this key has another name)
     physics: str = "both"  # nominal, training, both
+    # every terrain/goal row's robots carry this payload on the base (kg; its inertia and position: the
+    # RandomizationCfg defaults), under either physics pass; null: none beyond the pass's own
+    payload_mass_kg: float | None = bounded(None, NON_NEGATIVE)
     # scenario=goal (a policy trained with task.goal): goals at this distance in this many directions around
     # the heading, reached within the limit; on flat ground and/or 3 x 3 tiles of pyramid_stairs, discrete_blocks
     goal_distance_m: float = bounded(3.0, POSITIVE)

@@ -64,10 +64,13 @@ def _make_env(
     friction=None,
     randomization: RandomizationCfg | None = None,
     height_noise_scale: float = 1.0,
+    payload_mass_kg: float | None = None,
 ) -> LocomotionEnv:
-    """randomization: None for nominal physics; friction [lo, hi] replaces its friction range."""
+    """randomization: None for nominal physics; friction [lo, hi] replaces its friction range; a payload
+    (kg) on every robot replaces its payload range."""
     rz = randomization or RandomizationCfg(name="eval")
     rz = rz if friction is None else dataclasses.replace(rz, friction=friction)
+    rz = rz if payload_mass_kg is None else dataclasses.replace(rz, payload_mass_kg=[payload_mass_kg] * 2)
     return eval_env(
         train_cfg,
         num_envs=n,
@@ -116,6 +119,7 @@ class _Setup:
             friction=friction,
             randomization=self.randomization,
             height_noise_scale=c.height_noise_scale,
+            payload_mass_kg=c.payload_mass_kg,
         )
 
 
