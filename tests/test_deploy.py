@@ -395,3 +395,33 @@ def test_sim2sim_writes_a_rerun_file_of_robot_0(tiny_run, tmp_path):
             times.update(chunk.to_record_batch().column("sim_time").cast("int64").to_pylist())
     assert "/velocity/vx_cmd" in paths and any(p.startswith("/world/robot/body1/geom") for p in paths)
     assert len(times) == 25  # one row per control period of the 0.5 s episode
+
+
+def test_play_draws_a_goal_policys_goal_where_g_puts_it_and_streams_it_to_rerun(tmp_path):
+    from rerun.chunk import RrdReader
+
+    from locomotion.deploy.live import _draw_goal
+    from locomotion.deploy.play import PlayCfg, Player
+    from locomotion.deploy.rerun_geoms import RobotStream
+    from locomotion.learn.export import policy_metadata
+
+    import mujoco
+
+    env = _flat_env(1, ["task=goal"])
+    player = Player(_ZeroPolicy(policy_metadata(env, {})), PlayCfg(policy="-"))  # type: ignore[arg-type]
+    player.tick()
+    player.press(ord("G"))  # a new goal 3 m ahead
+    player.tick()
+    centre, half = player.goal_box()  # pyright: ignore[reportGeneralTypeIssues]
+    base = player.sim.state["base_pos_w"][0]
+    assert math.isclose(float(np.linalg.norm(centre[:2] - base[:2])), 3.0, abs_tol=0.05) and centre[2] == half
+    scene = mujoco.MjvScene(player.sim.model, maxgeom=10)
+    _draw_goal(scene, player.goal_box())
+    assert scene.ngeom == 1 and np.allclose(scene.geoms[0].pos, centre)
+    stream = RobotStream(player.sim.model, app_id="t", path=str(tmp_path / "p.rrd"))
+    stream.log(player.sim.datas[0], 0.0, command=[0, 0, 0], lin_vel_b=np.zeros(3), ang_vel_b=np.zeros(3),
+               goal_box=player.goal_box())
+    stream.close()
+    assert "/world/goal" in {c.entity_path for c in RrdReader(tmp_path / "p.rrd").stream()}
+    velocity = Player(_ZeroPolicy(policy_metadata(_flat_env(1, []), {})), PlayCfg(policy="-"))  # type: ignore[arg-type]
+    assert velocity.goal_box() is None

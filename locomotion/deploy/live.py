@@ -27,8 +27,29 @@ def run_viewer(player, duration_s: float | None) -> None:
                 mujoco.mj_forward(sim.model, view)
                 viewer.cam.lookat[:] = view.qpos[:3]
                 viewer.set_texts((None, None, *player.status()))
+                _draw_goal(viewer.user_scn, player.goal_box())
             viewer.sync()
             time.sleep(max(0.0, sim.control_dt - (time.time() - t0)))
+
+
+def _draw_goal(scene, box) -> None:
+    """The goal's red box as the viewer's one extra geom (none without a goal)."""
+    import mujoco
+    import numpy as np
+
+    scene.ngeom = 0
+    if box is None:
+        return
+    centre, half = box
+    mujoco.mjv_initGeom(
+        scene.geoms[0],
+        type=mujoco.mjtGeom.mjGEOM_BOX,
+        size=np.full(3, half),
+        pos=centre,
+        mat=np.eye(3).flatten(),
+        rgba=np.array([0.86, 0.12, 0.12, 1.0], dtype=np.float32),
+    )
+    scene.ngeom = 1
 
 
 def run_rerun(player, duration_s: float) -> None:
@@ -48,6 +69,7 @@ def run_rerun(player, duration_s: float) -> None:
             command=player.teleop.command,
             lin_vel_b=s["base_lin_vel_b"][player.view],
             ang_vel_b=s["base_ang_vel_b"][player.view],
+            goal_box=player.goal_box(),
         )
         time.sleep(max(0.0, player.sim.control_dt - (time.time() - t0)))
 

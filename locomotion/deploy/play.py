@@ -89,12 +89,16 @@ def resolve_policy(cfg: PlayCfg) -> Path:
     return Path(str(cfg.policy))
 
 
+GOAL_BOX_M = 0.1  # half size of seed 002's red goal box (as in replays)
+
+
 class Player:
     """The play loop without a window: keys in, one control period per tick."""
 
     def __init__(self, policy: OnnxPolicy, cfg: PlayCfg, terrain=None):
         c = policy.meta["command"]
         terms = {t["func"] for t in policy.meta["observation"]["terms"]}
+        self.is_goal_policy = bool(terms & {"goal_position_b", "goal_distance"})
         self.teleop = Teleop(
             tuple(c["lin_vel_x_m_s"]),
             tuple(c["lin_vel_y_m_s"]),
@@ -139,6 +143,14 @@ class Player:
         for i in np.flatnonzero(self.sim.fallen):
             self.sim.place(int(i), *self.starts[i])
         self.time_s += self.sim.control_dt
+
+    def goal_box(self):
+        """(centre (3,), half size) of the red box at the goal of the robot in view; None without a goal."""
+        if not self.is_goal_policy:
+            return None
+        x, y = self.sim.goal_w[self.view]
+        z = 0.0 if self.terrain is None else float(self.terrain.height_at(np.array([x]), np.array([y]))[0])
+        return np.array([x, y, z + GOAL_BOX_M]), GOAL_BOX_M
 
     def status(self) -> tuple[str, str]:
         s, k = self.sim.state, self.view

@@ -65,9 +65,13 @@ class RobotStream:
         self.rr.serve_web_viewer(connect_to=uri, open_browser=False)
         return uri
 
-    def log(self, data, time_s: float, *, command, lin_vel_b, ang_vel_b) -> None:
+    def log(self, data, time_s: float, *, command, lin_vel_b, ang_vel_b, goal_box=None) -> None:
+        """goal_box: (centre, half size) of a goal policy's red box, or None."""
         rr, rec = self.rr, self.rec
         rec.set_time("sim_time", duration=time_s)
+        if goal_box is not None:
+            centre, half = goal_box
+            rec.log("world/goal", rr.Boxes3D(centers=[centre], half_sizes=[[half] * 3], colors=[[220, 30, 30]]))
         for b in self.bodies:
             pose = rr.Transform3D(translation=data.xpos[b], quaternion=rr.Quaternion(xyzw=wxyz_to_xyzw(data.xquat[b])))
             rec.log(f"world/robot/body{b}", pose)
