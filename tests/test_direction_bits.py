@@ -169,14 +169,17 @@ def test_the_death_wall_is_drawn_behind_the_robot_across_its_direction_and_close
 
     env = LocomotionEnv(make_train_cfg(["+experiment=hexapod_seed003", "num_envs=2", "sim.num_threads=1"]))
     rrd = RerunRecorder(env, tmp_path / "w.rrd", num_envs=1)
-    behind = []
-    for _ in range(25):  # 0.5 s standing: the wall (0.1 m/s) closes 5 cm
+    behind, along = [], []
+    for _ in range(25):  # 0.5 s standing: the wall (0.1 m/s) closes 5 cm, less what the robot drifts forward
         env.step(torch.zeros(2, env.num_actions))
         rrd.log_step()
         (wall,) = [b for b in task_boxes(env, 0) if b.name == "death_wall"]
         d = env.command.direction_w[0].numpy()
-        behind.append(float((env.state.base_pos_w[0, :2].numpy() - wall.center_w[:2]) @ d))
+        xy = env.state.base_pos_w[0, :2].numpy()
+        behind.append(float((xy - wall.center_w[:2]) @ d))
+        along.append(float(xy @ d))
         assert math.isclose(wall.yaw_rad, math.atan2(d[1], d[0]), abs_tol=1e-6)  # its face across the direction
     rrd.close()
-    assert behind[0] > 0 and math.isclose(behind[0] - behind[-1], 0.1 * 24 * env.step_dt, abs_tol=0.01)
+    closed = 0.1 * 24 * env.step_dt - (along[-1] - along[0])
+    assert 0 < behind[-1] < behind[0] and math.isclose(behind[0] - behind[-1], closed, abs_tol=1e-4)
     assert "/world/env0/death_wall" in {c.entity_path for c in RrdReader(tmp_path / "w.rrd").stream()}

@@ -133,7 +133,8 @@ def test_rma_settings_are_refused_in_one_line(phase1, tiny_run):
 def test_the_dynamics_scenario_holds_one_parameter_per_row_and_refuses_bad_rows(phase1):
     from locomotion.errors import ConfigError
     from locomotion.eval import evaluate_checkpoint
-    from locomotion.eval.dynamics import parse_row, row_randomization
+    from locomotion.eval.config import parse_dynamics_row as parse_row
+    from locomotion.eval.dynamics import row_randomization
     from locomotion.eval.envs import eval_env
     from locomotion.learn.policy import run_config
     from locomotion.terms.observations import randomized_params

@@ -108,6 +108,28 @@ _ROW_BOUNDS = {
 }  # lo, hi, lo excluded
 
 
+# scenario=dynamics (eval/dynamics.py): settable per row, as [value, value] ranges of RandomizationCfg; payload_mass_kg puts a payload on the base
+DYNAMICS_PARAMETERS = ("friction", "motor_strength", "added_base_mass_kg", "kp_scale", "kd_scale", "payload_mass_kg")
+
+
+def parse_dynamics_row(text: str, key: str = "dynamics") -> tuple[str, float] | None:
+    """`nominal` -> None; `motor_strength=0.6` -> ("motor_strength", 0.6); anything else: a ConfigError."""
+    if text == "nominal":
+        return None
+    name, eq, value = text.partition("=")
+    if not eq or name not in DYNAMICS_PARAMETERS:
+        raise ConfigError(
+            key, f"{text!r}: expected nominal or <parameter>=<value>, parameters: {', '.join(DYNAMICS_PARAMETERS)}"
+        )
+    try:
+        v = float(value)
+    except ValueError:
+        raise ConfigError(key, f"{text!r}: {value!r} is not a number") from None
+    if v < 0 and name != "added_base_mass_kg":
+        raise ConfigError(key, f"{text!r}: {name} must be >= 0")
+    return name, v
+
+
 def validate_evaluate(cfg) -> None:
     check_bounds(cfg)
     checkpoints.run_config_node(cfg.checkpoint)  # readable, ours, and carries the config of its run
@@ -123,12 +145,10 @@ def validate_evaluate(cfg) -> None:
     ):
         raise ConfigError("scenario", "directions needs a policy trained with task.commands.directions (seed 003)")
     if cfg.scenario == "dynamics":
-        from locomotion.eval.dynamics import parse_row
-
         if not cfg.dynamics:
             raise ConfigError("dynamics", "needs at least one row (nominal or <parameter>=<value>)")
         for text in cfg.dynamics:
-            parse_row(str(text))
+            parse_dynamics_row(str(text))
     if not cfg.layout_seeds or len(set(cfg.layout_seeds)) != len(cfg.layout_seeds):
         raise ConfigError("layout_seeds", f"needs at least one seed, no repeats; got {list(cfg.layout_seeds)}")
     if cfg.settle_s >= cfg.episode_length_s:

@@ -8,34 +8,13 @@ from __future__ import annotations
 
 import dataclasses
 
-from locomotion.errors import ConfigError
-from locomotion.eval import velocity_grid as vg
+from locomotion.eval.velocity_grid import evaluate_velocity_grid, velocity_grid
+from locomotion.eval.config import parse_dynamics_row
 from locomotion.terms.randomization import RandomizationCfg
-
-# settable per row, as [value, value] ranges of RandomizationCfg; payload_mass_kg puts a payload on the base
-PARAMETERS = ("friction", "motor_strength", "added_base_mass_kg", "kp_scale", "kd_scale", "payload_mass_kg")
-
-
-def parse_row(text: str, key: str = "dynamics") -> tuple[str, float] | None:
-    """`nominal` -> None; `motor_strength=0.6` -> ("motor_strength", 0.6); anything else: a ConfigError."""
-    if text == "nominal":
-        return None
-    name, eq, value = text.partition("=")
-    if not eq or name not in PARAMETERS:
-        raise ConfigError(
-            key, f"{text!r}: expected nominal or <parameter>=<value>, parameters: {', '.join(PARAMETERS)}"
-        )
-    try:
-        v = float(value)
-    except ValueError:
-        raise ConfigError(key, f"{text!r}: {value!r} is not a number") from None
-    if v < 0 and name != "added_base_mass_kg":
-        raise ConfigError(key, f"{text!r}: {name} must be >= 0")
-    return name, v
 
 
 def row_randomization(text: str) -> RandomizationCfg | None:
-    parsed = parse_row(text)
+    parsed = parse_dynamics_row(text)
     if parsed is None:
         return None
     name, v = parsed
@@ -45,7 +24,7 @@ def row_randomization(text: str) -> RandomizationCfg | None:
 def evaluate_dynamics(policy, train_cfg, cfg) -> dict:
     rows = []
     for text in cfg.dynamics:
-        r = vg.evaluate_velocity_grid(
+        r = evaluate_velocity_grid(
             policy,
             train_cfg,
             envs_per_command=cfg.envs_per_command,
@@ -53,7 +32,7 @@ def evaluate_dynamics(policy, train_cfg, cfg) -> dict:
             settle_s=cfg.settle_s,
             num_threads=cfg.num_threads,
             seed=cfg.seed,
-            commands=vg.velocity_grid(train_cfg, cfg.command_scale),
+            commands=velocity_grid(train_cfg, cfg.command_scale),
             randomization=row_randomization(text) or RandomizationCfg(),
         )
         rows.append({"row": text, **r["summary"], "commands": r["rows"]})
