@@ -183,3 +183,36 @@ def test_the_death_wall_is_drawn_behind_the_robot_across_its_direction_and_close
     closed = 0.1 * 24 * env.step_dt - (along[-1] - along[0])
     assert 0 < behind[-1] < behind[0] and math.isclose(behind[0] - behind[-1], closed, abs_tol=1e-4)
     assert "/world/env0/death_wall" in {c.entity_path for c in RrdReader(tmp_path / "w.rrd").stream()}
+
+
+def test_the_heading_penalty_is_zero_on_the_episodes_start_heading_and_the_squared_wrapped_yaw_off_it():
+    from locomotion.terms.rewards import heading_in_episode_frame
+
+    yaw = torch.tensor([0.5, 0.5 + 0.3, 0.5 - 0.3, 0.5 + math.pi - 0.1])
+    env = SimpleNamespace(state=SimpleNamespace(base_quat_w=_quat(yaw)),
+                          command=SimpleNamespace(frame_yaw_rad=torch.full((4,), 0.5)))
+    # off by pi - 0.1 is 0.1 short of turning round: the error wraps to pi - 0.1, not beyond
+    torch.testing.assert_close(heading_in_episode_frame(env), torch.tensor([0.0, 0.09, 0.09, (math.pi - 0.1) ** 2]))
+
+
+def test_the_direction_recipe_walks_in_place_on_alternating_tripods_at_zero_action():
+    from locomotion.env import LocomotionEnv
+    from locomotion.eval.velocity_grid import tripod_steps
+    from locomotion.schemas import make_train_cfg
+
+    cfg = make_train_cfg(["+experiment=hexapod_directions", "num_envs=2", "sim.num_threads=1"])
+    env = LocomotionEnv(cfg)
+    assert env.num_actions == 6 * 4  # a frequency offset and a 3-D foot residual per leg
+    contact, alternating, steps = torch.zeros(2, 6), 0, 0
+    for k in range(150):  # 3 s: 7.5 gait cycles at 2.5 Hz
+        _, _, done, _ = env.step(torch.zeros(2, env.num_actions))
+        assert not done.any()
+        if k >= 25:
+            contact += env.state.foot_contact.float()
+            a, _ = tripod_steps(env.state.foot_contact)
+            alternating += int(a.sum())
+            steps += 2
+    fraction = contact / (150 - 25)
+    assert torch.all((fraction > 0.3) & (fraction < 0.8)), fraction  # every leg steps (#24's gait bound)
+    assert alternating / steps > 0.8  # one tripod stands while the other swings
+    assert env.state.base_pos_w[:, 2].min() > 0.06  # the body is carried, not dragged

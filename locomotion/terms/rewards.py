@@ -184,6 +184,13 @@ def yaw_rotation(env) -> torch.Tensor:
     return env.state.base_ang_vel_b[:, 2].abs()
 
 
+def heading_in_episode_frame(env) -> torch.Tensor:
+    """Squared yaw against the direction commands' episode frame (rad^2), a penalty weight: holds the heading
+    a direction bit is walked in (yaw_rotation only slows a turn; this undoes the drift)."""
+    yaw = lm.wrap_to_pi(lm.yaw_from_quat(env.state.base_quat_w) - env.command.frame_yaw_rad)
+    return torch.square(yaw)
+
+
 def mechanical_power(env) -> torch.Tensor:
     """Seed 003's R3 as a rate: sum_i |omega_i tau_i| (W); weight x dt makes it the energy per step."""
     return (env.state.joint_vel * env.state.joint_torque).abs().sum(1)
@@ -283,6 +290,7 @@ TERMS = {
         direction_progress,
         direction_sideways,
         yaw_rotation,
+        heading_in_episode_frame,
         mechanical_power,
         goal_progress,
         lin_vel_x_error,
