@@ -5,7 +5,8 @@ and env-steps (<out>_steps.png).
     .venv/bin/python benchmarks/direction_curves.py out.png LABEL=RUN_DIR [LABEL=RUN_DIR ...]
 
 Each RUN_DIR is a run of a direction-bits task with eval_directions.json beside its checkpoints. The curves'
-common measure is the velocity error to the bit's command (every env, every step: episodes of any length).
+common measure is the velocity error to the bit's command (every env, every step: episodes of any length); the
+table's "training error" is its mean over the last 10 iterations (the stochastic policy).
 """
 import json
 import sys
@@ -24,12 +25,14 @@ PANELS = [
 def rows(label: str, run: Path) -> list[str]:
     m = read_metrics(run)
     ev = json.loads((run / "eval_directions.json").read_text())
+    err = [v for v in m["Metrics/lin_vel_error_m_s"] if v == v][-10:]  # SAC logs it only when episodes end
+    train_err = sum(err) / len(err) if err else float("nan")
     out = []
     for r in ev["rows"]:
         contact = " ".join(f"{c:.2f}" for c in r["contact_fraction"])
         out.append(
             f"| {label} | {r['direction']} | {int(m['iteration'][-1])} | {int(m['env_steps'][-1]):,} "
-            f"| {m['wall_time_s'][-1] / 60:.1f} | {100 * r['success_rate']:.1f} % | {100 * r['fall_rate']:.1f} % "
+            f"| {m['wall_time_s'][-1] / 60:.1f} | {train_err:.3f} | {100 * r['success_rate']:.1f} % | {100 * r['fall_rate']:.1f} % "
             f"| {r['progress_m']:.2f} | {r['heading_drift_deg']:.1f} | {contact} | {r['tripod_index']:.2f} "
             f"| {r['envs']} |"
         )
@@ -46,9 +49,9 @@ def main(argv) -> int:
             print(f"error: {label}={d}: no eval_directions.json (run `evaluate checkpoint=... scenario=directions`)",
                   file=sys.stderr)
             return 2
-    print("| run | bit | iterations | env-steps | train min | success | falls | progress in 20 s (m) "
+    print("| run | bit | iterations | env-steps | train min | training error (m/s) | success | falls | progress in 20 s (m) "
           "| heading drift (deg) | contact fraction L1 L2 L3 R1 R2 R3 | tripod index | envs |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for label, d in runs:
         print("\n".join(rows(label, d)))
     labels, dirs = [label for label, _ in runs], [str(d) for _, d in runs]

@@ -72,6 +72,8 @@ def test_adapter_hands_sb3_the_true_last_observation_and_time_out_flags():
         obs, _, dones, infos = venv.step(zeros)
     assert dones[[0, 1, 2, 4, 5, 6, 7]].all() and all(infos[i]["TimeLimit.truncated"] is True for i in (0, 7))
     assert len(venv.returns) == 8 and len(venv.episode_logs) == 2
+    # the tracking errors are every step's, not only those where episodes ended (a long episode would hide them)
+    assert len(venv.step_metrics) == env.max_episode_length and "Metrics/lin_vel_error_m_s" in venv.step_metrics[-1]
 
 
 @pytest.fixture(scope="module")

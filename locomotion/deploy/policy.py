@@ -12,6 +12,7 @@ from locomotion.errors import ConfigError
 METADATA_KEY = "locomotion_policy"  # learn/export.py writes it (this module must not import that one)
 FORMAT = "locomotion-policy/1"
 REQUIRED = ("observation", "action", "robot", "physics", "policy")
+JOINT_SPACE_ACTIONS = ("joint_position", "torque")  # one action per joint
 
 
 def _read_metadata(path: Path, session, key: str) -> dict:
@@ -89,10 +90,11 @@ class OnnxPolicy:
         dims = sum(int(t["dim"]) for t in m["observation"]["terms"])
         if d_obs != m["observation"]["dim"] or dims != d_obs:
             raise ConfigError(key, f"{self.path}: model takes {d_obs} observations, its metadata lists {dims}")
-        if d_act != m["action"]["dim"] or d_act != len(m["robot"]["joint_names"]):
-            raise ConfigError(
-                key, f"{self.path}: model gives {d_act} actions, metadata has {len(m['robot']['joint_names'])} joints"
-            )
+        if d_act != m["action"]["dim"]:
+            raise ConfigError(key, f"{self.path}: model gives {d_act} actions, its metadata says {m['action']['dim']}")
+        joints = len(m["robot"]["joint_names"])
+        if m["action"]["kind"] in JOINT_SPACE_ACTIONS and d_act != joints:  # others (cpg, task space) map to joints
+            raise ConfigError(key, f"{self.path}: model gives {d_act} actions, metadata has {joints} joints")
 
     def start(self, num_robots: int) -> None:
         """Each state input at its starting value for num_robots robots (a GRU's zeros, RMA's z and age)."""

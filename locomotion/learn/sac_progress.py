@@ -87,8 +87,9 @@ class Progress(BaseCallback):
         v, n = self.venv, self.env.num_envs
         ret = float(np.mean(v.returns)) if v.returns else float("nan")
         eplen = float(np.mean(v.lengths)) if v.lengths else float("nan")
-        extras = _mean_logs(v.episode_logs)
+        extras = {**_mean_logs(v.episode_logs), **_mean_logs(v.step_metrics)}  # errors: every step, as PPO's
         v.episode_logs.clear()
+        v.step_metrics.clear()
         losses = {
             k.split("/", 1)[1]: float(x) for k, x in self.model_.logger.name_to_value.items() if k.startswith("train/")
         }

@@ -37,6 +37,7 @@ class Sb3VecEnv(VecEnv):
         self.returns: deque[float] = deque(maxlen=LAST_EPISODES)
         self.lengths: deque[int] = deque(maxlen=LAST_EPISODES)
         self.episode_logs: list[dict] = []  # the env's extras["log"] of the steps where episodes ended
+        self.step_metrics: list[dict] = []  # its Metrics/* (tracking errors over all envs) of every step
 
     def reset(self) -> np.ndarray:
         self.env.reset_all()
@@ -60,6 +61,7 @@ class Sb3VecEnv(VecEnv):
         return obs["policy"].numpy(), reward.numpy(), dones.numpy(), infos
 
     def _count(self, reward: torch.Tensor, dones: torch.Tensor, extras: dict) -> None:
+        self.step_metrics.append({k: v for k, v in extras["log"].items() if k.startswith("Metrics/")})
         self._ret += reward.double()
         self._len += 1
         ids = torch.nonzero(dones).flatten()
