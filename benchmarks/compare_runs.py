@@ -12,7 +12,7 @@ import math
 import sys
 from pathlib import Path
 
-from locomotion.learn.plots import plot_runs, read_metrics
+from locomotion.learn.plots import compare_runs_main, read_metrics
 
 
 def row(label: str, run: Path) -> str:
@@ -28,28 +28,13 @@ def row(label: str, run: Path) -> str:
             f"| {100 * s['fall_rate']:.1f} % | {torque:.2f} | {cot:.2f} | {air} |")
 
 
+HEADER = ["run", "iterations", "env-steps", "train min", "final return", "lin err (m/s)", "yaw err (rad/s)", "falls",
+          "mean abs torque (N m)", "CoT, slow forward", "air-time fraction, slow forward"]
+
+
 def main(argv) -> int:
-    if len(argv) < 2 or any("=" not in a for a in argv[1:]):
-        print(__doc__)
-        return 2
-    out, specs = argv[0], [a.split("=", 1) for a in argv[1:]]
-    runs = [(label, Path(d)) for label, d in specs]
-    for label, d in runs:
-        if not (d / "eval_velocity_grid.json").is_file():
-            print(f"error: {label}={d}: no eval_velocity_grid.json (run `evaluate checkpoint=...` first)",
-                  file=sys.stderr)
-            return 2
-    print("| run | iterations | env-steps | train min | final return | lin err (m/s) | yaw err (rad/s) | falls "
-          "| mean abs torque (N m) | CoT, slow forward | air-time fraction, slow forward |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
-    for label, d in runs:
-        print(row(label, d))
-    labels = [label for label, _ in runs]
-    plot_runs([str(d) for _, d in runs], out, labels=labels, x="env_steps")
-    wall = str(Path(out).with_name(Path(out).stem + "_wall.png"))
-    plot_runs([str(d) for _, d in runs], wall, labels=labels, x="wall_time_s")
-    print(out, wall)
-    return 0
+    return compare_runs_main(argv, __doc__, eval_json="eval_velocity_grid.json", evaluate_hint="",
+                             header=HEADER, rows=lambda label, d: [row(label, d)])
 
 
 if __name__ == "__main__":

@@ -12,7 +12,7 @@ import json
 import sys
 from pathlib import Path
 
-from locomotion.learn.plots import plot_runs, read_metrics
+from locomotion.learn.plots import compare_runs_main, read_metrics
 
 PANELS = [
     ("Metrics/lin_vel_error_m_s", "error to the bit's velocity (m/s)"),
@@ -39,27 +39,14 @@ def rows(label: str, run: Path) -> list[str]:
     return out
 
 
+HEADER = ["run", "bit", "iterations", "env-steps", "train min", "training error (m/s)", "success", "falls",
+          "progress in 20 s (m)", "heading drift (deg)", "contact fraction L1 L2 L3 R1 R2 R3", "tripod index", "envs"]
+
+
 def main(argv) -> int:
-    if len(argv) < 2 or any("=" not in a for a in argv[1:]):
-        print(__doc__)
-        return 2
-    out, runs = argv[0], [(label, Path(d)) for label, d in (a.split("=", 1) for a in argv[1:])]
-    for label, d in runs:
-        if not (d / "eval_directions.json").is_file():
-            print(f"error: {label}={d}: no eval_directions.json (run `evaluate checkpoint=... scenario=directions`)",
-                  file=sys.stderr)
-            return 2
-    print("| run | bit | iterations | env-steps | train min | training error (m/s) | success | falls | progress in 20 s (m) "
-          "| heading drift (deg) | contact fraction L1 L2 L3 R1 R2 R3 | tripod index | envs |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
-    for label, d in runs:
-        print("\n".join(rows(label, d)))
-    labels, dirs = [label for label, _ in runs], [str(d) for _, d in runs]
-    plot_runs(dirs, out, labels=labels, x="wall_time_s", panels=PANELS)
-    steps = str(Path(out).with_name(Path(out).stem + "_steps.png"))
-    plot_runs(dirs, steps, labels=labels, x="env_steps", panels=PANELS)
-    print(out, steps)
-    return 0
+    return compare_runs_main(argv, __doc__, eval_json="eval_directions.json", evaluate_hint=" scenario=directions",
+                             header=HEADER, rows=rows, panels=PANELS,
+                             plots=(("wall_time_s", ""), ("env_steps", "_steps")))
 
 
 if __name__ == "__main__":

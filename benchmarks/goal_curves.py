@@ -10,7 +10,7 @@ import math
 import sys
 from pathlib import Path
 
-from locomotion.learn.plots import plot_runs, read_metrics
+from locomotion.learn.plots import compare_runs_main, read_metrics
 
 PANELS = [
     ("mean_return", "mean return"),
@@ -36,26 +36,13 @@ def rows(label: str, run: Path) -> list[str]:
     return out
 
 
+HEADER = ["run", "terrain", "iterations", "env-steps", "train min", "success", "falls", "time to goal (s)",
+          "path / straight", "mean abs pitch (deg)", "air-time fraction per foot", "envs"]
+
+
 def main(argv) -> int:
-    if len(argv) < 2 or any("=" not in a for a in argv[1:]):
-        print(__doc__)
-        return 2
-    out, runs = argv[0], [(label, Path(d)) for label, d in (a.split("=", 1) for a in argv[1:])]
-    for label, d in runs:
-        if not (d / "eval_goal.json").is_file():
-            print(f"error: {label}={d}: no eval_goal.json (run `evaluate checkpoint=... scenario=goal`)", file=sys.stderr)
-            return 2
-    print("| run | terrain | iterations | env-steps | train min | success | falls | time to goal (s) | path / straight "
-          "| mean abs pitch (deg) | air-time fraction per foot | envs |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
-    for label, d in runs:
-        print("\n".join(rows(label, d)))
-    labels, dirs = [label for label, _ in runs], [str(d) for _, d in runs]
-    plot_runs(dirs, out, labels=labels, x="env_steps", panels=PANELS)
-    wall = str(Path(out).with_name(Path(out).stem + "_wall.png"))
-    plot_runs(dirs, wall, labels=labels, x="wall_time_s", panels=PANELS)
-    print(out, wall)
-    return 0
+    return compare_runs_main(argv, __doc__, eval_json="eval_goal.json", evaluate_hint=" scenario=goal",
+                             header=HEADER, rows=rows, panels=PANELS)
 
 
 if __name__ == "__main__":

@@ -40,6 +40,11 @@ def wrap_to_pi(angle: torch.Tensor) -> torch.Tensor:
     return torch.remainder(angle + torch.pi, 2 * torch.pi) - torch.pi
 
 
+def yaw_in_frame(q_wxyz: torch.Tensor, frame_yaw_rad: torch.Tensor) -> torch.Tensor:
+    """The yaw of q against a frame turned frame_yaw_rad about z, in [-pi, pi) (rad)."""
+    return wrap_to_pi(yaw_from_quat(q_wxyz) - frame_yaw_rad)
+
+
 def uniform(lo_hi, shape, gen: torch.Generator) -> torch.Tensor:
     """Samples uniform in [lo, hi] (lo_hi a pair) of the given shape (an int or a tuple), from gen."""
     lo, hi = float(lo_hi[0]), float(lo_hi[1])

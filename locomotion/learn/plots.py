@@ -57,6 +57,41 @@ def plot_runs(
     return out
 
 
+def compare_runs_main(
+    argv,
+    doc: str,
+    *,
+    eval_json: str,
+    evaluate_hint: str,
+    header: list[str],
+    rows,
+    panels=RUN_PANELS,
+    plots=(("env_steps", ""), ("wall_time_s", "_wall")),
+) -> int:
+    """The benchmarks' side-by-side command: `out.png LABEL=RUN_DIR ...` -> a Markdown table (header's columns,
+    then rows(label, run_dir) -> list of lines for each run) and one PNG per (x column, file-name suffix) of
+    plots. Every RUN_DIR must hold eval_json (made by `evaluate ... evaluate_hint`). Returns the exit code."""
+    if len(argv) < 2 or any("=" not in a for a in argv[1:]):
+        print(doc)
+        return 2
+    out, runs = argv[0], [(label, Path(d)) for label, d in (a.split("=", 1) for a in argv[1:])]
+    for label, d in runs:
+        if not (d / eval_json).is_file():
+            print(f"error: {label}={d}: no {eval_json} (run `evaluate checkpoint=...{evaluate_hint}`)", file=sys.stderr)
+            return 2
+    print("| " + " | ".join(header) + " |")
+    print("|" + "---|" * len(header))
+    for label, d in runs:
+        print("\n".join(rows(label, d)))
+    labels, dirs = [label for label, _ in runs], [str(d) for _, d in runs]
+    pngs = []
+    for x, suffix in plots:
+        pngs.append(str(Path(out).with_name(Path(out).stem + suffix + Path(out).suffix)))
+        plot_runs(dirs, pngs[-1], labels=labels, x=x, panels=panels)
+    print(*pngs)
+    return 0
+
+
 def plot_terms(run_dir: str | Path, out_png: str | Path) -> Path:
     """Each reward term's per-second episode contribution, and terrain levels if any."""
     import matplotlib

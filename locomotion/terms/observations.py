@@ -135,7 +135,7 @@ def direction_bits(env) -> torch.Tensor:
 
 def yaw_in_episode_frame(env) -> torch.Tensor:
     """The base's yaw against the direction commands' episode frame (rad): seed 003's yaw (its world x axis)."""
-    return lm.wrap_to_pi(lm.yaw_from_quat(env.state.base_quat_w) - env.command.frame_yaw_rad).unsqueeze(-1)
+    return lm.yaw_in_frame(env.state.base_quat_w, env.command.frame_yaw_rad).unsqueeze(-1)
 
 
 def _goal(env):

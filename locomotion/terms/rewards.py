@@ -187,8 +187,7 @@ def yaw_rotation(env) -> torch.Tensor:
 def heading_in_episode_frame(env) -> torch.Tensor:
     """Squared yaw against the direction commands' episode frame (rad^2), a penalty weight: holds the heading
     a direction bit is walked in (yaw_rotation only slows a turn; this undoes the drift)."""
-    yaw = lm.wrap_to_pi(lm.yaw_from_quat(env.state.base_quat_w) - env.command.frame_yaw_rad)
-    return torch.square(yaw)
+    return torch.square(lm.yaw_in_frame(env.state.base_quat_w, env.command.frame_yaw_rad))
 
 
 def mechanical_power(env) -> torch.Tensor:
