@@ -136,3 +136,22 @@ def test_cpg_trots_diagonal_pairs_and_lifts_the_swing_feet():
     swing = torch.sin(term.phase[0]) > 0
     lift = term.target_b[0, :, 2] - term.home_b[:, 2]
     assert torch.all(lift[swing] > 0) and torch.all(lift[~swing] == 0)
+
+
+def test_cpg_without_frequency_offsets_locks_the_phases_and_takes_residuals_only():
+    cfg = make_env_cfg(robot="go1", num_envs=2, **{"sim.num_threads": 1, "task.actions.kind": "cpg",
+                                                    "task.actions.max_frequency_offset_hz": 0.0})
+    env = LocomotionEnv(cfg)
+    assert env.num_actions == 12  # 3 foot residuals per leg, no frequency offsets
+    term = env.action_term
+    p0 = term.phase.clone()
+    action = torch.ones(2, 12)
+    action[1] = -1.0
+    env.step(action)
+    advance = torch.remainder(term.phase - p0, 2 * math.pi)
+    assert torch.allclose(advance, torch.full((2, 4), 2 * math.pi * 2.0 * env.step_dt), atol=1e-5)  # whatever a is
+    stance = torch.sin(term.phase) <= 0
+    shift = term.target_b - term.home_b
+    for env_id, sign in ((0, 1.0), (1, -1.0)):
+        legs = stance[env_id]
+        assert torch.allclose(shift[env_id, legs], torch.full_like(shift[env_id, legs], sign * term.residual_m))

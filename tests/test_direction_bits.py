@@ -202,7 +202,7 @@ def test_the_direction_recipe_walks_in_place_on_alternating_tripods_at_zero_acti
 
     cfg = make_train_cfg(["+experiment=hexapod_directions", "num_envs=2", "sim.num_threads=1"])
     env = LocomotionEnv(cfg)
-    assert env.num_actions == 6 * 4  # a frequency offset and a 3-D foot residual per leg
+    assert env.num_actions == 6 * 3  # a 3-D foot residual per leg (phases locked)
     contact, alternating, steps = torch.zeros(2, 6), 0, 0
     for k in range(150):  # 3 s: 7.5 gait cycles at 2.5 Hz
         _, _, done, _ = env.step(torch.zeros(2, env.num_actions))

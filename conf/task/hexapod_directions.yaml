@@ -22,7 +22,9 @@ commands:
 actions:
   kind: cpg
   base_frequency_hz: 2.5       # stance 0.2 s: 4 cm of travel at 0.2 m/s
-  max_frequency_offset_hz: 0.5  # with 1 Hz and 4 cm residuals random actions tipped the body onto the ground
+  max_frequency_offset_hz: 0.0  # phases locked: the tripods alternate by construction (with +-0.5 Hz per leg
+                                #   the policy pulled them apart, tripod index 0.01-0.48, and one leg of
+                                #   three seeds stood at 0.18 contact); the action is the foot residuals
   swing_height_m: 0.03
   residual_scale_m: 0.025
 observations:

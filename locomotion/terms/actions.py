@@ -273,16 +273,18 @@ class CPGAction(TaskSpaceIKAction):
     """A central pattern generator (seed 004 Table 4.1, after Lee et al. 2020 and Miki et al. 2022).
     Each leg's phase advances at base_frequency_hz + max_frequency_offset_hz * a_f; during the first half of
     a cycle the foot follows a swing arc of swing_height_m above its homing position, during the second it
-    stays down. a = [L frequency offsets, 3 L foot residuals * residual_scale_m]; the sum goes through IK."""
+    stays down. a = [L frequency offsets, 3 L foot residuals * residual_scale_m]; the sum goes through IK.
+    With max_frequency_offset_hz = 0 the phases are locked (a fixed trot or tripod) and a is the residuals only."""
 
     def __init__(self, cfg: ActionCfg, *, info: RobotInfo, num_envs: int, robot_cfg: RobotCfg, model, step_dt: float):
         super().__init__(cfg, info=info, num_envs=num_envs, robot_cfg=robot_cfg, model=model)
         L = self.kin.num_legs
-        self.dim = 4 * L
-        self.action = torch.zeros(num_envs, self.dim)
-        self.last_action = torch.zeros(num_envs, self.dim)
         self.step_dt = step_dt
         self.f0, self.df = cfg.base_frequency_hz, cfg.max_frequency_offset_hz
+        self.num_freq = L if self.df > 0 else 0
+        self.dim = self.num_freq + 3 * L
+        self.action = torch.zeros(num_envs, self.dim)
+        self.last_action = torch.zeros(num_envs, self.dim)
         self.swing_m, self.residual_m = cfg.swing_height_m, cfg.residual_scale_m
         # a trot for 4 legs (diagonal pairs in phase), a tripod for 6 (alternate legs in phase)
         self.phase0 = torch.tensor([math.pi * ((leg + (leg // 2 if L == 4 else 0)) % 2) for leg in range(L)])
@@ -291,11 +293,11 @@ class CPGAction(TaskSpaceIKAction):
     def process(self, action: torch.Tensor) -> None:
         self.last_action = self.action
         self.action = torch.clamp(action.detach().float(), -1.0, 1.0)
-        L = self.kin.num_legs
-        freq = self.f0 + self.df * self.action[:, :L]
+        L, F = self.kin.num_legs, self.num_freq
+        freq = self.f0 + self.df * self.action[:, :F] if F else torch.full_like(self.phase, self.f0)
         self.phase = torch.remainder(self.phase + 2 * math.pi * freq * self.step_dt, 2 * math.pi)
         lift = self.swing_m * torch.clamp(torch.sin(self.phase), min=0.0)  # swing in [0, pi), stance after
-        target = self.home_b + self.residual_m * self.action[:, L:].view(-1, L, 3)
+        target = self.home_b + self.residual_m * self.action[:, F:].view(-1, L, 3)
         target[..., 2] += lift
         self.target_b = target
         self.q_target = self.kin.inverse(target, self.q_target, iterations=self.iterations, limits=self.limits)
