@@ -156,3 +156,40 @@ def test_the_dynamics_scenario_holds_one_parameter_per_row_and_refuses_bad_rows(
         episode_length_s=2.0, num_threads=1, output_json="/dev/null",
     )
     assert [r["row"] for r in result["rows"]] == ["nominal", "friction=0.1"]
+
+
+def test_a_blind_dagger_student_learns_from_the_phase1_teacher_through_its_encoder(phase1, tmp_path):
+    from locomotion.learn.distill import build, distill, validate_distill
+    from locomotion.learn.policy import load_checkpoint
+    from locomotion.learn.ppo import checkpoint_train_cfg
+    from locomotion.envcfg import to_typed
+    from locomotion.errors import ConfigError
+    from locomotion.schemas import compose
+    from omegaconf import open_dict
+
+    args = [f"teacher={phase1}", "student_obs=proprio", "num_envs=8", "num_threads=1", "torch_threads=1",
+            "algo.num_steps_per_env=8", "algo.num_learning_epochs=1", "algo.gradient_length=4", "max_time_min=null",
+            "max_iterations=2", "save_interval=1", "export=false"]
+    cfg = compose("distill", args)
+    validate_distill(cfg)
+    bad = cfg.copy()
+    with open_dict(bad):
+        bad.observations["env_params"] = cfg.observations.reconstruction
+    with pytest.raises(ConfigError, match=r"^observations\.env_params: comes from the teacher's run"):
+        validate_distill(bad)
+    run = tmp_path / "student"
+    run.mkdir()
+    distill(cfg, run)
+    rows = (run / "metrics.csv").read_text().splitlines()
+    assert len(rows) == 3 and "privileged" in rows[0]
+
+    # the teacher acting in distillation is phase 1's policy with its encoder: the same actions from the same obs
+    policy, _ = load_checkpoint(phase1)
+    env, runner = build(to_typed(cfg), to_typed(checkpoint_train_cfg(str(phase1), "teacher")))
+    runner.load(str(phase1), load_cfg={"teacher": True, "iteration": False})
+    obs = env.get_observations()
+    assert "env_params" in obs.keys() and obs["policy"].shape[1] > obs["teacher"].shape[1]  # + the history
+    expect = policy(TensorDict({"policy": obs["teacher"], "env_params": obs["env_params"]}, batch_size=[8]))
+    with torch.no_grad():
+        got = runner.alg.teacher(obs)
+    torch.testing.assert_close(got, expect)

@@ -73,7 +73,7 @@ class DistillAlgoCfg:
 class DistillCfg:
     teacher: str = MISSING  # a train run's checkpoint; robot, terrain, task and randomization come from its run
     observations: dict[str, ObsGroupCfg] = field(default_factory=dict)  # policy (the student), teacher, reconstruction
-    heights_term: str = "height_scan_feet"  # the reconstruction group's term that holds the clean heights
+    heights_term: str | None = "height_scan_feet"  # the reconstruction group's term of clean heights (null: none)
     student: StudentCfg = field(default_factory=StudentCfg)
     algo: DistillAlgoCfg = field(default_factory=DistillAlgoCfg)
     noise_scale_start: float = bounded(0.0, PROBABILITY)  # height-noise curriculum: scale from this ...
@@ -102,7 +102,7 @@ def validate_distill(cfg) -> None:
     if not teacher or "task" not in teacher:
         raise ConfigError("teacher", f"{cfg.teacher} carries no training config (not a `train` checkpoint?)")
     observations.validate(cfg.observations, "observations", required=STUDENT_GROUPS)
-    if cfg.heights_term not in cfg.observations.reconstruction.terms:
+    if cfg.heights_term is not None and cfg.heights_term not in cfg.observations.reconstruction.terms:
         raise ConfigError("heights_term", f"{cfg.heights_term!r} is not a term of observations.reconstruction")
     observations.check_same_layout(
         "observations.teacher",
@@ -110,6 +110,12 @@ def validate_distill(cfg) -> None:
         teacher["task"]["observations"]["policy"],
         whose="the teacher's policy",
     )
+    encoder = (teacher.get("algo") or {}).get("env_encoder")
+    if encoder and encoder["group"] in cfg.observations:
+        raise ConfigError(
+            f"observations.{encoder['group']}",
+            "comes from the teacher's run (its env encoder reads it): remove it from the distill config",
+        )
     a = cfg.algo
     if (a.num_steps_per_env * a.num_learning_epochs) % a.gradient_length:
         raise ConfigError(
@@ -133,12 +139,17 @@ def student_env_cfg(dcfg: DistillCfg, teacher_cfg: TrainCfg) -> TrainCfg:
     cfg = copy.deepcopy(teacher_cfg)
     cfg.num_envs, cfg.seed, cfg.sim.num_threads = dcfg.num_envs, dcfg.seed, dcfg.num_threads
     cfg.task.observations = copy.deepcopy(dcfg.observations)  # replaces the teacher's groups (same schema)
+    encoder = teacher_cfg.algo.env_encoder
+    if encoder is not None:  # an RMA phase-1 teacher also reads mu through its encoder
+        cfg.task.observations[encoder.group] = copy.deepcopy(teacher_cfg.task.observations[encoder.group])
     return cfg
 
 
 def rsl_rl_distill_cfg(dcfg: DistillCfg, teacher_cfg: TrainCfg, env) -> dict:
     st, a = dcfg.student, dcfg.algo
-    sl = env.obs_manager.term_slices("reconstruction")[dcfg.heights_term]
+    sl = env.obs_manager.term_slices("reconstruction")[dcfg.heights_term] if dcfg.heights_term else slice(0, 0)
+    encoder = teacher_cfg.algo.env_encoder
+    teacher_groups = ["teacher"] + ([encoder.group] if encoder is not None else [])
     student = {
         "class_name": "locomotion.learn.student:" + ("BeliefStudent" if st.recurrent else "BeliefStudentMLP"),
         "hidden_dims": list(st.hidden_dims),
@@ -153,7 +164,7 @@ def rsl_rl_distill_cfg(dcfg: DistillCfg, teacher_cfg: TrainCfg, env) -> dict:
     return {
         "num_steps_per_env": a.num_steps_per_env,
         "save_interval": dcfg.save_interval,
-        "obs_groups": {"student": ["policy"], "teacher": ["teacher"]},
+        "obs_groups": {"student": ["policy"], "teacher": teacher_groups},
         "algorithm": {
             "class_name": "locomotion.learn.student:BeliefDistillation",
             "num_learning_epochs": a.num_learning_epochs,
