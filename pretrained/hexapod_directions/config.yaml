@@ -145,7 +145,7 @@ task:
     cartesian_gravity_compensation: false
     ik_iterations: 6
     base_frequency_hz: 2.5
-    max_frequency_offset_hz: 0.5
+    max_frequency_offset_hz: 0.0
     swing_height_m: 0.03
     residual_scale_m: 0.025
   observations:
