@@ -193,3 +193,13 @@ def test_a_blind_dagger_student_learns_from_the_phase1_teacher_through_its_encod
     with torch.no_grad():
         got = runner.alg.teacher(obs)
     torch.testing.assert_close(got, expect)
+
+
+def test_the_rma_policy_evaluates_over_several_dynamics_rows(phase2):
+    from locomotion.eval import evaluate_checkpoint
+
+    result = evaluate_checkpoint(
+        phase2 / "model_5.pt", scenario="dynamics", dynamics=["nominal", "friction=0.1"], envs_per_command=1,
+        episode_length_s=1.0, num_threads=1, output_json="/dev/null",
+    )  # the policy's held z is reset between rows (it was made in inference mode)
+    assert [r["row"] for r in result["rows"]] == ["nominal", "friction=0.1"]

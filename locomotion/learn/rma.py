@@ -178,8 +178,8 @@ class AdaptedActor(_LatentActor):
         """An env that starts over runs phi at its next step."""
         if not self.holding or self.age is None:
             return
-        if dones is None:
-            self.age[:] = self.every_k_steps
+        if dones is None:  # every env: drop the state, the next step makes it anew (also outside inference mode)
+            self.z_held = self.age = None
         else:
             self.age[dones.to(torch.bool).view(-1)] = self.every_k_steps
 
