@@ -45,6 +45,11 @@ def evaluate_checkpoint(checkpoint, cfg: EvaluateCfg | None = None, **settings) 
 
         result = dynamics.evaluate_dynamics(policy, train_cfg, cfg)
         table = dynamics.format_table(result)
+    elif cfg.scenario == "episodes":
+        from locomotion.eval import episodes
+
+        result = episodes.evaluate_episodes(policy, train_cfg, cfg)
+        table = episodes.format_table(result)
     else:
         result = scenarios.evaluate_scenario(policy, train_cfg, cfg.scenario, cfg=cfg)
         table = goal.format_table(result) if cfg.scenario == "goal" else scenarios.format_table(result)

@@ -98,6 +98,7 @@ SCENARIOS = (
     "goal",
     "dynamics",
     "directions",
+    "episodes",
 )
 GOAL_TERRAINS = ("flat", "pyramid_stairs", "discrete_blocks")
 _ROW_BOUNDS = {
