@@ -106,6 +106,21 @@ def test_torque_action_commands_the_motors_directly():
     assert tau[0, 0] == 0.0
 
 
+def test_joint_range_action_spans_each_joints_range_and_tracks_the_target():
+    """a = -1 / 0 / +1 ask for the lower end / middle / upper end of each joint's range (not the homing pose)."""
+    cfg = make_env_cfg(robot="a1", num_envs=3, **{"sim.num_threads": 1, "task.actions.kind": "joint_range"})
+    env = LocomotionEnv(cfg)
+    lim = torch.as_tensor(env.info.joint_limits, dtype=torch.float32)
+    a = torch.stack([-torch.ones(12), torch.zeros(12), 2 * torch.ones(12)])  # the last is clipped to +1
+    env.action_term.process(a)
+    assert torch.allclose(env.action_term.target, torch.stack([lim[:, 0], lim.mean(1), lim[:, 1]]), atol=1e-6)
+    low, high = env.action_term.bounds()
+    assert low.tolist() == [-1.0] * 12 and high.tolist() == [1.0] * 12
+    env.step(a)  # the targets reach the position actuators
+    ctrl = env.sim.ctrl[:, env.action_term.actuator_ids]
+    assert torch.allclose(ctrl.float(), torch.stack([lim[:, 0], lim.mean(1), lim[:, 1]]), atol=1e-6)
+
+
 def test_task_space_robot_stands_on_its_box_centre_springs():
     """a = 0 puts every foot target at the box centre, 0.24 m below the thigh joint. The four Cartesian springs
     (Kp = 500 N/m) then carry the body: base height = 0.24 + foot radius - m g / (4 Kp)."""

@@ -12,7 +12,7 @@ from locomotion.errors import ConfigError
 METADATA_KEY = "locomotion_policy"  # learn/export.py writes it (this module must not import that one)
 FORMAT = "locomotion-policy/1"
 REQUIRED = ("observation", "action", "robot", "physics", "policy")
-JOINT_SPACE_ACTIONS = ("joint_position", "torque")  # one action per joint
+JOINT_SPACE_ACTIONS = ("joint_position", "joint_range", "torque")  # one action per joint
 
 
 def _read_metadata(path: Path, session, key: str) -> dict:

@@ -1,6 +1,8 @@
 """Action terms: a policy output (N, A) becomes what the sim's actuators get (`task.actions.kind`).
 
   joint_position  residual joint targets around the homing pose, MuJoCo's position actuators track them
+  joint_range     joint targets spanning each joint's range: a in [-1, 1] maps onto [lower, upper] (the
+                  joint-space analogue of task_space's foot box: no stance bias)
   torque          joint torques, effort_limit * clip(a, -1, 1) (seed 001's first joint-space baseline)
   task_space      foot positions in per-leg boxes of the leg frame, tracked by Cartesian PD
                   tau = J^T (Kp (p_d - p) - Kd v) at the physics rate (seed 001 section 3.1)
@@ -34,7 +36,7 @@ from locomotion.sim import BatchSim, merge_faults
 
 @dataclass
 class ActionCfg:
-    kind: str = "joint_position"  # joint_position, torque, task_space, task_space_ik, cpg (ACTIONS below)
+    kind: str = "joint_position"  # joint_position, joint_range, torque, task_space, task_space_ik, cpg (ACTIONS below)
     scale: float | None = bounded(None, POSITIVE)  # joint_position: rad per unit action; None: the robot's action_scale
     clip: float = bounded(100.0, POSITIVE)
     cartesian_kp: float = bounded(500.0, POSITIVE)  # task_space: N/m (seed 001)
@@ -127,6 +129,26 @@ class JointPositionAction(ActionTerm):
         self.action[ids] = 0.0
         self.last_action[ids] = 0.0
         self.target[ids] = self.default
+
+
+class JointRangeAction(JointPositionAction):
+    """target = centre + half_range * clip(a, -1, 1) of each joint's range: a = 0 is the middle of every range,
+    not the homing pose (seed 001 does not say how its joint targets are scaled; this is the unbiased choice)."""
+
+    bounds = ActionTerm.bounds  # +-1: the joint ranges
+
+    def __init__(self, cfg: ActionCfg, *, info: RobotInfo, num_envs: int, robot_cfg: RobotCfg, **_):
+        super().__init__(cfg, info=info, num_envs=num_envs, robot_cfg=robot_cfg)
+        self.clip = 1.0
+        lim = torch.as_tensor(info.joint_limits, dtype=torch.float32)
+        if not torch.isfinite(lim).all():
+            raise ValueError("task.actions.kind=joint_range needs a finite range on every joint")
+        self.centre_rad, self.half_range_rad = lim.mean(1), (lim[:, 1] - lim[:, 0]) / 2
+
+    def process(self, action: torch.Tensor) -> None:
+        self.last_action = self.action
+        self.action = torch.clamp(action.detach().float(), -1.0, 1.0)
+        self.target = self.centre_rad + self.half_range_rad * self.action
 
 
 class TorqueAction(JointPositionAction):
@@ -309,6 +331,7 @@ class CPGAction(TaskSpaceIKAction):
 
 ACTIONS = {
     "joint_position": JointPositionAction,
+    "joint_range": JointRangeAction,
     "torque": TorqueAction,
     "task_space": TaskSpaceAction,
     "task_space_ik": TaskSpaceIKAction,
