@@ -27,7 +27,8 @@ COLUMNS = [  # (key in the JSON, header, format, scale)
 
 
 def seeds_of(root: Path, row: str) -> list[Path]:
-    return sorted(root.glob(f"{row}_s[0-9]*"), key=lambda p: int(p.name.rsplit("_s", 1)[1]))
+    runs = [p for p in root.glob(f"{row}_s[0-9]*") if p.is_dir()]
+    return sorted(runs, key=lambda p: int(p.name.rsplit("_s", 1)[1]))
 
 
 def training_return(run: Path, iteration: int) -> float:

@@ -40,3 +40,17 @@ def test_a_termination_ends_the_episode_as_a_fall_at_its_step():
     r = evaluate_episodes(zero_policy, tc, dataclasses.replace(settings(), envs_per_command=2))
     assert r["fall_rate"] == 1.0
     assert r["episode_s"] == pytest.approx(tc.sim.timestep_s * tc.sim.decimation)
+
+
+def test_a_stochastic_policy_samples_its_actions_and_a_deterministic_one_does_not(tiny_run):
+    from locomotion.learn.policy import load_checkpoint, probe_env
+
+    _, env = probe_env(tiny_run / "model_0.pt")
+    obs = env.get_observations()
+    det, _ = load_checkpoint(tiny_run / "model_0.pt")
+    sto, _ = load_checkpoint(tiny_run / "model_0.pt", stochastic=True)
+    with torch.inference_mode():
+        assert torch.equal(det(obs), det(obs))
+        a, b = sto(obs), sto(obs)
+    assert not torch.equal(a, b)
+    assert (a - det(obs)).abs().mean() > 0.1  # the initial std is 1: samples sit far from the mean

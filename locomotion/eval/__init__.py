@@ -21,7 +21,7 @@ def evaluate_checkpoint(checkpoint, cfg: EvaluateCfg | None = None, **settings) 
     e.g. evaluate_checkpoint(path, envs_per_command=8, scenario="stairs_up"). Prints the table and writes
     the JSON (output_json, default <run dir>/eval_<scenario>.json)."""
     cfg = dataclasses.replace(cfg or EvaluateCfg(checkpoint=str(checkpoint)), checkpoint=str(checkpoint), **settings)
-    policy, train_cfg = load_checkpoint(checkpoint)
+    policy, train_cfg = load_checkpoint(checkpoint, stochastic=cfg.stochastic)
     if cfg.scenario == "velocity_grid":
         result = vg.evaluate_velocity_grid(
             policy,
@@ -54,6 +54,7 @@ def evaluate_checkpoint(checkpoint, cfg: EvaluateCfg | None = None, **settings) 
         result = scenarios.evaluate_scenario(policy, train_cfg, cfg.scenario, cfg=cfg)
         table = goal.format_table(result) if cfg.scenario == "goal" else scenarios.format_table(result)
     result["checkpoint"] = str(checkpoint)
+    result["stochastic"] = cfg.stochastic
     log.info(table)
     from locomotion.pretrained import output_dir
 

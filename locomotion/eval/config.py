@@ -34,6 +34,7 @@ class EvaluateCfg:
     torch_threads: int = bounded(2, COUNT)
     output_json: str | None = None  # default: <run dir>/eval_<scenario>.json
     seed: int = 1
+    stochastic: bool = False  # a PPO policy's actions sampled as in training (its training curve's policy)
     verbose: int = bounded(1, Bound(0, 2, integer=True))  # 0: warnings only, 1: progress, 2: debug
     # terrain scenarios (locomotion/eval/scenarios.py); envs_per_command robots per row
     speed_m_s: float = bounded(0.5, NON_NEGATIVE)  # forward command, heading held

@@ -8,6 +8,7 @@ from pathlib import Path
 from omegaconf import OmegaConf
 
 from locomotion.envcfg import to_typed
+from locomotion.errors import ConfigError
 from locomotion.learn import checkpoints
 from locomotion.learn.distill import DistillCfg, rsl_rl_distill_cfg
 from locomotion.learn.ppo import TrainCfg, checkpoint_train_cfg, rsl_rl_cfg
@@ -18,12 +19,17 @@ def run_config(checkpoint: str | Path) -> TrainCfg:
     return to_typed(checkpoint_train_cfg(checkpoint))
 
 
-def load_policy(checkpoint: str | Path, env, train_cfg: TrainCfg):
+def load_policy(checkpoint: str | Path, env, train_cfg: TrainCfg, *, stochastic: bool = False):
     """The deterministic policy of a checkpoint, on env. A recurrent student keeps its hidden state
-    between calls; `policy.reset()` clears it."""
+    between calls; `policy.reset()` clears it. stochastic: a PPO policy's actions sampled from its Gaussian,
+    as in training (the policy behind a training curve)."""
     from locomotion.learn.runner import Runner
 
     ckpt = checkpoints.read_checkpoint(checkpoint)
+    if stochastic and (
+        train_cfg.algo.name != "ppo" or "student_state_dict" in ckpt or "adapt" in (ckpt.get("infos") or {})
+    ):
+        raise ConfigError("stochastic", f"{checkpoint}: only a `train` PPO policy samples its actions here")
     if train_cfg.algo.name == "sac":  # plain torch: no stable-baselines3 needed to use it
         from locomotion.learn.sac import make_policy
 
@@ -47,7 +53,10 @@ def load_policy(checkpoint: str | Path, env, train_cfg: TrainCfg):
     else:
         runner = Runner(env, rsl_rl_cfg(train_cfg), log_dir=None)
         runner.load(str(checkpoint), load_cfg={"actor": True, "critic": False, "optimizer": False, "iteration": False})
-    return runner.get_inference_policy()
+    policy = runner.get_inference_policy()
+    if stochastic:
+        return lambda obs: policy(obs, stochastic_output=True)
+    return policy
 
 
 def reset_policy(policy) -> None:
@@ -68,7 +77,7 @@ def probe_env(checkpoint: str | Path):
     return train_cfg, LocomotionEnv(probe_cfg)
 
 
-def load_checkpoint(checkpoint: str | Path):
+def load_checkpoint(checkpoint: str | Path, *, stochastic: bool = False):
     """(policy, train_cfg) of a checkpoint: its typed training config, and its policy on a one-env probe."""
     train_cfg, env = probe_env(checkpoint)
-    return load_policy(checkpoint, env, train_cfg), train_cfg
+    return load_policy(checkpoint, env, train_cfg, stochastic=stochastic), train_cfg
