@@ -2,10 +2,11 @@
 `evaluate scenario=episodes` measures as the mean of the seeds with each seed's value, and the mean episode
 return against env-steps (Fig 5's axes) for every seed of every row.
 
-    .venv/bin/python benchmarks/seed001_table.py out.png ROOT LABEL=ROW:ITERATION [LABEL=ROW:ITERATION ...]
+    .venv/bin/python benchmarks/seed001_table.py out.png ROOT LABEL=ROW:ITERATION[:sto] [LABEL=...]
 
 ROOT/ROW_s<seed> are the train runs of a row (outputs/s001/chain.sh), each with
-eval_episodes_<ITERATION>.json beside model_<ITERATION>.pt (outputs/s001/evals.sh).
+eval_episodes_<ITERATION>.json beside model_<ITERATION>.pt (outputs/s001/evals.sh); with `:sto`,
+eval_episodes_sto_<ITERATION>.json (evaluate ... stochastic=true: actions sampled as in training).
 """
 import json
 import sys
@@ -43,8 +44,12 @@ def cell(values: list[float], fmt: str) -> str:
     return f"{mean} ({' / '.join(fmt.format(v) if v == v else '-' for v in values)})"
 
 
-def table_row(label: str, runs: list[Path], iteration: int) -> str:
-    evs = [json.loads((r / f"eval_episodes_{iteration}.json").read_text()) for r in runs]
+def eval_name(iteration: int, stochastic: bool) -> str:
+    return f"eval_episodes_{'sto_' if stochastic else ''}{iteration}.json"
+
+
+def table_row(label: str, runs: list[Path], iteration: int, stochastic: bool) -> str:
+    evs = [json.loads((r / eval_name(iteration, stochastic)).read_text()) for r in runs]
     steps = int(read_metrics(runs[0])["env_steps"][iteration])
     cells = [label, str(len(runs)), f"{steps / 1e6:.2f}M", cell([training_return(r, iteration) for r in runs], "{:.2f}")]
     cells += [cell([e[k] * scale for e in evs], fmt) for k, _, fmt, scale in COLUMNS]
@@ -60,7 +65,7 @@ def plot(out: Path, groups: list[tuple[str, list[Path]]]) -> None:
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(6.4, 4.0))
-    for i, (label, runs) in enumerate(groups):
+    for i, (label, runs, _) in enumerate(groups):
         for j, run in enumerate(runs):
             m = read_metrics(run)
             ax.plot([s / 1e6 for s in m["env_steps"]], m["mean_return"], color=f"C{i}", alpha=0.9 if j == 0 else 0.55,
@@ -83,15 +88,16 @@ def main(argv) -> int:
     header = ["row", "seeds", "env-steps", "training return"] + [h for _, h, _, _ in COLUMNS] + ["contact FR FL RR RL"]
     for arg in argv[2:]:
         label, spec = arg.split("=", 1)
-        row, iteration = spec.rsplit(":", 1)
+        row, iteration, *sto = spec.split(":")
+        name = eval_name(int(iteration), sto == ["sto"])
         runs = seeds_of(root, row)
-        missing = [r for r in runs if not (r / f"eval_episodes_{iteration}.json").is_file()]
+        missing = [r for r in runs if not (r / name).is_file()]
         if not runs or missing:
-            print(f"error: {label}: no runs {root}/{row}_s* or no eval_episodes_{iteration}.json in {missing}",
-                  file=sys.stderr)
+            print(f"error: {label}: no runs {root}/{row}_s* or no {name} in {missing}", file=sys.stderr)
             return 2
-        lines.append(table_row(label, runs, int(iteration)))
-        groups.append((label, runs))
+        lines.append(table_row(label, runs, int(iteration), sto == ["sto"]))
+        if row not in [g[2] for g in groups]:
+            groups.append((label, runs, row))
     print("| " + " | ".join(header) + " |")
     print("|" + "---|" * len(header))
     print("\n".join(lines))
