@@ -48,7 +48,7 @@ def eval_name(iteration: int, stochastic: bool) -> str:
     return f"eval_episodes_{'sto_' if stochastic else ''}{iteration}.json"
 
 
-def table_row(label: str, runs: list[Path], iteration: int, stochastic: bool) -> str:
+def table_row(label: str, runs: list[Path], iteration: int, *, stochastic: bool) -> str:
     evs = [json.loads((r / eval_name(iteration, stochastic)).read_text()) for r in runs]
     steps = int(read_metrics(runs[0])["env_steps"][iteration])
     cells = [label, str(len(runs)), f"{steps / 1e6:.2f}M", cell([training_return(r, iteration) for r in runs], "{:.2f}")]
@@ -95,7 +95,7 @@ def main(argv) -> int:
         if not runs or missing:
             print(f"error: {label}: no runs {root}/{row}_s* or no {name} in {missing}", file=sys.stderr)
             return 2
-        lines.append(table_row(label, runs, int(iteration), sto == ["sto"]))
+        lines.append(table_row(label, runs, int(iteration), stochastic=sto == ["sto"]))
         if row not in [g[2] for g in groups]:
             groups.append((label, runs, row))
     print("| " + " | ".join(header) + " |")
