@@ -29,7 +29,7 @@ from dataclasses import dataclass
 
 import torch
 
-from locomotion.errors import COUNT, NON_NEGATIVE, POSITIVE, bounded, check_choice
+from locomotion.errors import COUNT, NON_NEGATIVE, POSITIVE, ConfigError, bounded, check_choice
 from locomotion.robot import RobotCfg, RobotInfo
 from locomotion.sim import BatchSim, merge_faults
 
@@ -142,7 +142,7 @@ class JointRangeAction(JointPositionAction):
         self.clip = 1.0
         lim = torch.as_tensor(info.joint_limits, dtype=torch.float32)
         if not torch.isfinite(lim).all():
-            raise ValueError("task.actions.kind=joint_range needs a finite range on every joint")
+            raise ConfigError("task.actions.kind", "joint_range needs a finite range on every joint of the robot")
         self.centre_rad, self.half_range_rad = lim.mean(1), (lim[:, 1] - lim[:, 0]) / 2
 
     def process(self, action: torch.Tensor) -> None:
