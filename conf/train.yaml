@@ -8,13 +8,13 @@ defaults:
   - robot: go1
   - task: velocity
   - terrain: flat
-  - algo: ppo
+  - algo: ppo_fast   # conf/algo/ppo.yaml with the 2-core levers of docs/benchmarks.md section 24
   - randomization: none
   - override hydra/job_logging: locomotion
 
 num_envs: 1024
 seed: 0
-max_iterations: 300
+max_iterations: 600   # 12-step iterations (ppo_fast): 600 = the 300 x 24 steps of before
 max_time_min: 5.0      # the default run is "walking in 5 minutes": it stops at whichever limit comes first
 save_interval: 50
 torch_threads: 2

@@ -176,7 +176,7 @@ def test_switched_on_it_reaches_rsl_rl_and_off_it_does_not():
     from locomotion.learn.ppo import rsl_rl_cfg
     from locomotion.schemas import make_train_cfg
 
-    assert "symmetry_cfg" not in rsl_rl_cfg(to_typed(make_train_cfg([])))["algorithm"]
+    assert "symmetry_cfg" not in rsl_rl_cfg(to_typed(make_train_cfg(["algo.symmetry.enabled=false"])))["algorithm"]
     on = rsl_rl_cfg(to_typed(make_train_cfg(["algo.symmetry.enabled=true", "algo.symmetry.use_mirror_loss=true"])))
     assert on["algorithm"]["symmetry_cfg"] == {
         "use_data_augmentation": True,
@@ -184,6 +184,33 @@ def test_switched_on_it_reaches_rsl_rl_and_off_it_does_not():
         "mirror_loss_coeff": 0.0,
         "data_augmentation_func": sym.AUGMENT_FUNC,
     }
+
+
+def test_auto_is_on_where_everything_mirrors_and_off_with_the_reason_elsewhere():
+    """The default recipe (conf/algo/ppo_fast.yaml) mirrors Go1; another action space, a user term or SAC
+    turns it off instead of stopping the run, and says why; true still refuses them."""
+    from locomotion.envcfg import to_typed
+    from locomotion.learn.ppo import rsl_rl_cfg, validate_train
+    from locomotion.schemas import make_train_cfg
+
+    default = to_typed(make_train_cfg([]))
+    assert default.algo.symmetry.enabled == "auto"
+    assert sym.resolve(default) == (True, "on (auto)")
+    assert rsl_rl_cfg(default)["algorithm"]["symmetry_cfg"]["data_augmentation_func"] == sym.AUGMENT_FUNC
+    for overrides, reason in (
+        (["task.actions.kind=cpg"], "actions 'cpg' have no mirror"),
+        (["+task.observations.policy.terms.mine.func=locomotion.math:wrap_to_pi"], "terms.mine: has no mirror rule"),
+        (["algo=sac", "algo.symmetry.enabled=auto"], "not with algo=sac"),
+    ):
+        cfg = to_typed(make_train_cfg(overrides))
+        on, why = sym.resolve(cfg)
+        assert not on and why.startswith("off (auto: ") and reason in why, why
+        assert "symmetry_cfg" not in rsl_rl_cfg(cfg)["algorithm"] if cfg.algo.name == "ppo" else True
+    validate_train(make_train_cfg(["task.actions.kind=cpg"]))  # auto: trains, without the mirror
+    with pytest.raises(ConfigError, match=r"^algo\.symmetry\.enabled: actions 'cpg' have no mirror"):
+        validate_train(make_train_cfg(["task.actions.kind=cpg", "algo.symmetry.enabled=true"]))
+    with pytest.raises(ConfigError, match=r"^algo\.symmetry\.enabled: expected true, false or auto, got 'yes'$"):
+        validate_train(make_train_cfg(["algo.symmetry.enabled=yes"]))
 
 
 def test_a_tiny_training_with_symmetry_doubles_each_mini_batch(tmp_path, monkeypatch):
@@ -246,11 +273,28 @@ def test_after_training_with_the_mirror_loss_a_mirrored_state_gets_the_mirrored_
     from locomotion.learn.ppo import train
     from locomotion.schemas import make_train_cfg
 
-    base = ["num_envs=32", "algo.num_steps_per_env=8", "max_iterations=10", "max_time_min=null", "sim.num_threads=1",
-            "torch_threads=1", "export=false", "robot=a1"]  # A1's model is mirror-symmetric (Go1's CoM is 4.5 mm off)
+    base = [
+        "num_envs=32",
+        "algo.num_steps_per_env=8",
+        "max_iterations=10",
+        "max_time_min=null",
+        "sim.num_threads=1",
+        "torch_threads=1",
+        "export=false",
+        "robot=a1",
+    ]  # A1's model is mirror-symmetric (Go1's CoM is 4.5 mm off)
     train(make_train_cfg(base), tmp_path / "off")
-    train(make_train_cfg([*base, "algo.symmetry.enabled=true", "algo.symmetry.use_mirror_loss=true",
-                          "algo.symmetry.mirror_loss_coeff=10"]), tmp_path / "on")
+    train(
+        make_train_cfg(
+            [
+                *base,
+                "algo.symmetry.enabled=true",
+                "algo.symmetry.use_mirror_loss=true",
+                "algo.symmetry.mirror_loss_coeff=10",
+            ]
+        ),
+        tmp_path / "on",
+    )
     torch.set_num_threads(1)
     off, on = _equivariance_error(tmp_path / "off"), _equivariance_error(tmp_path / "on")
     assert on < 0.25 * off, (on, off)  # measured 0.06 against 0.35-0.45 after 5-minute runs (docs/benchmarks.md)

@@ -8,6 +8,7 @@
 #   the default recipe's 5 minutes ended with legs held in the air and no walking);
 # - dof_acc / 10: its light links accelerate about 3x Go1's for the same motion, so the penalty was half the return.
 defaults:
+  - override /algo: ppo   # the recipe this experiment was measured with (not the default's ppo_fast)
   - override /robot: hexapod
 task:
   commands:

@@ -3,6 +3,7 @@
 #   train +experiment=hexapod_directions
 #   evaluate checkpoint=<run>/model_<last>.pt scenario=directions
 defaults:
+  - override /algo: ppo   # the recipe this experiment was measured with (not the default's ppo_fast)
   - override /robot: hexapod
   - override /task: hexapod_directions
 algo:

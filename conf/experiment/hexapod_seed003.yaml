@@ -2,5 +2,6 @@
 # Seed 003's hexapod task as written (conf/task/hexapod_seed003.yaml) on our hexapod, with PPO.
 #   train +experiment=hexapod_seed003
 defaults:
+  - override /algo: ppo   # the recipe this experiment was measured with (not the default's ppo_fast)
   - override /robot: hexapod
   - override /task: hexapod_seed003

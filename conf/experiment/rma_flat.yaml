@@ -4,8 +4,9 @@
 # proprioception; then phase 2 fits phi to z from the state/action history.
 #   train +experiment=rma_flat                             # phase 1
 #   adapt teacher=outputs/<this run>/model_<it>.pt         # phase 2 (conf/adapt.yaml)
-#   train randomization=rma max_time_min=15               # the same dynamics without adaptation (the baseline)
+#   train algo=ppo randomization=rma max_time_min=15      # the same dynamics without adaptation (the baseline)
 defaults:
+  - override /algo: ppo   # the recipe this experiment was measured with (not the default's ppo_fast)
   - override /randomization: rma
 task:
   observations:

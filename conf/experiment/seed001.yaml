@@ -8,6 +8,7 @@
 #   train +experiment=seed001_joint_space           # its joint-space baseline (Kp 55, Kd 0.8)
 #   train +experiment=seed001_torque                # its torque baseline
 defaults:
+  - override /algo: ppo   # the recipe this experiment was measured with (not the default's ppo_fast)
   - override /robot: a1
   - override /task: velocity_seed001
   - override /randomization: seed001_table2

@@ -4,6 +4,7 @@
 #   train +experiment=teacher_rough
 #   train +experiment=teacher_rough max_time_min=30 num_envs=512    # a shorter try
 defaults:
+  - override /algo: ppo   # the recipe this experiment was measured with (not the default's ppo_fast)
   - override /task: rough_teacher
   - override /terrain: rough
   - override /randomization: teacher

@@ -167,8 +167,9 @@ def validate_train(cfg) -> None:
     trackers.check_logger(cfg.logger)
     if cfg.algo.env_encoder is not None:
         rma.check_env_encoder(cfg)
-    if cfg.algo.symmetry.enabled:  # every term and the action mirror, the robot is symmetric: before any run dir
-        symmetry.check_config(to_typed(cfg))
+    symmetry.resolve(
+        to_typed(cfg)
+    )  # true: every term and the action mirror, the robot is symmetric; before any run dir
     if cfg.device != "cpu" and not cfg.device.startswith("cuda"):
         raise ConfigError("device", f"expected 'cpu' or 'cuda[:i]', got {cfg.device!r}")
     if cfg.resume is not None and cfg.init_from is not None:
@@ -269,7 +270,7 @@ def _train(cfg: DictConfig, run_dir: Path, rank: int, world: int, t_start: float
     log.info(
         f"run dir {run_dir} | {env.num_envs} envs x {typed.algo.num_steps_per_env} steps | "
         f"{typed.max_iterations} iterations | update in {'bf16' if mixed_precision(typed.algo.ppo, typed.device) else 'fp32'}"
-        f" | start-up {startup:.1f} s"
+        f" | symmetry {symmetry.resolve(typed)[1]} | start-up {startup:.1f} s"
     )
     runner.learn_timed(
         max_iterations=typed.max_iterations,

@@ -43,7 +43,10 @@ def check_env_encoder(cfg) -> None:
             "algo.env_encoder.group",
             f"{e.group!r} must be an observation group of its own (task.observations: {groups})",
         )
-    for key, bad in (("algo.name", cfg.algo.name == "sac"), ("algo.symmetry.enabled", cfg.algo.symmetry.enabled)):
+    for key, bad in (
+        ("algo.name", cfg.algo.name == "sac"),
+        ("algo.symmetry.enabled", cfg.algo.symmetry.enabled is True),
+    ):
         if bad:
             raise ConfigError(key, "not with algo.env_encoder (RMA's phase 1 is PPO, without symmetry augmentation)")
 

@@ -79,7 +79,7 @@ def validate_sac(cfg) -> None:
         raise ConfigError("algo.sac.ent_coef", f"expected a number, auto or auto_<initial value>, got {ent!r}")
     if int(a.sac.get("buffer_size", known["buffer_size"])) < cfg.num_envs:
         raise ConfigError("algo.sac.buffer_size", f"must hold at least one batched step ({cfg.num_envs} transitions)")
-    if a.symmetry.enabled:
+    if a.symmetry.enabled is True:  # auto: off with SAC
         raise ConfigError("algo.symmetry.enabled", "mirror augmentation is rsl-rl PPO's; algo=sac does not use it")
     if int(os.environ.get("WORLD_SIZE", "1")) > 1:
         raise ConfigError("algo", "algo=sac runs in one process (torchrun is rsl-rl PPO's multi-process path)")

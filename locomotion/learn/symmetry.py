@@ -19,6 +19,7 @@ from __future__ import annotations
 import inspect
 import re
 from dataclasses import dataclass
+from typing import Any
 
 import mujoco
 import numpy as np
@@ -43,18 +44,38 @@ WORD_SWAPS = [*_WORDS, *((b, a) for a, b in _WORDS)]  # left/right words, either
 class SymmetryCfg:
     """algo.symmetry: rsl-rl's symmetry_cfg, with our mirror as data_augmentation_func."""
 
-    enabled: bool = False
+    enabled: Any = False  # true, false, or auto: on where the robot, every term and the action mirror (resolve)
     use_data_augmentation: bool = True  # mirrored samples appended to every mini-batch (it doubles)
     use_mirror_loss: bool = False  # MSE between pi(mirror(o)) and mirror(pi(o)), weighted below
     mirror_loss_coeff: float = bounded(0.0, NON_NEGATIVE)
 
 
-def rsl_rl_symmetry_cfg(cfg) -> dict | None:
-    """algorithm.symmetry_cfg for rsl-rl (None when off); refuses what cannot be mirrored, in one line."""
-    s = cfg.algo.symmetry
-    if not s.enabled:
-        return None
+def resolve(cfg) -> tuple[bool, str]:
+    """(on, why) for algo.symmetry.enabled. true: on, refusing in one line what cannot be mirrored; false: off;
+    auto: on where it can be, else off with the reason (another action space, a user term, an asymmetric robot,
+    SAC or RMA), so that changing one of those does not stop the default recipe."""
+    value = cfg.algo.symmetry.enabled
+    if not (value is True or value is False or value == "auto"):
+        raise ConfigError("algo.symmetry.enabled", f"expected true, false or auto, got {value!r}")
+    if value is False:
+        return False, "off"
+    if value == "auto":
+        if cfg.algo.name == "sac" or cfg.algo.env_encoder is not None:
+            return False, f"off (auto: not with {'algo=sac' if cfg.algo.name == 'sac' else 'algo.env_encoder'})"
+        try:
+            check_config(cfg)
+        except ConfigError as e:
+            return False, f"off (auto: {e})"
+        return True, "on (auto)"
     check_config(cfg)
+    return True, "on"
+
+
+def rsl_rl_symmetry_cfg(cfg) -> dict | None:
+    """algorithm.symmetry_cfg for rsl-rl (None when off); enabled=true refuses what cannot be mirrored, in one line."""
+    s = cfg.algo.symmetry
+    if not resolve(cfg)[0]:
+        return None
     return {
         "use_data_augmentation": bool(s.use_data_augmentation),
         "use_mirror_loss": bool(s.use_mirror_loss),
