@@ -1,7 +1,9 @@
 # @package _global_
 # The perceptive teacher: PPO on the rough curriculum grid (fractal, stairs up and down, blocks,
-# slopes) with star heights, privileged critic inputs and domain randomization, 2 hours at most.
+# slopes) with star heights, privileged critic inputs and domain randomization, 1 hour.
 #   train +experiment=teacher_rough
+#   train +experiment=teacher_rough max_time_min=110 algo.num_steps_per_env=24 algo.actor_hidden_dims=[512,256,128] \
+#     algo.critic_hidden_dims=[512,256,128]      # the recipe before (110 min, pretrained/teacher_rough)
 #   train +experiment=teacher_rough max_time_min=30 num_envs=512    # a shorter try
 defaults:
   - override /algo: ppo   # the recipe this experiment was measured with (not the default's ppo_fast)
@@ -28,11 +30,14 @@ task:
   terminations:
     out_of_terrain: {time_out: true}   # walking off the grid's edge is not a fall: not penalized, bootstrapped
 max_iterations: 100000
-max_time_min: 110.0
+max_time_min: 60.0
 save_interval: 100
 algo:
-  actor_hidden_dims: [512, 256, 128]
-  critic_hidden_dims: [512, 256, 128]
+  # the fp32 update of [512, 256, 128] was half of each iteration; [256, 128, 64] made it 2.3x cheaper, and the
+  # 12-step rollouts give twice the updates: the end curriculum levels of 110 minutes in 60 (docs section 24)
+  num_steps_per_env: 12
+  actor_hidden_dims: [256, 128, 64]
+  critic_hidden_dims: [256, 128, 64]
 hydra:
   run:
     dir: outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}_teacher_rough_${robot.name}

@@ -14,6 +14,10 @@ task:
     speed_m_s: 0.6   # near the teacher's stairs speed (its scenarios command 0.5 m/s); 3 m in about 6 s
 init_from: pretrained/teacher_rough/model_732.pt
 max_time_min: 15.0
+algo:   # the shipped teacher's networks and rollouts (teacher_rough before its 60-minute recipe)
+  num_steps_per_env: 24
+  actor_hidden_dims: [512, 256, 128]
+  critic_hidden_dims: [512, 256, 128]
 hydra:
   run:
     dir: outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}_teacher_rough_goal_${robot.name}
