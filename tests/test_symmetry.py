@@ -282,6 +282,7 @@ def test_after_training_with_the_mirror_loss_a_mirrored_state_gets_the_mirrored_
         "torch_threads=1",
         "export=false",
         "robot=a1",
+        "algo=ppo",  # the recipe this was calibrated on; its symmetry is off (the default's auto would mirror)
     ]  # A1's model is mirror-symmetric (Go1's CoM is 4.5 mm off)
     train(make_train_cfg(base), tmp_path / "off")
     train(

@@ -12,6 +12,9 @@ mirror(x) = x[..., perm] * sign, built once per env from the compiled model:
 
 A term without a rule (MIRROR_RULES, or a staticmethod `mirror(robot_mirror, term, width) -> (perm, sign)` on
 the term) is refused in one line.
+
+Long: the settings (SymmetryCfg, resolve) stay beside the mirror they check, so that what `enabled: auto` turns off
+is exactly what `enabled: true` refuses.
 """
 
 from __future__ import annotations
@@ -66,16 +69,16 @@ def resolve(cfg) -> tuple[bool, str]:
             check_config(cfg)
         except ConfigError as e:
             return False, f"off (auto: {e})"
-        return True, "on (auto)"
-    check_config(cfg)
-    return True, "on"
+    else:
+        check_config(cfg)  # true: what cannot be mirrored is refused
+    return True, "on (auto)" if value == "auto" else "on"
 
 
 def rsl_rl_symmetry_cfg(cfg) -> dict | None:
     """algorithm.symmetry_cfg for rsl-rl (None when off); enabled=true refuses what cannot be mirrored, in one line."""
-    s = cfg.algo.symmetry
     if not resolve(cfg)[0]:
         return None
+    s = cfg.algo.symmetry
     return {
         "use_data_augmentation": bool(s.use_data_augmentation),
         "use_mirror_loss": bool(s.use_mirror_loss),
