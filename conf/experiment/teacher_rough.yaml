@@ -6,7 +6,7 @@
 #     algo.critic_hidden_dims=[512,256,128]      # the recipe before (110 min, pretrained/teacher_rough)
 #   train +experiment=teacher_rough max_time_min=30 num_envs=512    # a shorter try
 defaults:
-  - override /algo: ppo   # the recipe this experiment was measured with (not the default's ppo_fast)
+  - override /algo: ppo   # ppo.yaml (no mirror augmentation) with the levers under algo: below, not ppo_fast
   - override /task: rough_teacher
   - override /terrain: rough
   - override /randomization: teacher
