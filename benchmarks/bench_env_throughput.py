@@ -2,6 +2,7 @@
 
     .venv/bin/python benchmarks/bench_env_throughput.py [--num-envs 256 1024 4096] [--threads 2]
     .venv/bin/python benchmarks/bench_env_throughput.py --num-envs 1024 --terrain rough --task rough_teacher --scanner
+    .venv/bin/python benchmarks/bench_env_throughput.py --num-envs 1024 --set sim.timestep_s=0.01 sim.decimation=2
 
 Same N, decimation and threads, side by side in one run; repeats alternate env/raw
 and the median is reported. The env step includes actions, physics, state, commands,
@@ -12,6 +13,7 @@ import statistics
 import time
 
 import torch
+import yaml
 
 from locomotion.env import LocomotionEnv
 from locomotion.envcfg import make_env_cfg
@@ -57,14 +59,17 @@ def main():
     p.add_argument("--task", default="velocity")
     p.add_argument("--randomization", default=None, help="a conf/randomization preset (default: none)")
     p.add_argument("--scanner", action="store_true", help="also time the star height scan alone")
+    p.add_argument("--set", nargs="*", default=[], metavar="KEY=VALUE",
+                   help="env config overrides, e.g. sim.timestep_s=0.01 sim.decimation=2 sim.solver_iterations=4")
     a = p.parse_args()
     torch.set_num_threads(1)
-    print(f"| N | env steps/s | raw mujoco.batch steps/s | env / raw |  (threads={a.threads}, decimation 4, "
+    overrides = {k: yaml.safe_load(v) for k, v in (kv.split("=", 1) for kv in a.set)}
+    print(f"| N | env steps/s | raw mujoco.batch steps/s | env / raw |  (threads={a.threads}, {a.set or 'sim defaults'}, "
           f"terrain={a.terrain or 'plane'}, task={a.task}, randomization={a.randomization or 'none'})")
     print("|---|---|---|---|")
     for n in a.num_envs:
         cfg = make_env_cfg(task=a.task, terrain=a.terrain, randomization=a.randomization, num_envs=n,
-                           **{"sim.num_threads": a.threads})
+                           **{"sim.num_threads": a.threads, **overrides})
         env = LocomotionEnv(cfg)
         g = torch.Generator().manual_seed(0)
         actions = [0.3 * torch.randn(n, env.num_actions, generator=g) for _ in range(8)]

@@ -47,6 +47,8 @@ LEVERS = [
     ),
     ("nets [256,128]", ["algo.actor_hidden_dims=[256,128]", "algo.critic_hidden_dims=[256,128]"]),
     ("sim.num_threads=1 torch_threads=1", ["sim.num_threads=1", "torch_threads=1"]),
+    ("symmetry off", ["algo.symmetry.enabled=false"]),
+    ("physics 100 Hz", ["sim.timestep_s=0.01", "sim.decimation=2"]),
 ]
 
 

@@ -9,6 +9,7 @@ defaults:
   - task: velocity
   - terrain: flat
   - algo: ppo_fast   # conf/algo/ppo.yaml with the 2-core levers of docs/benchmarks.md section 24
+  - sim: 100hz       # 10 ms physics on flat ground (section 26); sim=200hz: the 5 ms of every earlier experiment
   - randomization: none
   - override hydra/job_logging: locomotion
 

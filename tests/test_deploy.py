@@ -38,7 +38,7 @@ def test_the_export_metadata_describes_the_policy_and_onnx_agrees_with_torch(tin
     r = meta["robot"]
     assert r["joint_names"][0] == "FR_hip_joint" and len(r["joint_names"]) == meta["action"]["dim"] == 12
     assert r["homing_pose_rad"][:3] == [-0.1, 0.8, -1.5] and r["kp_nm_per_rad"][0] == 35.0
-    assert meta["physics"]["timestep_s"] == 0.005 and meta["physics"]["decimation"] == 4
+    assert meta["physics"]["timestep_s"] == 0.01 and meta["physics"]["decimation"] == 2  # conf/sim/100hz.yaml
     assert meta["policy"] == {"kind": "mlp", "inputs": ["obs"], "outputs": ["actions"], "state": []}
     assert len(meta["config_sha256"]) == 64
 
@@ -165,7 +165,7 @@ def test_the_runners_physics_is_the_envs_for_the_same_targets():
         env.action_term.process(a)
         env.action_term.actuate(env.sim, env.decimation)
         d.ctrl[sim.index.actuator_ids] = sim.index.homing_rad + 0.25 * a[0].numpy()
-        mujoco.mj_step(sim.model, d, nstep=4)
+        mujoco.mj_step(sim.model, d, nstep=sim.decimation)  # the env's physics, from the metadata
     np.testing.assert_allclose(d.qpos, env.sim.qpos[0].numpy(), atol=1e-6)
 
 
@@ -312,6 +312,20 @@ def test_sim2sim_and_evaluate_agree_on_the_same_policy_and_commands():
     a, b = ours["summary"], theirs["summary"]
     assert abs(a["lin_vel_error_m_s"] - b["lin_vel_error_m_s"]) <= 0.02, (a, b)
     assert abs(a["yaw_rate_error_rad_s"] - b["yaw_rate_error_rad_s"]) <= 0.03, (a, b)
+
+
+def test_a_flat_policy_walks_the_same_at_100_and_200_hz_physics():
+    """conf/sim/100hz.yaml is the default on flat ground because flat walking does not depend on the rate:
+    the shipped go1_flat, trained at 200 Hz, tracks as well with 10 ms steps as with its own 5 ms."""
+    from locomotion.deploy.sim2sim import Sim2SimCfg, run
+
+    _, onnx_path = _pretrained_or_skip()
+    at = {dt: run(Sim2SimCfg(policy=str(onnx_path), robots_per_command=4, episode_length_s=6.0, timestep_s=dt,
+                             output_json="/dev/null"))["summary"] for dt in (0.005, 0.01)}
+    a, b = at[0.005], at[0.01]
+    assert a["fall_rate"] == b["fall_rate"] == 0.0, (a, b)
+    assert abs(a["lin_vel_error_m_s"] - b["lin_vel_error_m_s"]) <= 0.01, (a, b)
+    assert abs(a["yaw_rate_error_rad_s"] - b["yaw_rate_error_rad_s"]) <= 0.02, (a, b)
 
 
 def test_play_keys_drive_the_robot_where_they_point():

@@ -5,12 +5,20 @@ import numpy as np
 import pytest
 import torch
 
+import yaml
+
 from locomotion.env import LocomotionEnv
+from locomotion.envcfg import CONF_DIR
 from locomotion.state import EnvState
 
+# conf/sim/*.yaml as env overrides: the robot must stand at every physics rate a preset offers
+PHYSICS = {p.stem: {f"sim.{k}": v for k, v in yaml.safe_load(p.read_text()).items()}
+           for p in sorted((CONF_DIR / "sim").glob("*.yaml"))}
 
-def test_stands_for_5_s_under_zero_action(env_cfg):
-    env = LocomotionEnv(env_cfg(num_envs=16))
+
+@pytest.mark.parametrize("physics", sorted(PHYSICS))
+def test_stands_for_5_s_under_zero_action(env_cfg, physics):
+    env = LocomotionEnv(env_cfg(num_envs=16, **PHYSICS[physics]))
     zeros = torch.zeros(env.num_envs, env.num_actions)
     steps = int(5.0 / env.step_dt)
     for _ in range(steps):
@@ -21,11 +29,12 @@ def test_stands_for_5_s_under_zero_action(env_cfg):
     assert env.episode_length_buf.min().item() == steps
 
 
-def test_standing_feet_carry_the_weight(env_cfg):
+@pytest.mark.parametrize("physics", sorted(PHYSICS))
+def test_standing_feet_carry_the_weight(env_cfg, physics):
     env = LocomotionEnv(env_cfg(num_envs=4, **{"task.reset.joint_vel_noise_rad_s": [0, 0],
                                                 "task.reset.base_lin_vel_noise_m_s": [0, 0],
-                                                "task.reset.base_ang_vel_noise_rad_s": [0, 0]}))
-    for _ in range(100):
+                                                "task.reset.base_ang_vel_noise_rad_s": [0, 0]}, **PHYSICS[physics]))
+    for _ in range(int(2.0 / env.step_dt)):
         env.step(torch.zeros(env.num_envs, env.num_actions))
     weight = env.info.total_mass_kg * 9.81
     fz = env.state.foot_force_w[..., 2].sum(1)
@@ -134,6 +143,20 @@ def test_turn_in_place_min_rate_bounds_in_place_yaw(env_cfg):
     assert 0.3 < (yaw > 0).float().mean() < 0.7          # both directions
     walking_yaw = v[~turning, 2]
     assert (walking_yaw.abs() < 0.6).any()               # walking commands keep the full range
+
+
+def test_sidestep_fraction_commands_pure_lateral_velocities_of_at_least_the_min(env_cfg):
+    env = LocomotionEnv(env_cfg(num_envs=400, **{"task.commands.sidestep_fraction": 0.5,
+                                                  "task.commands.sidestep_min_m_s": 0.3,
+                                                  "task.commands.turn_in_place_fraction": 0.0,
+                                                  "task.commands.standing_fraction": 0.0,
+                                                  "task.commands.lin_vel_x": [0.5, 1.0]}))
+    v = env.command.vel
+    side = (v[:, 0] == 0) & (v[:, 2] == 0)
+    assert 0.4 < side.float().mean() < 0.6
+    assert torch.all(v[side, 1].abs() >= 0.3 - 1e-6) and torch.all(v[side, 1].abs() <= 0.5 + 1e-6)
+    assert 0.3 < (v[side, 1] > 0).float().mean() < 0.7   # both directions
+    assert torch.all(v[~side, 0] >= 0.5)                  # the others keep their forward range
 
 
 def test_turn_in_place_min_rate_respects_a_one_sided_range(env_cfg):

@@ -9,6 +9,7 @@
 # - dof_acc / 10: its light links accelerate about 3x Go1's for the same motion, so the penalty was half the return.
 defaults:
   - override /algo: ppo   # the recipe this experiment was measured with (not the default's ppo_fast)
+  - override /sim: 200hz   # the physics this experiment was measured with (not the default's 100 Hz)
   - override /robot: hexapod
 task:
   commands:

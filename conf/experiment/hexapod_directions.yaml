@@ -4,6 +4,7 @@
 #   evaluate checkpoint=<run>/model_<last>.pt scenario=directions
 defaults:
   - override /algo: ppo   # the recipe this experiment was measured with (not the default's ppo_fast)
+  - override /sim: 200hz   # the physics this experiment was measured with (not the default's 100 Hz)
   - override /robot: hexapod
   - override /task: hexapod_directions
 algo:

@@ -3,5 +3,6 @@
 #   train +experiment=hexapod_seed003
 defaults:
   - override /algo: ppo   # the recipe this experiment was measured with (not the default's ppo_fast)
+  - override /sim: 200hz   # the physics this experiment was measured with (not the default's 100 Hz)
   - override /robot: hexapod
   - override /task: hexapod_seed003

@@ -7,6 +7,7 @@
 #   train algo=ppo randomization=rma max_time_min=15      # the same dynamics without adaptation (the baseline)
 defaults:
   - override /algo: ppo   # the recipe this experiment was measured with (not the default's ppo_fast)
+  - override /sim: 200hz   # the physics this experiment was measured with (not the default's 100 Hz)
   - override /randomization: rma
 task:
   observations:

@@ -7,6 +7,7 @@
 #   train +experiment=teacher_rough max_time_min=30 num_envs=512    # a shorter try
 defaults:
   - override /algo: ppo   # ppo.yaml (no mirror augmentation) with the levers under algo: below, not ppo_fast
+  - override /sim: 200hz   # 5 ms physics: stairs and boxes are not the same at 10 ms (docs/benchmarks.md section 26)
   - override /task: rough_teacher
   - override /terrain: rough
   - override /randomization: teacher

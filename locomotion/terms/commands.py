@@ -24,6 +24,8 @@ class CommandCfg:
     standing_fraction: float = 0.02  # envs commanded to stand still
     turn_in_place_fraction: float = 0.0  # envs commanded a yaw rate with zero linear velocity
     turn_in_place_min_rad_s: float = 0.0  # in-place turns get |yaw rate| >= this (capped by ang_vel_z)
+    sidestep_fraction: float = 0.0  # envs commanded a lateral velocity only (vx = 0, yaw rate 0)
+    sidestep_min_m_s: float = 0.0  # sidesteps get |vy| >= this (capped by lin_vel_y)
     small_command_threshold: float = 0.2  # |v_xy| below this is set to zero (m/s)
     base_height: list[float] | None = None  # z_ref range (m), seed 000; None: no height command
     # direction bits (seed 003): the command is one of these directions at direction_speed_m_s in the episode's
@@ -43,10 +45,11 @@ def validate(c: CommandCfg, key: str = "task.commands") -> None:
     check_range(f"{key}.heading", c.heading, lo_bound=-math.pi - 1e-6, hi_bound=math.pi + 1e-6)
     check_range(f"{key}.base_height", c.base_height, lo_bound=0.0)
     check_positive(f"{key}.resampling_time_s", c.resampling_time_s)
-    for k in ("standing_fraction", "turn_in_place_fraction"):
+    for k in ("standing_fraction", "turn_in_place_fraction", "sidestep_fraction"):
         check_fraction(f"{key}.{k}", getattr(c, k))
-    if c.turn_in_place_min_rad_s < 0:
-        raise ConfigError(f"{key}.turn_in_place_min_rad_s", f"must be >= 0, got {c.turn_in_place_min_rad_s}")
+    for k in ("turn_in_place_min_rad_s", "sidestep_min_m_s"):
+        if getattr(c, k) < 0:
+            raise ConfigError(f"{key}.{k}", f"must be >= 0, got {getattr(c, k)}")
     if c.directions is not None:
         bad = [d for d in c.directions if d not in DIRECTIONS]
         if bad or not c.directions or len(set(c.directions)) != len(c.directions):
@@ -55,6 +58,17 @@ def validate(c: CommandCfg, key: str = "task.commands") -> None:
             )
         check_positive(f"{key}.direction_speed_m_s", c.direction_speed_m_s)
         check_fraction(f"{key}.direction_change_prob", c.direction_change_prob)
+
+
+def _signed_magnitudes(rng: list[float], min_abs: float, n: int, *, gen: torch.Generator) -> torch.Tensor:
+    """n values with |v| uniform in [min_abs, largest |rng|] (min_abs capped by it) and a random sign where rng
+    has both signs, then kept inside rng (a one-sided range keeps its sign): in-place turns and sidesteps."""
+    lo, hi = rng
+    top = max(abs(lo), abs(hi))
+    mag = _uniform([min(min_abs, top), top], n, gen)
+    v = torch.where(torch.rand(n, generator=gen) < 0.5, -mag, mag)
+    v = torch.where((v < lo) | (v > hi), -v, v)
+    return torch.clamp(v, lo, hi)
 
 
 class VelocityCommand:
@@ -117,7 +131,14 @@ class VelocityCommand:
         small |= torch.rand(n, generator=g) < c.turn_in_place_fraction
         self.vel[ids[small], :2] = 0.0
         if c.turn_in_place_min_rad_s > 0:
-            self.vel[ids[small], 2] = self._turn_rates(int(small.sum()))
+            self.vel[ids[small], 2] = _signed_magnitudes(
+                c.ang_vel_z, c.turn_in_place_min_rad_s, int(small.sum()), gen=g
+            )
+        if c.sidestep_fraction > 0:  # (no draw otherwise: seeded runs without sidesteps stay as they were)
+            side = ids[(torch.rand(n, generator=g) < c.sidestep_fraction) & ~small]
+            self.vel[side, 0] = 0.0
+            self.vel[side, 2] = 0.0
+            self.vel[side, 1] = _signed_magnitudes(c.lin_vel_y, c.sidestep_min_m_s, len(side), gen=g)
         self.standing[ids] = torch.rand(n, generator=g) < c.standing_fraction
         self.vel[ids[self.standing[ids]]] = 0.0
         if self.has_base_height:
@@ -126,16 +147,6 @@ class VelocityCommand:
         if self.has_directions:
             self.standing[ids] = False
             self._draw_directions(ids)
-
-    def _turn_rates(self, n: int) -> torch.Tensor:
-        """Yaw rates for in-place turns: |w| uniform in [min, largest |ang_vel_z|] (the min capped by it), with
-        a random sign where the range has both signs, then kept inside the range."""
-        lo, hi = self.cfg.ang_vel_z
-        top = max(abs(lo), abs(hi))
-        mag = _uniform([min(self.cfg.turn_in_place_min_rad_s, top), top], n, self.gen)
-        w = torch.where(torch.rand(n, generator=self.gen) < 0.5, -mag, mag)
-        w = torch.where((w < lo) | (w > hi), -w, w)  # a one-sided range keeps its sign
-        return torch.clamp(w, lo, hi)
 
     def update(self, dt: float, base_quat_w: torch.Tensor) -> None:
         """Count down, resample expired envs, and turn heading errors into yaw-rate commands."""

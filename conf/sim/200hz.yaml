@@ -1,0 +1,4 @@
+# Physics at 200 Hz (5 ms x 4 substeps under the 50 Hz policy): legged_gym's rate, and what every experiment
+# measured before docs/benchmarks.md section 26 ran at (`train sim=200hz` reproduces those).
+timestep_s: 0.005
+decimation: 4
