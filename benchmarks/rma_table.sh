@@ -20,7 +20,7 @@ if [ ! -f "$d/student/timing.txt" ]; then
   distill teacher="$P1" student_obs=proprio max_time_min=15 seed=$seed hydra.run.dir="$d/student" > "$d/student.log" 2>&1
 fi
 if [ ! -f "$d/baseline/timing.txt" ]; then
-  train algo=ppo sim=200hz randomization=rma max_time_min=15 max_iterations=100000 seed=$seed hydra.run.dir="$d/baseline" > "$d/baseline.log" 2>&1
+  train algo=ppo sim=200hz task.commands.sidestep_fraction=0 randomization=rma max_time_min=15 max_iterations=100000 seed=$seed hydra.run.dir="$d/baseline" > "$d/baseline.log" 2>&1
 fi
 for arm in phase1 phase2 student baseline; do
   [ -f "$d/$arm/eval_dynamics.json" ] || evaluate checkpoint="$d/$arm" $E > "$d/eval_$arm.log" 2>&1

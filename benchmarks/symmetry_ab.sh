@@ -13,7 +13,7 @@ for s in 0 1 2; do
     d="$out/${arm}_s$s"
     [ -f "$d/eval_velocity_grid.json" ] && continue
     extra=$([ "$arm" = on ] && echo "algo.symmetry.enabled=true" || true)
-    train algo=ppo sim=200hz seed=$s $extra hydra.run.dir="$d" > "$out/train_${arm}_s$s.log" 2>&1   # section 15 ran on ppo.yaml at 200 Hz
+    train algo=ppo sim=200hz task.commands.sidestep_fraction=0 seed=$s $extra hydra.run.dir="$d" > "$out/train_${arm}_s$s.log" 2>&1   # section 15 ran on ppo.yaml at 200 Hz
     evaluate checkpoint="$d" > "$out/eval_${arm}_s$s.log" 2>&1
   done
 done

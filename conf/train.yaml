@@ -16,7 +16,7 @@ defaults:
 num_envs: 1024
 seed: 0
 max_iterations: 600   # 12-step iterations (ppo_fast): 600 = the 300 x 24 steps of before
-max_time_min: 5.0      # the default run is "walking in 5 minutes": it stops at whichever limit comes first
+max_time_min: 3.0      # the default run is "walking in 3 minutes" (docs/benchmarks.md section 26); first limit wins
 save_interval: 50
 torch_threads: 2
 logger: tensorboard   # or wandb / neptune (pip install -e .[trackers]); wandb_project, neptune_project

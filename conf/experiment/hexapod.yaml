@@ -15,6 +15,7 @@ task:
   commands:
     lin_vel_x: [-0.3, 0.3]
     lin_vel_y: [-0.15, 0.15]
+    sidestep_fraction: 0.0   # as measured (before section 26's sidesteps)
   rewards:
     tracking_lin_vel: {params: {sigma: 0.0225}}
     feet_air_time: {params: {target_s: 0.25}}

@@ -4,12 +4,13 @@
 # proprioception; then phase 2 fits phi to z from the state/action history.
 #   train +experiment=rma_flat                             # phase 1
 #   adapt teacher=outputs/<this run>/model_<it>.pt         # phase 2 (conf/adapt.yaml)
-#   train algo=ppo randomization=rma max_time_min=15      # the same dynamics without adaptation (the baseline)
+#   train algo=ppo sim=200hz task.commands.sidestep_fraction=0 randomization=rma max_time_min=15   # the baseline
 defaults:
   - override /algo: ppo   # the recipe this experiment was measured with (not the default's ppo_fast)
   - override /sim: 200hz   # the physics this experiment was measured with (not the default's 100 Hz)
   - override /randomization: rma
 task:
+  commands: {sidestep_fraction: 0.0}   # as measured (before section 26's sidesteps)
   observations:
     env_params:   # mu: what phase 1's encoder reads (a robot cannot measure it; phi estimates its encoding)
       enable_noise: false

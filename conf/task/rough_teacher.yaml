@@ -11,6 +11,7 @@ commands:
   # that walked half a tile; with sampled yaw rates robots walk circles (0.5 m radius at 0.5 m/s, 1 rad/s)
   # and were demoted for "not walking" (measured: mean stairs level fell from 2 to 0.2 in 13 minutes).
   heading_command: true
+  sidestep_fraction: 0.0   # the teacher's recipe as measured (section 26's sidesteps are a flat-ground lever)
 rewards:
   feet_clearance: {weight: 0.3, params: {target_m: 0.12}}   # lift swing feet 12 cm over the ground below them
 observations:

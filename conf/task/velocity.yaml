@@ -11,6 +11,8 @@ commands:
   standing_fraction: 0.02
   turn_in_place_fraction: 0.1   # in-place turning is learned last; give it its own share of commands
   turn_in_place_min_rad_s: 0.5  # ...and make those turns real ones (uniform |yaw| would ask many for ~0)
+  sidestep_fraction: 0.1        # pure sidesteps (vx = 0, no yaw) are rare under uniform sampling and learned
+  sidestep_min_m_s: 0.3         # last: falling on them was the commonest 3-minute failure (benchmarks s. 26)
 actions:
   kind: joint_position
 observations:
