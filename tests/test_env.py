@@ -149,14 +149,22 @@ def test_sidestep_fraction_commands_pure_lateral_velocities_of_at_least_the_min(
     env = LocomotionEnv(env_cfg(num_envs=400, **{"task.commands.sidestep_fraction": 0.5,
                                                   "task.commands.sidestep_min_m_s": 0.3,
                                                   "task.commands.turn_in_place_fraction": 0.0,
-                                                  "task.commands.standing_fraction": 0.0,
-                                                  "task.commands.lin_vel_x": [0.5, 1.0]}))
+                                                  "task.commands.standing_fraction": 0.0}))
     v = env.command.vel
-    side = (v[:, 0] == 0) & (v[:, 2] == 0)
+    side = (v[:, 0] == 0) & (v[:, 2] == 0) & (v[:, 1] != 0)
     assert 0.4 < side.float().mean() < 0.6
     assert torch.all(v[side, 1].abs() >= 0.3 - 1e-6) and torch.all(v[side, 1].abs() <= 0.5 + 1e-6)
     assert 0.3 < (v[side, 1] > 0).float().mean() < 0.7   # both directions
-    assert torch.all(v[~side, 0] >= 0.5)                  # the others keep their forward range
+    assert torch.all(v[~side, 2] != 0)                    # the others keep their sampled yaw rates
+
+
+def test_sidesteps_stay_inside_a_forward_only_range(env_cfg):
+    env = LocomotionEnv(env_cfg(num_envs=200, **{"task.commands.sidestep_fraction": 1.0,
+                                                  "task.commands.turn_in_place_fraction": 0.0,
+                                                  "task.commands.standing_fraction": 0.0,
+                                                  "task.commands.lin_vel_x": [0.2, 0.5]}))
+    v = env.command.vel
+    assert torch.all(v[:, 0] == 0.2) and torch.all(v[:, 2] == 0)   # the slowest forward speed the range has
 
 
 def test_turn_in_place_min_rate_respects_a_one_sided_range(env_cfg):

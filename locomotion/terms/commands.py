@@ -24,7 +24,7 @@ class CommandCfg:
     standing_fraction: float = 0.02  # envs commanded to stand still
     turn_in_place_fraction: float = 0.0  # envs commanded a yaw rate with zero linear velocity
     turn_in_place_min_rad_s: float = 0.0  # in-place turns get |yaw rate| >= this (capped by ang_vel_z)
-    sidestep_fraction: float = 0.0  # envs commanded a lateral velocity only (vx = 0, yaw rate 0)
+    sidestep_fraction: float = 0.0  # envs commanded a lateral velocity only (vx, yaw rate 0 where the ranges allow)
     sidestep_min_m_s: float = 0.0  # sidesteps get |vy| >= this (capped by lin_vel_y)
     small_command_threshold: float = 0.2  # |v_xy| below this is set to zero (m/s)
     base_height: list[float] | None = None  # z_ref range (m), seed 000; None: no height command
@@ -136,8 +136,8 @@ class VelocityCommand:
             )
         if c.sidestep_fraction > 0:  # (no draw otherwise: seeded runs without sidesteps stay as they were)
             side = ids[(torch.rand(n, generator=g) < c.sidestep_fraction) & ~small]
-            self.vel[side, 0] = 0.0
-            self.vel[side, 2] = 0.0
+            self.vel[side, 0] = min(max(0.0, c.lin_vel_x[0]), c.lin_vel_x[1])  # 0, or the nearest the range allows
+            self.vel[side, 2] = min(max(0.0, c.ang_vel_z[0]), c.ang_vel_z[1])
             self.vel[side, 1] = _signed_magnitudes(c.lin_vel_y, c.sidestep_min_m_s, len(side), gen=g)
         self.standing[ids] = torch.rand(n, generator=g) < c.standing_fraction
         self.vel[ids[self.standing[ids]]] = 0.0
