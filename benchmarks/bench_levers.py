@@ -48,7 +48,7 @@ LEVERS = [
     ("nets [256,128]", ["algo.actor_hidden_dims=[256,128]", "algo.critic_hidden_dims=[256,128]"]),
     ("sim.num_threads=1 torch_threads=1", ["sim.num_threads=1", "torch_threads=1"]),
     ("symmetry off", ["algo.symmetry.enabled=false"]),
-    ("physics 100 Hz", ["sim.timestep_s=0.01", "sim.decimation=2"]),
+    ("physics 200 Hz", ["sim=200hz"]),  # the default is 100 Hz (conf/sim/, docs/benchmarks.md section 26)
 ]
 
 

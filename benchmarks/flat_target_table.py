@@ -8,11 +8,12 @@ Targets: lin err <= 0.10 m/s, yaw err <= 0.15 rad/s, falls <= 1 %, every foot's 
 0.5 m/s forward command in 0.2-0.8. A nan error (every robot of a command fell) counts as failing. Not a test.
 """
 
-import csv
 import json
 import math
 import sys
 from pathlib import Path
+
+from locomotion.learn.plots import read_metrics
 
 LIN_MAX_M_S, YAW_MAX_RAD_S, FALLS_MAX, AIR_RANGE = 0.10, 0.15, 0.01, (0.2, 0.8)
 
@@ -23,9 +24,8 @@ def run_result(path: Path) -> dict:
     if path.is_file():  # one checkpoint: model_<i>.pt is the end of iteration i + 1
         iterations, env_steps = int(Path(ev["checkpoint"]).stem.split("_")[1]) + 1, math.nan
     else:
-        with open(path / "metrics.csv") as f:
-            last = list(csv.DictReader(f))[-1]
-        iterations, env_steps = int(last["iteration"]), float(last["env_steps"])
+        m = read_metrics(path)
+        iterations, env_steps = int(m["iteration"][-1]), m["env_steps"][-1]
     s = ev["summary"]
     return {
         "iterations": iterations,
