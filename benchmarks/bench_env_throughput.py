@@ -5,7 +5,8 @@
     .venv/bin/python benchmarks/bench_env_throughput.py --num-envs 1024 --set sim.timestep_s=0.01 sim.decimation=2
 
 Same N, decimation and threads, side by side in one run; repeats alternate env/raw
-and the median is reported. The env step includes actions, physics, state, commands,
+and the median is reported. The last column, the time inside `Batch.step` over the env step's wall time in the
+same steps, is the env/raw ratio without the machine's drift between the two phases. The env step includes actions, physics, state, commands,
 terminations, rewards, resets and observations. Not a test: timings go in docs/benchmarks.md.
 """
 import argparse
@@ -20,10 +21,25 @@ from locomotion.envcfg import make_env_cfg
 
 
 def time_env(env, steps, actions):
-    t = time.perf_counter()
-    for i in range(steps):
-        env.step(actions[i % len(actions)])
-    return time.perf_counter() - t
+    """(wall s of `steps` env steps, s of it inside Batch.step): the second, measured in the same steps, gives the
+    physics' share of the env step without the machine's drift between the env and raw phases."""
+    batch, step = env.sim.batch, env.sim.batch.step
+    inside = [0.0]
+
+    def timed_step(*args, **kwargs):
+        t0 = time.perf_counter()
+        out = step(*args, **kwargs)
+        inside[0] += time.perf_counter() - t0
+        return out
+
+    batch.step = timed_step
+    try:
+        t = time.perf_counter()
+        for i in range(steps):
+            env.step(actions[i % len(actions)])
+        return time.perf_counter() - t, inside[0]
+    finally:
+        del batch.step
 
 
 def time_raw(env, steps, actions):
@@ -53,6 +69,8 @@ def main():
     p = argparse.ArgumentParser()
     p.add_argument("--num-envs", type=int, nargs="+", default=[256, 1024, 4096])
     p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--torch-threads", type=int, default=2,
+                   help="torch's intra-op threads, as train's torch_threads (2); sections before 27 ran with 1")
     p.add_argument("--steps", type=int, default=100)
     p.add_argument("--repeats", type=int, default=5)
     p.add_argument("--terrain", default=None)
@@ -62,11 +80,11 @@ def main():
     p.add_argument("--set", nargs="*", default=[], metavar="KEY=VALUE",
                    help="env config overrides, e.g. sim.timestep_s=0.01 sim.decimation=2 sim.solver_iterations=4")
     a = p.parse_args()
-    torch.set_num_threads(1)
+    torch.set_num_threads(a.torch_threads)
     overrides = {k: yaml.safe_load(v) for k, v in (kv.split("=", 1) for kv in a.set)}
-    print(f"| N | env steps/s | raw mujoco.batch steps/s | env / raw |  (threads={a.threads}, {a.set or 'sim defaults'}, "
+    print(f"| N | env steps/s | raw mujoco.batch steps/s | env / raw | physics share of the env step |  (threads={a.threads}, torch threads={a.torch_threads}, {a.set or 'sim defaults'}, "
           f"terrain={a.terrain or 'plane'}, task={a.task}, randomization={a.randomization or 'none'})")
-    print("|---|---|---|---|")
+    print("|---|---|---|---|---|")
     for n in a.num_envs:
         cfg = make_env_cfg(task=a.task, terrain=a.terrain, randomization=a.randomization, num_envs=n,
                            **{"sim.num_threads": a.threads, **overrides})
@@ -74,14 +92,16 @@ def main():
         g = torch.Generator().manual_seed(0)
         actions = [0.3 * torch.randn(n, env.num_actions, generator=g) for _ in range(8)]
         time_env(env, 10, actions)
-        e, r, sc = [], [], []
+        e, r, sc, share = [], [], [], []
         for _ in range(a.repeats):
-            e.append(n * a.steps / time_env(env, a.steps, actions))
+            wall, physics = time_env(env, a.steps, actions)
+            e.append(n * a.steps / wall)
+            share.append(physics / wall)
             r.append(n * a.steps / time_raw(env, a.steps, actions))
             if a.scanner:
                 sc.append(n * a.steps / time_scanner(env, a.steps))
         me, mr = statistics.median(e), statistics.median(r)
-        print(f"| {n} | {me:,.0f} | {mr:,.0f} | {me / mr:.2f} |", flush=True)
+        print(f"| {n} | {me:,.0f} | {mr:,.0f} | {me / mr:.2f} | {statistics.median(share):.3f} |", flush=True)
         if a.scanner:  # per-step times: the scan's share of one env step
             ms = statistics.median(sc)
             print(f"star scan alone: {1e3 * n / ms:.2f} ms per step of {n} envs, env step {1e3 * n / me:.2f} ms: "

@@ -13,6 +13,7 @@ from typing import Any
 import torch
 
 from locomotion import math as lm
+from locomotion.ground import ground_normal_w
 from locomotion.errors import ConfigError, check_positive
 from locomotion.sensors.height_noise import HeightNoise
 from locomotion.sensors.height_scan import DEFAULT_RINGS, GridScanner, StarScanner
@@ -264,10 +265,7 @@ class height_scan_base:  # noqa: N801
 
 def foot_normals(env) -> torch.Tensor:
     """Terrain normals under each foot (privileged), (N, 3 L)."""
-    if env.terrain is None:
-        return torch.tensor([0.0, 0.0, 1.0]).repeat(env.num_envs, env.info.num_legs)
-    xy = env.state.foot_pos_w[..., :2].numpy()
-    return torch.from_numpy(env.terrain.normal_at(xy[..., 0], xy[..., 1])).float().flatten(1)
+    return ground_normal_w(env.terrain, env.state.foot_pos_w[..., :2]).flatten(1)
 
 
 def leg_contact(env) -> torch.Tensor:
