@@ -58,6 +58,15 @@ def test_outliers_and_missing_samples_occur_at_their_rates():
     assert torch.all((out == -0.7) | (out == 0.1))
 
 
+@pytest.mark.parametrize("native", [True, False])
+def test_the_student_update_is_bf16_where_the_cpu_runs_it_natively_unless_set(monkeypatch, native):
+    from locomotion.learn import distill
+    monkeypatch.setattr(distill, "native_bf16", lambda device: native)
+    assert distill.bf16_update(distill.DistillAlgoCfg()) is native  # the default: null
+    assert distill.bf16_update(distill.DistillAlgoCfg(use_mixed_precision=False)) is False
+    assert distill.bf16_update(distill.DistillAlgoCfg(use_mixed_precision=True)) is True
+
+
 @pytest.fixture(scope="module")
 def teacher(tmp_path_factory):
     run = tmp_path_factory.mktemp("teacher") / "run"

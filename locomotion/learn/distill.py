@@ -32,7 +32,7 @@ from locomotion.errors import (
 )
 from locomotion.learn import checkpoints
 from locomotion.errors import check_layer_sizes
-from locomotion.learn.ppo import ACTIVATIONS, TrainCfg, checkpoint_train_cfg, rsl_rl_cfg
+from locomotion.learn.ppo import ACTIVATIONS, TrainCfg, checkpoint_train_cfg, native_bf16, rsl_rl_cfg
 from locomotion.terms import observations
 from locomotion.terms.observations import ObsGroupCfg
 
@@ -66,7 +66,7 @@ class DistillAlgoCfg:
     heights_loss_coef: float = bounded(0.5, NON_NEGATIVE)
     beta: float = bounded(0.0, PROBABILITY)  # DAgger mixing: probability of executing the teacher's action (0: off)
     beta_decay: float = bounded(0.95, PROBABILITY)  # beta *= beta_decay after every update
-    use_mixed_precision: bool = False
+    use_mixed_precision: bool | None = None  # bf16 autocast in the update; null: where it is native (ppo.native_bf16)
 
 
 @dataclass
@@ -178,13 +178,18 @@ def rsl_rl_distill_cfg(dcfg: DistillCfg, teacher_cfg: TrainCfg, env) -> dict:
             "reconstruction_group": "reconstruction",
             "beta": a.beta,
             "beta_decay": a.beta_decay,
-            "use_mixed_precision": a.use_mixed_precision,
+            "use_mixed_precision": bf16_update(a),
         },
         "student": student,
         "teacher": rsl_rl_cfg(teacher_cfg)["actor"],
         "run_name": dcfg.run_name,
         "check_for_nan": True,
     }
+
+
+def bf16_update(algo: DistillAlgoCfg) -> bool:
+    """algo.use_mixed_precision resolved: null is bf16 where this CPU runs it natively (AMX / AVX512-BF16)."""
+    return native_bf16("cpu") if algo.use_mixed_precision is None else bool(algo.use_mixed_precision)
 
 
 def noise_scale(dcfg: DistillCfg, iteration: int) -> float:
@@ -243,7 +248,11 @@ def _distill(cfg: DictConfig, run_dir: Path, t_start: float) -> Path:
     runner.on_iteration = on_iteration
     on_iteration(runner.current_learning_iteration)
     startup = time.time() - t_start
-    log.info(f"run dir {run_dir} | student of {dcfg.teacher} | {env.num_envs} envs | start-up {startup:.1f} s")
+    bf16 = runner.alg.use_mixed_precision
+    log.info(
+        f"run dir {run_dir} | student of {dcfg.teacher} | {env.num_envs} envs | update in {'bf16' if bf16 else 'fp32'}"
+        f" | start-up {startup:.1f} s"
+    )
     runner.learn_timed(
         max_iterations=dcfg.max_iterations,
         max_time_min=dcfg.max_time_min,
