@@ -1,6 +1,7 @@
 # The DAgger student (seed 004 section 5): proprioception + noisy star heights in, the teacher's actions out,
 # with a GRU belief encoder that reconstructs the privileged state and the clean heights.
 #   distill teacher=outputs/<teacher run>/model_<it>.pt                  # 45 minutes
+#   distill teacher=... max_time_min=20    # 20 minutes: 1 run of 3 kept 0.9 of the teacher (docs/benchmarks.md s. 27)
 #   distill teacher=... student.recurrent=false                          # ablation: no recurrence
 #   distill teacher=... algo.privileged_loss_coef=0 algo.heights_loss_coef=0   # ablation: no reconstruction
 #   distill teacher=... noise_scale_start=0 noise_curriculum_iterations=1000000  # ablation: no training noise
