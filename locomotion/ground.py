@@ -13,6 +13,8 @@ import weakref
 import numpy as np
 import torch
 
+from terrains import TerrainGrid
+
 _QUERIES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
 
@@ -74,7 +76,7 @@ class GridHeights:
 
 def grid_heights(terrain) -> GridHeights | None:
     """The cached torch query of a TerrainGrid with a heightfield; None for anything else (a plane, a test double)."""
-    if getattr(terrain, "heightmap", None) is None or not hasattr(terrain, "box_top"):
+    if not isinstance(terrain, TerrainGrid) or terrain.heightmap is None:
         return None
     q = _QUERIES.get(terrain)
     if q is None:
@@ -95,10 +97,10 @@ def ground_height_m(terrain, xy_w: torch.Tensor) -> torch.Tensor:
 
 def ground_normal_w(terrain, xy_w: torch.Tensor) -> torch.Tensor:
     """xy_w (..., 2) world positions (m) -> (..., 3) unit ground normals in the world frame (+z on a plane)."""
+    if terrain is None:
+        return torch.tensor([0.0, 0.0, 1.0]).expand(*xy_w.shape[:-1], 3).clone()
     q = grid_heights(terrain)
     if q is not None:
         return q.normals(xy_w)
-    if terrain is None:
-        return torch.tensor([0.0, 0.0, 1.0]).expand(*xy_w.shape[:-1], 3).clone()
     a = xy_w.numpy()
     return torch.from_numpy(terrain.normal_at(a[..., 0], a[..., 1])).float()
