@@ -261,9 +261,11 @@ def _train(cfg: DictConfig, run_dir: Path, rank: int, world: int, t_start: float
     if typed.resume:
         runner.resume(typed.resume)
     elif typed.init_from:
-        runner.checkpoint_key = "init_from"
-        runner.load(typed.init_from, load_cfg={"actor": True, "critic": True, "optimizer": False, "iteration": False})
-        log.info(f"initialized weights from {typed.init_from}")
+        added = runner.init_weights(typed.init_from)
+        log.info(
+            f"initialized weights from {typed.init_from}"
+            + (f"; added at zero weight: {', '.join(added)}" if added else "")
+        )
     startup = time.time() - t_start
     if world > 1:
         log.info(f"process {rank}/{world}: {env.num_envs} envs, seed {typed.seed}")

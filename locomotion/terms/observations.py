@@ -49,9 +49,12 @@ def group_layout(group) -> list:
     ]
 
 
-def check_same_layout(key: str, mine, theirs, *, whose: str) -> None:
-    """Group `mine` (at key) must give a network exactly the columns of group `theirs` (a checkpoint's)."""
+def check_same_layout(key: str, mine, theirs, *, whose: str, allow_added: bool = False) -> None:
+    """Group `mine` (at key) must give a network exactly the columns of group `theirs` (a checkpoint's);
+    allow_added: or those and terms of its own (init_from: they start at zero weight, learn/widen.py)."""
     a_all, b_all = group_layout(mine), group_layout(theirs)
+    if allow_added:
+        a_all = [a for a in a_all if a[0] in {b[0] for b in b_all}]
     if a_all == b_all:
         return
     for i, (a, b) in enumerate(zip(a_all, b_all, strict=False)):  # a length mismatch is reported below
