@@ -71,3 +71,14 @@ def test_init_from_with_an_added_term_starts_from_the_checkpoints_policy(tmp_pat
     cols = list(range(wb.shape[1] - 4))  # the estimate is the group's last term
     torch.testing.assert_close(wb[:, cols], wa, atol=1e-6, rtol=0)
     assert wb[:, -4:].abs().max() < 1e-6  # zero weight, one update at a vanishing learning rate
+
+
+@pytest.mark.parametrize("extra", [[], ["~task.observations.policy.terms.payload_estimate"]])
+def test_the_payload_preset_starts_from_the_shipped_teacher(extra):
+    from locomotion.learn.ppo import validate_train
+    from locomotion.schemas import make_train_cfg
+
+    cfg = make_train_cfg(["+experiment=teacher_rough_payload", *extra])
+    validate_train(cfg)  # the shipped teacher's layout plus the payload terms: accepted before any work starts
+    assert ("payload_estimate" in cfg.task.observations.policy.terms) == (not extra)
+    assert "payload_params" in cfg.task.observations.critic.terms and cfg.randomization.payload_mass_kg == [0.0, 5.0]
