@@ -17,8 +17,7 @@ from pathlib import Path
 
 def _per_seed(values: list[float], fmt: str) -> str:
     """Each seed's value and their median (a nan, where every robot of a command fell, sorts as the worst)."""
-    worst_last = sorted(values, key=lambda v: (math.isnan(v), v))
-    return f"{' / '.join(f'{v:{fmt}}' for v in values)} (median {worst_last[(len(values) - 1) // 2]:{fmt}})"
+    return f"{' / '.join(f'{v:{fmt}}' for v in values)} (median {_median(values):{fmt}})"
 
 
 def flat(root: Path) -> None:
@@ -38,6 +37,24 @@ def flat(root: Path) -> None:
                 f"| {_per_seed([c['yaw_rate_error_rad_s'] for c in cells], '.3f')} "
                 f"| {_per_seed([100 * c['fall_rate'] for c in cells], '.1f')} | {len(cells)} |"
             )
+
+    print("\nmedians over the seeds, lin err (m/s) / yaw err (rad/s) / falls (%):\n")
+    arms = list(runs)
+    print(f"| payload | {' | '.join(arms)} |")
+    print(f"|---|{'---|' * len(arms)}")
+    for row in runs[arms[0]][0]:
+        cells = []
+        for arm in arms:
+            med = [_median([s[row][k] for s in runs[arm] if row in s]) for k in KEYS]
+            cells.append(f"{med[0]:.3f} / {med[1]:.3f} / {100 * med[2]:.1f}")
+        print(f"| {row} | {' | '.join(cells)} |")
+
+
+KEYS = ("lin_vel_error_m_s", "yaw_rate_error_rad_s", "fall_rate")
+
+
+def _median(values: list[float]) -> float:
+    return sorted(values, key=lambda v: (math.isnan(v), v))[(len(values) - 1) // 2]
 
 
 def stairs(root: Path) -> None:
