@@ -3,7 +3,8 @@
 Two configs: the rough teacher (teacher randomization, star scan, pushes, a small curriculum grid) and the
 flat default. Random actions, 2 s episodes: falls, time-outs and resets all happen inside 200 steps.
 `python tests/rollout_fixture.py` rewrites tests/fixtures/rollout_*.npz from the current code (only when
-a change of behaviour is intended); tests/test_behaviour_fixture.py compares against them.
+a change of behaviour is intended; the teacher's file is this CPU kind's, see PER_CPU_KIND);
+tests/test_behaviour_fixture.py compares against them.
 """
 from __future__ import annotations
 
@@ -25,6 +26,19 @@ CASES = {
     "flat": ["num_envs=6", "task.episode_length_s=2.0", "sim.num_threads=1", "sim=200hz",
              "task.commands.sidestep_fraction=0"],
 }
+
+
+# Cases whose trajectories depend on the CPU kind: on the rough grid the contacts turn last-bit differences
+# between SIMD code paths (numpy's and torch's AVX512 against AVX2 kernels) into different trajectories within a
+# step (measured: 3.6e-15 in one robot's qpos, 7 mm in another's after the first step), so they keep one fixture
+# per torch CPU capability. The flat case is bit-identical across the CPUs tried.
+PER_CPU_KIND = {"teacher"}
+
+
+def fixture_path(case: str) -> Path:
+    if case in PER_CPU_KIND:
+        return FIXTURE_DIR / f"rollout_{case}_{torch.backends.cpu.get_cpu_capability()}.npz"
+    return FIXTURE_DIR / f"rollout_{case}.npz"
 
 
 def _digest(t: torch.Tensor) -> str:
@@ -63,7 +77,7 @@ def main() -> None:
     FIXTURE_DIR.mkdir(exist_ok=True)
     for case in (sys.argv[1:] or list(CASES)):
         arrays = record(case)
-        np.savez_compressed(FIXTURE_DIR / f"rollout_{case}.npz", **arrays)
+        np.savez_compressed(fixture_path(case), **arrays)
         d = arrays["done"]
         print(f"{case}: {int(d.sum())} episode ends ({int(arrays['time_out'].sum())} time-outs) in {STEPS} steps")
 

@@ -241,31 +241,19 @@ class Runner(OnPolicyRunner):
         return infos
 
     def init_weights(self, path: str) -> list[str]:
-        """init_from: the checkpoint's actor, critic and normalizers, not its optimizer or iteration. Where this
-        run adds observation terms to a group the checkpoint had (learn/widen.py), the added columns start at
-        zero weight. Returns the added terms, as `group.term`."""
+        """init_from: the checkpoint's actor, critic and normalizers, not its optimizer or iteration; observation
+        terms this run adds start at zero weight (learn/widen.py). Returns those, as `group.term`."""
         from locomotion.learn import widen
 
         self.checkpoint_key = "init_from"
         loaded = checkpoints.read_checkpoint(path, self.checkpoint_key)
-        stored = (loaded.get("infos") or {}).get("config") or {}
-        groups = self.cfg["obs_groups"]
-        obs, added = self.env.get_observations(), []
-        for model, group in (("actor", "policy"), ("critic", "critic")):
-            old, new = widen.stored_terms(stored, group), self.env.obs_manager.term_slices(group)
-            if not old or old == list(new) or groups[model] != [group]:
-                continue  # same layout (or a model over several groups): a plain load, strict
-            key = f"{model}_state_dict"
-            loaded[key] = widen.widen_inputs(
-                loaded[key], old_terms=old, new_slices=new, sample=obs[group], key=self.checkpoint_key
-            )
-            added += [f"{group}.{t}" for t in new if t not in old]
+        added = widen.widen_checkpoint(loaded, env=self.env, obs_groups=self.cfg["obs_groups"])
         try:
             self.alg.load(loaded, {"actor": True, "critic": True, "optimizer": False, "iteration": False}, True)
         except (RuntimeError, KeyError) as e:
             why = str(e).splitlines()[0] if str(e) else repr(e)
             raise ConfigError(self.checkpoint_key, f"{path} does not fit this run's networks: {why}") from None
-        return sorted(set(added))
+        return added
 
     def resume(self, path: str) -> None:
         """Continue a run from its checkpoint: the next learn starts at the iteration after the saved one."""

@@ -62,3 +62,18 @@ def widen_inputs(
             v[:, old_cols] = old[:, index[old_cols]]
             out[NORMALIZER + name] = v
     return out
+
+
+def widen_checkpoint(loaded: dict, *, env, obs_groups: dict) -> list[str]:
+    """Widen a read checkpoint's actor and critic in place to this run's policy and critic groups where the run
+    adds terms (a model over several groups is left to the strict load). Returns the added `group.term`s."""
+    stored = (loaded.get("infos") or {}).get("config") or {}
+    obs, added = env.get_observations(), []
+    for model, group in (("actor", "policy"), ("critic", "critic")):
+        old, new = stored_terms(stored, group), env.obs_manager.term_slices(group)
+        if not old or old == list(new) or obs_groups[model] != [group]:
+            continue
+        key = f"{model}_state_dict"
+        loaded[key] = widen_inputs(loaded[key], old_terms=old, new_slices=new, sample=obs[group])
+        added += [f"{group}.{t}" for t in new if t not in old]
+    return sorted(set(added))
