@@ -2,7 +2,7 @@
 # A payload on the teacher's back (seed 004 section 6.2, issue #25): the shipped teacher fine-tuned with 0-5 kg
 # at a random point of its base (terms/randomization.py) and the payload's mass and inertia, each off by up to
 # 10 % per episode, among its inputs (payload_estimate, added at zero weight: learn/widen.py); the critic reads
-# the true payload. 50 iterations (~8 min on 2 cores). Without the estimate, the same fine-tune:
+# the true payload. 51 iterations (~8 min on 2 cores). Without the estimate, the same fine-tune:
 #   train +experiment=teacher_rough_payload '~task.observations.policy.terms.payload_estimate'
 defaults:
   - teacher_rough
@@ -19,7 +19,7 @@ task:
         payload_params: {}
 curriculum:
   max_init_level: 9   # the robots spread over all levels: the teacher starts where it ended
-max_iterations: 50
+max_iterations: 51   # model_0, model_25, model_50
 max_time_min: 1000.0  # by iterations
 save_interval: 25
 algo:   # the shipped teacher's networks and rollouts
