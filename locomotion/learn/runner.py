@@ -224,11 +224,7 @@ class Runner(OnPolicyRunner):
         """Load a checkpoint (through checkpoints.read_checkpoint); the next learn() continues with the
         iteration after the saved one. Weights that do not fit this run's networks are a ConfigError."""
         loaded = checkpoints.read_checkpoint(path, self.checkpoint_key)
-        try:
-            load_iteration = self.alg.load(loaded, load_cfg, strict)
-        except (RuntimeError, KeyError) as e:  # state_dict size mismatch, missing keys
-            why = str(e).splitlines()[0] if str(e) else repr(e)
-            raise ConfigError(self.checkpoint_key, f"{path} does not fit this run's networks: {why}") from None
+        load_iteration = self._load_weights(loaded, path, load_cfg, strict)
         if load_iteration:
             self.current_learning_iteration = loaded["iter"]
         infos = loaded.get("infos") or {}
@@ -248,12 +244,16 @@ class Runner(OnPolicyRunner):
         self.checkpoint_key = "init_from"
         loaded = checkpoints.read_checkpoint(path, self.checkpoint_key)
         added = widen.widen_checkpoint(loaded, env=self.env, obs_groups=self.cfg["obs_groups"])
+        self._load_weights(loaded, path, {"actor": True, "critic": True, "optimizer": False, "iteration": False}, True)
+        return added
+
+    def _load_weights(self, loaded: dict, path: str, load_cfg: dict | None, strict: bool):  # noqa: PLR0917
+        """rsl-rl's load of a read checkpoint; weights that do not fit this run's networks are a ConfigError."""
         try:
-            self.alg.load(loaded, {"actor": True, "critic": True, "optimizer": False, "iteration": False}, True)
-        except (RuntimeError, KeyError) as e:
+            return self.alg.load(loaded, load_cfg, strict)
+        except (RuntimeError, KeyError) as e:  # state_dict size mismatch, missing keys
             why = str(e).splitlines()[0] if str(e) else repr(e)
             raise ConfigError(self.checkpoint_key, f"{path} does not fit this run's networks: {why}") from None
-        return added
 
     def resume(self, path: str) -> None:
         """Continue a run from its checkpoint: the next learn starts at the iteration after the saved one."""
