@@ -15,8 +15,16 @@ import sys
 from pathlib import Path
 
 
+KEYS = ("lin_vel_error_m_s", "yaw_rate_error_rad_s", "fall_rate")
+
+
+def _median(values: list[float]) -> float:
+    """The median, a nan (every robot of a command fell) sorting as the worst."""
+    return sorted(values, key=lambda v: (math.isnan(v), v))[(len(values) - 1) // 2]
+
+
 def _per_seed(values: list[float], fmt: str) -> str:
-    """Each seed's value and their median (a nan, where every robot of a command fell, sorts as the worst)."""
+    """Each seed's value and their median."""
     return f"{' / '.join(f'{v:{fmt}}' for v in values)} (median {_median(values):{fmt}})"
 
 
@@ -48,13 +56,6 @@ def flat(root: Path) -> None:
             med = [_median([s[row][k] for s in runs[arm] if row in s]) for k in KEYS]
             cells.append(f"{med[0]:.3f} / {med[1]:.3f} / {100 * med[2]:.1f}")
         print(f"| {row} | {' | '.join(cells)} |")
-
-
-KEYS = ("lin_vel_error_m_s", "yaw_rate_error_rad_s", "fall_rate")
-
-
-def _median(values: list[float]) -> float:
-    return sorted(values, key=lambda v: (math.isnan(v), v))[(len(values) - 1) // 2]
 
 
 def stairs(root: Path) -> None:
