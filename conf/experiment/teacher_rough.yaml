@@ -1,12 +1,15 @@
 # @package _global_
 # The perceptive teacher: PPO on the rough curriculum grid (fractal, stairs up and down, blocks,
-# slopes) with star heights, privileged critic inputs and domain randomization, 1 hour.
+# slopes) with star heights, privileged critic inputs, domain randomization and mirror augmentation, 90 minutes.
 #   train +experiment=teacher_rough
+#   train +experiment=teacher_rough algo.symmetry.enabled=false algo.ppo.num_learning_epochs=5 max_time_min=60
+#     # the 60-minute recipe of docs/benchmarks.md sections 24-30
 #   train +experiment=teacher_rough max_time_min=110 algo.num_steps_per_env=24 algo.actor_hidden_dims=[512,256,128] \
-#     algo.critic_hidden_dims=[512,256,128]      # the recipe before (110 min, pretrained/teacher_rough)
+#     algo.critic_hidden_dims=[512,256,128] algo.symmetry.enabled=false algo.ppo.num_learning_epochs=5
+#     # the recipe before that (110 min, pretrained/teacher_rough)
 #   train +experiment=teacher_rough max_time_min=30 num_envs=512    # a shorter try
 defaults:
-  - override /algo: ppo   # ppo.yaml (no mirror augmentation) with the levers under algo: below, not ppo_fast
+  - override /algo: ppo   # ppo.yaml with the levers under algo: below (mirror augmentation among them), not ppo_fast
   - override /sim: 200hz   # 5 ms physics: stairs and boxes are not the same at 10 ms (docs/benchmarks.md section 26)
   - override /task: rough_teacher
   - override /terrain: rough
@@ -31,9 +34,16 @@ task:
   terminations:
     out_of_terrain: {time_out: true}   # walking off the grid's edge is not a fall: not penalized, bootstrapped
 max_iterations: 100000
-max_time_min: 60.0
+# seed 0 of the 60-minute recipe stalled on the stairs and, run to 2,250 iterations (108 min), still fell on
+# 6.6 % of blocks; with mirror augmentation it met the teacher table in 90 minutes (2,029 iterations on 2 cores;
+# seed 0 only so far: docs/benchmarks.md section 31)
+max_time_min: 90.0
 save_interval: 100
 algo:
+  # rsl-rl's mirror augmentation doubles each mini-batch; 3 epochs instead of ppo.yaml's 5 keep the update's cost
+  # near what it was without it
+  symmetry: {enabled: true}
+  ppo: {num_learning_epochs: 3}
   # the fp32 update of [512, 256, 128] was half of each iteration; [256, 128, 64] made it 2.3x cheaper, and the
   # 12-step rollouts give twice the updates: the end curriculum levels of 110 minutes in 60 (docs section 24)
   num_steps_per_env: 12

@@ -16,6 +16,8 @@ init_from: pretrained/teacher_rough/model_732.pt
 max_time_min: 15.0
 algo:   # the shipped teacher's networks and rollouts (teacher_rough before its 60-minute recipe)
   num_steps_per_env: 24
+  symmetry: {enabled: false}
+  ppo: {num_learning_epochs: 5}
   actor_hidden_dims: [512, 256, 128]
   critic_hidden_dims: [512, 256, 128]
 hydra:

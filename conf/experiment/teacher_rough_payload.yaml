@@ -27,7 +27,9 @@ algo:   # the shipped teacher's networks and rollouts
     # not ppo.yaml's 1e-3: from a fresh optimizer, one update at 1e-3 made the teacher fall on every 12 cm
     # climb (100 % of 256), at 1e-4 it still climbs 99.6 % (docs/benchmarks.md section 28)
     learning_rate: 1.0e-4
+    num_learning_epochs: 5
   num_steps_per_env: 24
+  symmetry: {enabled: false}
   actor_hidden_dims: [512, 256, 128]
   critic_hidden_dims: [512, 256, 128]
 hydra:
