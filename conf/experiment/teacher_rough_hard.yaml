@@ -1,0 +1,24 @@
+# @package _global_
+# Issue #30's harder ground: the rough teacher's recipe (teacher_rough.yaml: mirror augmentation, 3 epochs) with
+# gaps and stepping stones in its curriculum and 110 minutes, the issue's limit. Its table: benchmarks/hard_table.sh
+# (16 / 20 cm stairs, 25 cm blocks, 30 cm gaps, stepping stones at difficulty 0.5), and teacher_table.sh for the
+# 12 cm rows it must keep.
+#   train +experiment=teacher_rough_hard
+#   bash benchmarks/hard_table.sh <run>/model_<last>.pt <out>
+# Not yet trained: the baseline it must beat (the 90-minute teacher, which never saw a gap) is in
+# docs/benchmarks.md section 32.
+defaults:
+  - teacher_rough
+terrain:
+  proportions:   # teacher_rough's stairs-and-blocks weighting, a fifth of it given to the two new types
+    pyramid_stairs: 0.2
+    pyramid_stairs_inverted: 0.2
+    discrete_blocks: 0.3
+    gaps: 0.1   # defaults: 5-50 cm pits between 1 m rings, 30 cm at difficulty 0.56
+    stepping_stones: 0.1   # defaults: 80-25 cm stones, 5-30 cm apart, tops +-5 cm at difficulty 1
+    fractal: 0.05
+    pyramid_slope: 0.05
+max_time_min: 110.0
+hydra:
+  run:
+    dir: outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}_teacher_rough_hard_${robot.name}
