@@ -4,7 +4,7 @@
 # terrain), gaps at difficulty 0.5556 (30 cm with the gaps defaults) and stepping stones at difficulty 0.5, each on
 # 52 robots x 5 layouts. The row names say the terrain measured (e.g. "gaps 30 cm"). One evaluation at a time; JSONs
 # already written are skipped when rerun. The 12 cm rows are teacher_table.sh's.
-#   bash benchmarks/hard_table.sh outputs/t34/sym_s0/model_2028.pt outputs/t34/hard_sym_s0   # ~15 min on 2 cores
+#   bash benchmarks/hard_table.sh outputs/t34/sym_s0/model_2028.pt outputs/t34/hard_sym_s0   # ~4 min on 2 cores
 #   .venv/bin/python benchmarks/runs_table.py s0=outputs/t34/hard_sym_s0 s1=...                # across runs
 set -euo pipefail
 usage="usage: hard_table.sh CHECKPOINT OUT_DIR [--height-noise-scale S]"
