@@ -36,7 +36,8 @@ task:
 max_iterations: 100000
 # seed 0 of the 60-minute recipe stalled on the stairs and, run to 2,250 iterations (108 min), still fell on
 # 6.6 % of blocks; with mirror augmentation it met the teacher table in 90 minutes (2,029 iterations on 2 cores;
-# seed 1 met it at its last checkpoint, blocks at the edge, 5.0 % falls: docs/benchmarks.md sections 31, 32)
+# over seeds 0-2 each run meets it at its last checkpoint, blocks 3.1 +- 1.9 % falls: docs/benchmarks.md
+# sections 31-33)
 max_time_min: 90.0
 save_interval: 100
 algo:
