@@ -5,8 +5,8 @@
 # 12 cm rows it must keep.
 #   train +experiment=teacher_rough_hard
 #   bash benchmarks/hard_table.sh <run>/model_<last>.pt <out>
-# Not yet trained: the baseline it must beat (the 90-minute teacher, which never saw a gap) is in
-# docs/benchmarks.md section 32.
+# Not yet trained: the baseline it must beat (the 90-minute teacher's three runs, which never saw a gap) is in
+# docs/benchmarks.md sections 32 and 33.
 defaults:
   - teacher_rough
 terrain:
