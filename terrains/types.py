@@ -516,6 +516,21 @@ def stones_layout(p, d: float) -> tuple[float, float]:
     return s, g
 
 
+def _stone_intervals(c: float, L: float, *, s: float, g: float, res: float) -> tuple[np.ndarray, np.ndarray]:
+    """One axis of the stones' lattice: (starts, ends) of stones of side s, gaps g, one stone across the centre
+    line c (edges on the box_resolution grid) and the outermost stones reaching the tile's edges 0 and L, so no pit
+    on a line through the stones is wider than g (a lattice from the tile's corner left pits of up to a pitch at
+    the platform and at the tile's edge)."""
+    pitch = s + g
+    first = c - float(snap(s / 2, res))
+    k = np.arange(-math.ceil(first / pitch) - 1, math.ceil((L - first) / pitch) + 1)
+    x0, x1 = np.clip(first + k * pitch, 0.0, L), np.clip(first + k * pitch + s, 0.0, L)
+    keep = x1 - x0 > 1e-9
+    x0, x1 = x0[keep], x1[keep]
+    x0[0], x1[-1] = 0.0, L
+    return x0, x1
+
+
 @register_terrain(
     "stepping_stones",
     defaults=dict(
@@ -530,9 +545,10 @@ def stones_layout(p, d: float) -> tuple[float, float]:
     check=_check_stones,
 )
 def stepping_stones(difficulty, rng, params) -> TileGeometry:
-    """Square stones of side s on a grid of pitch s + g over a pit of depth depth_m (legged_gym's stepping
+    """Square stones of side s on a lattice of pitch s + g over a pit of depth depth_m (legged_gym's stepping
     stones): s = lerp(stone_size_max_m, stone_size_min_m, d), g = lerp(stone_gap_min_m, stone_gap_max_m, d);
-    each stone's top is U(-h, h) with h = d * stone_height_max_m; a flat centre platform at z = 0."""
+    each stone's top is U(-h, h) with h = d * stone_height_max_m; a flat centre platform at z = 0. The lattice
+    is centred on the tile (``_stone_intervals``): a robot walking out from the platform meets pits of at most g."""
     d = _check_difficulty(difficulty)
     s, g = stones_layout(params, d)
     L, depth = params["tile_size_m"], params["depth_m"]
@@ -541,13 +557,14 @@ def stepping_stones(difficulty, rng, params) -> TileGeometry:
     plat = min(float(snap(max(params["platform_size_m"], params["spawn_patch_m"]) / 2, res)), c)
     h = d * params["stone_height_max_m"]
     rows = [_ring_boxes(c, plat, 0.0, z0=-depth, z1=0.0)]
-    pitch = s + g
-    starts = np.arange(0.0, L - s + 1e-9, pitch)
-    x0, y0 = (a.ravel() for a in np.meshgrid(starts, starts))
-    x1, y1 = x0 + s, y0 + s
-    outside = (x1 <= c - plat + 1e-9) | (x0 >= c + plat - 1e-9) | (y1 <= c - plat + 1e-9) | (y0 >= c + plat - 1e-9)
-    x0, x1, y0, y1 = x0[outside], x1[outside], y0[outside], y1[outside]
+    a0, a1 = _stone_intervals(c, L, s=s, g=g, res=res)
+    ix, iy = (i.ravel() for i in np.meshgrid(np.arange(len(a0)), np.arange(len(a0))))
+    x0, x1, y0, y1 = a0[ix], a1[ix], a0[iy], a1[iy]
+    lo, hi = c - plat - 1e-9, c + plat + 1e-9
+    inside_platform = (x0 >= lo) & (x1 <= hi) & (y0 >= lo) & (y1 <= hi)
+    x0, x1, y0, y1 = x0[~inside_platform], x1[~inside_platform], y0[~inside_platform], y1[~inside_platform]
     top = rng.uniform(-h, h, size=len(x0)) if h > 0 else np.zeros(len(x0))
+    top[(x1 > lo) & (x0 < hi) & (y1 > lo) & (y0 < hi)] = 0.0  # stones reaching into the platform: flush with it
     rows.append(box_rows(x0=x0, x1=x1, y0=y0, y1=y1, z0=-depth, z1=top))
     n = tile_shape(params)
     return TileGeometry(np.full((n + 1, n + 1), -depth), np.concatenate(rows), bounds=(-depth, h))

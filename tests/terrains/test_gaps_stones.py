@@ -1,4 +1,5 @@
 """Gaps and stepping stones: pit widths, vertical walls, stone sizes and spacing, as the difficulty says."""
+
 import numpy as np
 import pytest
 
@@ -37,27 +38,40 @@ def test_gaps_are_pits_of_the_drawn_width_with_vertical_walls(source):
     assert np.all(grid.height_at(c[0] + np.linspace(-0.7, 0.7, 50), np.full(50, c[1])) == 0.0)
 
 
-def test_stepping_stones_shrink_and_spread_with_difficulty_over_a_pit():
+def _runs(mask, x):
+    """(is_true, start, end) of each run of equal values along the sampled line x."""
+    cut = np.nonzero(np.diff(mask.astype(int)))[0]
+    lo, hi = np.r_[0, cut + 1], np.r_[cut, len(x) - 1]
+    return [(bool(mask[a]), x[a], x[b]) for a, b in zip(lo, hi, strict=True)]
+
+
+def test_stepping_stones_shrink_and_spread_with_difficulty_and_no_pit_on_a_stone_row_is_wider_than_the_gap():
     cfg = small_cfg("stepping_stones", rows=3)
     grid = TerrainGrid(cfg)
     p = resolve_params("stepping_stones", cfg.params.get("stepping_stones"), cfg)
+    L, plat = grid.tile_size_m, p["platform_size_m"] / 2
     sizes = []
-    for row in (0, 2):
+    for row in (0, 1, 2):
         d = grid.levels[row]
         s, g = stones_layout(p, d)
         sizes.append((s, g))
-        L = grid.tile_size_m
-        # the first stone of the tile's corner: its centre on a stone, its gap in the pit
-        x0, y0 = row * L + s / 2, s / 2
-        top = grid.height_at(np.array([x0]), np.array([y0]))[0]
-        assert abs(top) <= d * p["stone_height_max_m"] + 1e-9
-        if g > 0:
-            assert grid.height_at(np.array([row * L + s + g / 2]), np.array([y0]))[0] == pytest.approx(-p["depth_m"])
-        # stones: pitch s + g along x
-        x = np.linspace(row * L + 0.002, row * L + 3 * (s + g), 6000)
-        on = grid.height_at(x, np.full_like(x, y0)) > -0.5
-        starts = x[1:][np.diff(on.astype(int)) == 1]
-        if g > 0:
-            np.testing.assert_allclose(np.diff(starts), s + g, atol=2e-3)
-    (s_easy, g_easy), (s_hard, g_hard) = sizes
+        cx, cy = grid.origins_w[row, 0, :2]
+        x = np.linspace(cx - L / 2 + 1e-3, cx + L / 2 - 1e-3, 16001)  # 0.5 mm spacing across the tile
+        for y_line in (cy, cy + s + g, cy - 2 * (s + g)):  # the spawn line and two other stone rows
+            z = grid.height_at(x, np.full_like(x, y_line))
+            on = z > -0.5
+            assert on[0] and on[-1]  # stones reach the tile's edges: no pit at the seam with the next tile
+            runs = _runs(on, x)
+            pits = [b - a for is_on, a, b in runs if not is_on]
+            assert len(pits) >= 4
+            assert max(pits) <= g + 2e-3  # the platform's edge and the tile's edges add no wider pit
+            interior = [b - a for is_on, a, b in runs[2:-2] if is_on and abs((a + b) / 2 - cx) > plat + s]
+            np.testing.assert_allclose(interior, s, atol=2e-3)
+            away = [b - a for is_on, a, b in runs if not is_on and min(abs(a - cx), abs(b - cx)) > plat + 0.01]
+            np.testing.assert_allclose(away, g, atol=2e-3)  # pits not at the platform's edge: exactly g
+            assert np.all(np.abs(z[on]) <= d * p["stone_height_max_m"] + 1e-9)  # stone tops within +-h
+        # the spawn line runs over the middle of a stone row, and the platform is flat ground
+        patch = np.abs(x - cx) <= plat
+        assert np.all(grid.height_at(x[patch], np.full(patch.sum(), cy)) == 0.0)
+    (s_easy, g_easy), _, (s_hard, g_hard) = sizes
     assert s_easy > s_hard and g_easy < g_hard  # harder: smaller stones, wider gaps
