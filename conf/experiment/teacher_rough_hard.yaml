@@ -5,8 +5,9 @@
 # 12 cm rows it must keep.
 #   train +experiment=teacher_rough_hard
 #   bash benchmarks/hard_table.sh <run>/model_<last>.pt <out>
-# Not yet trained: the baseline it must beat (the 90-minute teacher's three runs, which never saw a gap) is in
-# docs/benchmarks.md sections 32 and 33.
+# The baseline it must beat (the 90-minute teacher's three runs, which never saw a gap) is in docs/benchmarks.md
+# sections 32 and 33; its first run (section 34, seed 0, on stepping stones since fixed) met the 16 and 20 cm
+# stairs-up rows but not the descent, 25 cm blocks, gaps or stones.
 defaults:
   - teacher_rough
 terrain:
