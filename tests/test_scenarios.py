@@ -169,7 +169,7 @@ def test_a_robot_standing_still_on_blocks_covers_no_ground_and_does_not_succeed(
     assert row["terrain"] == "blocks 5-16.25 cm" and r["min_progress_m"] == 4.0
 
 
-@pytest.mark.parametrize("scenario,label", [("gaps", "gaps 28 cm"), ("stepping_stones", "stepping_stones difficulty 0.5")])
+@pytest.mark.parametrize("scenario,label", [("gaps", "gaps 30 cm"), ("stepping_stones", "stepping_stones difficulty 0.5")])
 def test_gaps_and_stepping_stones_are_traversal_rows_that_a_standing_robot_does_not_pass(scenario, label):
     cfg = OmegaConf.structured(EvaluateCfg(checkpoint="x", envs_per_command=2, num_threads=1, seed=0,
                                            episode_length_s=1.0, settle_s=0.2, difficulties=[0.5],

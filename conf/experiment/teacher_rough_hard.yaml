@@ -15,10 +15,15 @@ terrain:
     pyramid_stairs: 0.2
     pyramid_stairs_inverted: 0.2
     discrete_blocks: 0.3
-    gaps: 0.1   # defaults: 5-50 cm pits between 1 m rings, 30 cm at difficulty 0.56
+    gaps: 0.1   # 0-50 cm pits between 1 m rings (params below), 30 cm at difficulty 0.6
     stepping_stones: 0.1   # defaults: 80-25 cm stones, 5-30 cm apart, tops +-5 cm at difficulty 1
     fractal: 0.05
     pyramid_slope: 0.05
+  params:
+    # the curriculum's first gaps row is solid ground (legged_gym's gaps also grow from 0 m); with the default 5 cm
+    # the first rows were 1 m deep slots that take a foot and that the star scan rarely sees, and the gaps columns'
+    # level never passed 0.6 (section 34's run, which had the default)
+    gaps: {gap_min_m: 0.0}
 max_time_min: 110.0
 hydra:
   run:
