@@ -6,8 +6,9 @@
 #   train +experiment=teacher_rough_hard
 #   bash benchmarks/hard_table.sh <run>/model_<last>.pt <out>
 # The baseline it must beat (the 90-minute teacher's three runs, which never saw a gap) is in docs/benchmarks.md
-# sections 32 and 33; its first run (section 34, seed 0, on stepping stones since fixed) met the 16 and 20 cm
-# stairs-up rows but not the descent, 25 cm blocks, gaps or stones.
+# sections 32 and 33; its first run (section 34, seed 0, on stepping stones since fixed, gaps from 5 cm) met the 16
+# and 20 cm stairs-up rows but not the descent, 25 cm blocks, gaps or stones; with this file as it is (section 35,
+# seed 0) all three stairs rows were met, 25 cm blocks got worse, and robots halt at gaps and stones.
 defaults:
   - teacher_rough
 terrain:
