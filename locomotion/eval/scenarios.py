@@ -34,7 +34,7 @@ from locomotion.env import LocomotionEnv
 from locomotion.eval.envs import eval_env
 from locomotion.eval.rollout import RUNNING, Outcome, rollout, row
 from locomotion.eval.tiles import terrain_preset
-from terrains.types import gaps_layout, resolve_params
+from terrains.types import gaps_layout, lerp, resolve_params
 from locomotion.eval.tiles import tile_cfg as _tile_cfg
 from locomotion.envcfg import TerrainSchema
 from locomotion.eval.config import STAIRS_UP_TIME_LIMIT_S, EvaluateCfg
@@ -229,15 +229,15 @@ def _rows_of(su: _Setup, scenario: str) -> list[dict]:
 
 def _terrain_extra(su: _Setup, kind: str, difficulty: float) -> dict:
     """The row's exact terrain parameter, for the table (e.g. blocks 5-20 cm)."""
+    t = _tile_cfg(su.train_cfg, kind, difficulty)
+    p = resolve_params(kind, t.params[kind], t)  # the generator's defaults under the run's own
     if kind == "gaps":
-        t = _tile_cfg(su.train_cfg, kind, difficulty)
-        g, _ = gaps_layout(resolve_params(kind, t.params[kind], t), difficulty)  # as built: snapped to the box grid
+        g, _ = gaps_layout(p, difficulty)  # as built: snapped to the box grid
         return {"terrain": f"gaps {100 * g:.0f} cm"}
     if kind != "discrete_blocks":
         return {"terrain": f"{kind} difficulty {difficulty:g}"}
-    p = _tile_cfg(su.train_cfg, kind, difficulty).params[kind]
-    lo, hi = p.get("block_height_min_m", 0.05), p.get("block_height_max_m", 0.2)
-    top = lo + difficulty * (hi - lo)
+    lo = p["block_height_min_m"]
+    top = lerp(lo, p["block_height_max_m"], difficulty)
     return {"terrain": f"blocks {100 * lo:.4g}-{100 * top:.4g} cm"}
 
 
