@@ -1,6 +1,7 @@
 """RMA's table over training seeds (issue #25, docs/benchmarks.md): what benchmarks/rma_table.sh wrote per seed.
 
     .venv/bin/python benchmarks/rma_seeds.py outputs/rma      # reads <dir>/s<seed>/<arm>/eval_dynamics.json
+    .venv/bin/python benchmarks/rma_seeds.py outputs/rma eval_far.json   # another scenario=dynamics JSON per arm
 
 One row per physics row of scenario=dynamics; each cell is every seed's lin err (m/s) and falls (%), and their
 mean. Below it, per seed, the issue's two comparisons counted over the rows: phi (phase 2) within 10 % of the
@@ -21,11 +22,11 @@ ARMS = {
 }
 
 
-def load(root: Path) -> dict[str, dict[str, dict[str, dict]]]:
+def load(root: Path, name: str) -> dict[str, dict[str, dict[str, dict]]]:
     """seed dir name -> arm -> physics row -> that row's summary, for every seed with all four arms evaluated."""
     out = {}
     for d in sorted(root.glob("s*")):
-        files = {a: d / a / "eval_dynamics.json" for a in ARMS}
+        files = {a: d / a / name for a in ARMS}
         if all(f.is_file() for f in files.values()):
             out[d.name] = {a: {r["row"]: r for r in json.loads(f.read_text())["rows"]} for a, f in files.items()}
     return out
@@ -35,10 +36,10 @@ def cell(values: list[float], fmt: str) -> str:
     return f"{' / '.join(f'{v:{fmt}}' for v in values)} ({statistics.fmean(values):{fmt}})"
 
 
-def main(root: Path) -> None:
-    seeds = load(root)
+def main(root: Path, name: str = "eval_dynamics.json") -> None:
+    seeds = load(root, name)
     if not seeds:
-        sys.exit(f"rma_seeds.py: no s<seed>/<arm>/eval_dynamics.json with all of {list(ARMS)} under {root}")
+        sys.exit(f"rma_seeds.py: no s<seed>/<arm>/{name} with all of {list(ARMS)} under {root}")
     first = next(iter(seeds.values()))
     rows = list(first["phase1"])
     print(f"seeds: {', '.join(seeds)}; each cell: per seed (mean)\n")
@@ -68,4 +69,4 @@ def main(root: Path) -> None:
 
 
 if __name__ == "__main__":
-    main(Path(sys.argv[1] if len(sys.argv) > 1 else "outputs/rma"))
+    main(Path(sys.argv[1] if len(sys.argv) > 1 else "outputs/rma"), *sys.argv[2:3])
