@@ -40,8 +40,7 @@ def main(root: Path, name: str = "eval_dynamics.json") -> None:
     seeds = load(root, name)
     if not seeds:
         sys.exit(f"rma_seeds.py: no s<seed>/<arm>/{name} with all of {list(ARMS)} under {root}")
-    first = next(iter(seeds.values()))
-    rows = list(first["phase1"])
+    rows = list(next(iter(seeds.values()))["phase1"])
     print(f"seeds: {', '.join(seeds)}; each cell: per seed (mean)\n")
     print("| physics | " + " | ".join(f"{v}: lin err m/s; falls %" for v in ARMS.values()) + " |")
     print("|---" * (len(ARMS) + 1) + "|")
@@ -53,7 +52,7 @@ def main(root: Path, name: str = "eval_dynamics.json") -> None:
             cells.append(f"{cell(lin, '.3f')}; {cell(falls, '.1f')}")
         print(f"| {row} | " + " | ".join(cells) + " |")
     print()
-    for name, s in seeds.items():
+    for seed, s in seeds.items():
         p1, p2, base = s["phase1"], s["phase2"], s["baseline"]
         within = sum(
             abs(p2[r]["lin_vel_error_m_s"] - p1[r]["lin_vel_error_m_s"]) <= 0.1 * p1[r]["lin_vel_error_m_s"]
@@ -63,7 +62,7 @@ def main(root: Path, name: str = "eval_dynamics.json") -> None:
         falls = sum(p2[r]["fall_rate"] <= base[r]["fall_rate"] for r in rows)
         fewer = sum(p2[r]["fall_rate"] < base[r]["fall_rate"] for r in rows)
         print(
-            f"{name}: phi within 10 % of the true z on lin err in {within}/{len(rows)} rows; phi tracks better than"
+            f"{seed}: phi within 10 % of the true z on lin err in {within}/{len(rows)} rows; phi tracks better than"
             f" the baseline in {tracks}/{len(rows)}; falls no more in {falls}/{len(rows)} (fewer in {fewer})"
         )
 
