@@ -15,6 +15,17 @@ TASKS = {
 }
 # the teacher's terms (histories, contact forces, normals, leg contacts, heights) on a plane, no randomization
 TEACHER_ON_PLANE = ["+experiment=teacher_rough", "terrain=flat", "randomization=none"]
+# and a payload off the base's x-z plane, observed by both groups (env 1's sits at -y: _mirrored_payloads)
+PAYLOAD_ON_PLANE = [
+    *TEACHER_ON_PLANE,
+    "randomization.payload_mass_kg=[3,3]",
+    "randomization.payload_inertia_kg_m2=[0.005,0.005]",
+    "randomization.payload_x_m=[0.05,0.05]",
+    "randomization.payload_y_m=[-0.04,0.04]",
+    "+task.observations.policy.terms.payload_estimate.params.noise_fraction=0",
+    "+task.observations.critic.terms.payload_params={}",
+]
+EVOLVING = {"flat": [], "teacher_on_plane": TEACHER_ON_PLANE, "payload_on_plane": PAYLOAD_ON_PLANE}
 ABDUCTION = ("hip_joint", "HAA", "coxa_joint")  # the joints about the base's x (or z): their sign flips
 
 
@@ -92,7 +103,12 @@ def _pose(env, gen: torch.Generator):
     return qpos, qvel
 
 
-@pytest.mark.parametrize("task", ["flat", "teacher_on_plane"])
+def _mirrored_payloads(lo_hi, shape, gen):
+    """Each range drawn for two envs as (hi, lo): the payload's y is +0.04 m on env 0 and -0.04 m on env 1."""
+    return torch.linspace(float(lo_hi[1]), float(lo_hi[0]), 2) if shape == 2 else torch.full((shape,), float(lo_hi[1]))
+
+
+@pytest.mark.parametrize("task", EVOLVING)
 @pytest.mark.parametrize("robot", ROBOTS)
 def test_a_mirrored_state_evolves_into_the_mirror_image(robot, task, monkeypatch):
     """Env 1 starts as the mirror of env 0 and gets the mirrored actions: its observations stay the mirror of
@@ -100,6 +116,7 @@ def test_a_mirrored_state_evolves_into_the_mirror_image(robot, task, monkeypatch
     from locomotion import env as env_module
     from locomotion.robot import build_scene
     from locomotion.state import EnvState
+    from locomotion.terms import randomization
 
     def symmetric_base(*args, **kwargs):  # Go1's trunk centre of mass is 4.5 mm left of its x-z plane
         model, info = build_scene(*args, **kwargs)
@@ -107,7 +124,12 @@ def test_a_mirrored_state_evolves_into_the_mirror_image(robot, task, monkeypatch
         return model, info
 
     monkeypatch.setattr(env_module, "build_scene", symmetric_base)
-    env = make_env(robot, [] if task == "flat" else TEACHER_ON_PLANE)
+    if task == "payload_on_plane":
+        monkeypatch.setattr(randomization, "_uniform", _mirrored_payloads)
+    env = make_env(robot, EVOLVING[task])
+    if task == "payload_on_plane":
+        assert env.randomization is not None
+        torch.testing.assert_close(env.randomization.payload[:, 5], torch.tensor([0.04, -0.04]))
     env.set_observation_noise(False)
     m = sym.mirror_of(env)
     gen = torch.Generator().manual_seed(3)

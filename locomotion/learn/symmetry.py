@@ -266,6 +266,8 @@ MIRROR_RULES = {
     obs.height_scan_feet_noisy: _star_scan,
     obs.height_scan_base: _grid_scan,
     obs.randomized_params: _randomized_params,
+    obs.payload_params: _fixed(1, 1, 1, 1, 1, -1, 1),  # mass, diagonal inertia (unchanged), position (y flips)
+    obs.payload_estimate: _fixed(1, 1, 1, 1),  # mass and diagonal inertia
 }
 
 
