@@ -6,6 +6,8 @@
 # and mirror augmentation (teacher_rough.yaml), fine-tuned as the Go1 preset is.
 #   train +experiment=teacher_rough_payload_anymal_c init_from=outputs/anymal/teacher_s0/model_1549.pt
 #   train +experiment=teacher_rough_payload_anymal_c init_from=... '~task.observations.policy.terms.payload_estimate'
+# Its payload lines repeat teacher_rough_payload.yaml's: built on that preset, its init_from (Go1's shipped
+# teacher) would stand, since OmegaConf does not let a mandatory `???` replace a value already set.
 defaults:
   - teacher_rough
   - override /robot: anymal_c
