@@ -28,8 +28,7 @@ def _robot_mass_kg(cfg) -> float:
     from locomotion.robot import build_scene
 
     typed = to_typed(cfg)
-    model, info = build_scene(typed.robot, typed.sim)
-    return float(model.body_subtreemass[info.base_body_id])
+    return build_scene(typed.robot, typed.sim)[1].total_mass_kg
 
 
 def test_the_anymal_payload_preset_is_its_teacher_with_a_payload_scaled_to_the_robot():
