@@ -454,10 +454,22 @@ def discrete_blocks(difficulty, rng, params) -> TileGeometry:
     return TileGeometry(np.zeros((n + 1, n + 1)), boxes, bounds=(0.0, hmax))
 
 
+def _check_depth_start(p):
+    if not 0 < p["depth_start_fraction"] <= 1:
+        return f"depth_start_fraction: got {p['depth_start_fraction']!r}; must be in (0, 1]"
+    return None
+
+
+def pit_depth_m(p, d: float) -> float:
+    """A pit's depth at difficulty d: depth_m, or with depth_start_fraction f < 1 a pit that deepens from f * depth_m
+    at d = 0 to depth_m at d = 1, so that on the first rows a foot that drops in stumbles instead of falling."""
+    return p["depth_m"] * lerp(p["depth_start_fraction"], 1.0, d)
+
+
 def _check_gaps(p):
     if p["ring_width_m"] <= 0 or p["depth_m"] <= 0:
         return "ring_width_m: ring_width_m and depth_m must be > 0"
-    return None
+    return _check_depth_start(p)
 
 
 def gaps_layout(p, d: float) -> tuple[float, list[tuple[float, float]]]:
@@ -478,16 +490,18 @@ def gaps_layout(p, d: float) -> tuple[float, list[tuple[float, float]]]:
 
 @register_terrain(
     "gaps",
-    defaults=dict(gap_min_m=0.05, gap_max_m=0.5, ring_width_m=1.0, depth_m=1.0, platform_size_m=1.5),
+    defaults=dict(
+        gap_min_m=0.05, gap_max_m=0.5, ring_width_m=1.0, depth_m=1.0, depth_start_fraction=1.0, platform_size_m=1.5
+    ),
     check=_check_gaps,
 )
 def gaps(difficulty, rng, params) -> TileGeometry:
     """Platforms at z = 0 separated by pits (legged_gym's gap terrain, repeated): a centre platform, then square
-    rings of ring_width_m, each beyond a gap of width g = lerp(gap_min_m, gap_max_m, d) and depth depth_m; the
+    rings of ring_width_m, each beyond a gap of width g = lerp(gap_min_m, gap_max_m, d) and depth pit_depth_m(d); the
     last ring reaches the tile edge. Platforms are boxes (vertical pit walls); the pit floor is heightfield."""
     d = _check_difficulty(difficulty)
     g, rings = gaps_layout(params, d)
-    c, depth = params["tile_size_m"] / 2, params["depth_m"]
+    c, depth = params["tile_size_m"] / 2, pit_depth_m(params, d)
     boxes = np.concatenate([_ring_boxes(c, outer, inner, z0=-depth, z1=0.0) for inner, outer in rings])
     dx, dy = centred_coords(params)
     r = np.maximum(np.abs(dx), np.abs(dy))
@@ -505,7 +519,7 @@ def _check_stones(p):
         return "stone_size_min_m: stone_size_min_m and depth_m must be > 0"
     if p["stone_size_max_m"] > p["tile_size_m"] / 2:
         return "stone_size_max_m: must be <= tile_size_m/2"
-    return None
+    return _check_depth_start(p)
 
 
 def stones_layout(p, d: float) -> tuple[float, float]:
@@ -540,18 +554,19 @@ def _stone_intervals(c: float, L: float, *, s: float, g: float, res: float) -> t
         stone_gap_max_m=0.3,
         stone_height_max_m=0.05,
         depth_m=1.0,
+        depth_start_fraction=1.0,
         platform_size_m=1.5,
     ),
     check=_check_stones,
 )
 def stepping_stones(difficulty, rng, params) -> TileGeometry:
-    """Square stones of side s on a lattice of pitch s + g over a pit of depth depth_m (legged_gym's stepping
+    """Square stones of side s on a lattice of pitch s + g over a pit of depth pit_depth_m(d) (legged_gym's stepping
     stones): s = lerp(stone_size_max_m, stone_size_min_m, d), g = lerp(stone_gap_min_m, stone_gap_max_m, d);
     each stone's top is U(-h, h) with h = d * stone_height_max_m; a flat centre platform at z = 0. The lattice
     is centred on the tile (``_stone_intervals``): a robot walking out from the platform meets pits of at most g."""
     d = _check_difficulty(difficulty)
     s, g = stones_layout(params, d)
-    L, depth = params["tile_size_m"], params["depth_m"]
+    L, depth = params["tile_size_m"], pit_depth_m(params, d)
     res = params["box_resolution_m"]
     c = L / 2
     plat = min(float(snap(max(params["platform_size_m"], params["spawn_patch_m"]) / 2, res)), c)

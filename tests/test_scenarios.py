@@ -206,3 +206,17 @@ def test_each_row_comes_nominal_and_under_the_training_randomization():
     trained = scenarios._Setup(standing_policy, tc, cfg, tc.randomization).make_env(None, 1.0)
     assert nominal.sim.batch.get_model(0).geom_friction[:, 0].max() == pytest.approx(1.0)
     assert trained.sim.batch.get_model(0).geom_friction[:, 0].max() == pytest.approx(0.3)
+
+
+def test_pit_rows_are_built_at_full_depth_whatever_shallower_pits_the_run_trained_on():
+    tc = train_cfg()
+    tc.terrain = scenarios._tile_cfg(tc, "gaps", 0.0, params={"depth_start_fraction": 0.1})
+    cfg = OmegaConf.structured(EvaluateCfg(checkpoint="x", envs_per_command=2, num_threads=1, seed=0,
+                                           episode_length_s=0.5, settle_s=0.1, difficulties=[0.5556],
+                                           layout_seeds=[7], physics="nominal"))
+    su = scenarios._Setup(standing_policy, tc, cfg, None)
+    t = scenarios._tile_cfg(tc, "gaps", 0.5556, params=scenarios.EVAL_PARAMS["gaps"], tiles=3)
+    env = su.make_env(t, 0.5)
+    assert env.terrain.height_range[0] == pytest.approx(-1.0)  # the pit floor: depth_m, not 0.1 + 0.9 * 0.5556 m
+    (row,) = scenarios.evaluate_scenario(standing_policy, tc, "gaps", cfg=cfg)["rows"]
+    assert row["terrain"] == "gaps 30 cm" and row["pit_depth_m"] == pytest.approx(1.0)

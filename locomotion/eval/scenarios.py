@@ -34,7 +34,7 @@ from locomotion.env import LocomotionEnv
 from locomotion.eval.envs import eval_env
 from locomotion.eval.rollout import RUNNING, Outcome, rollout, row
 from locomotion.eval.tiles import terrain_preset
-from terrains.types import gaps_layout, lerp, resolve_params
+from terrains.types import gaps_layout, lerp, pit_depth_m, resolve_params
 from locomotion.eval.tiles import tile_cfg as _tile_cfg
 from locomotion.envcfg import TerrainSchema
 from locomotion.eval.config import STAIRS_UP_TIME_LIMIT_S, EvaluateCfg
@@ -49,6 +49,8 @@ TRAVERSAL_KINDS = {
     "gaps": "gaps",
     "stepping_stones": "stepping_stones",
 }
+# pits are evaluated at their full depth_m, whatever shallower pits a run trained on
+EVAL_PARAMS = {"gaps": {"depth_start_fraction": 1.0}, "stepping_stones": {"depth_start_fraction": 1.0}}
 STAIRS_SPAWN_OUTSIDE_M = 0.3  # stairs_up spawns this far outside the tile edge
 PUSH_AT_S = 3.0
 
@@ -149,7 +151,9 @@ def _walk(su: _Setup, kind, difficulty: float, *, layout_seed: int = 7, friction
     """Random headings from the centre of 3 x 3 tiles of `kind` (or flat ground, kind None); traversal: the goal
     is min_progress_m along the heading (push rows: no goal, success is ending no episode)."""
     m, duration_s = su.cfg.envs_per_command, su.cfg.episode_length_s
-    terrain = None if kind is None else _tile_cfg(su.train_cfg, kind, difficulty, tiles=3, seed=layout_seed)
+    terrain = None
+    if kind is not None:
+        terrain = _tile_cfg(su.train_cfg, kind, difficulty, params=EVAL_PARAMS.get(kind), tiles=3, seed=layout_seed)
     env = su.make_env(terrain, duration_s, friction=None if friction is None else [friction, friction])
     g = torch.Generator().manual_seed(su.cfg.seed)
     yaw = (2 * torch.rand(m, generator=g) - 1) * math.pi
@@ -229,11 +233,13 @@ def _rows_of(su: _Setup, scenario: str) -> list[dict]:
 
 def _terrain_extra(su: _Setup, kind: str, difficulty: float) -> dict:
     """The row's exact terrain parameter, for the table (e.g. blocks 5-20 cm)."""
-    t = _tile_cfg(su.train_cfg, kind, difficulty)
+    t = _tile_cfg(su.train_cfg, kind, difficulty, params=EVAL_PARAMS.get(kind))
     p = resolve_params(kind, t.params[kind], t)  # the generator's defaults under the run's own
     if kind == "gaps":
         g, _ = gaps_layout(p, difficulty)  # as built: snapped to the box grid
-        return {"terrain": f"gaps {100 * g:.0f} cm"}
+        return {"terrain": f"gaps {100 * g:.0f} cm", "pit_depth_m": pit_depth_m(p, difficulty)}
+    if kind == "stepping_stones":
+        return {"terrain": f"{kind} difficulty {difficulty:g}", "pit_depth_m": pit_depth_m(p, difficulty)}
     if kind != "discrete_blocks":
         return {"terrain": f"{kind} difficulty {difficulty:g}"}
     lo = p["block_height_min_m"]

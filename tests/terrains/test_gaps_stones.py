@@ -75,3 +75,31 @@ def test_stepping_stones_shrink_and_spread_with_difficulty_and_no_pit_on_a_stone
         assert np.all(grid.height_at(x[patch], np.full(patch.sum(), cy)) == 0.0)
     (s_easy, g_easy), _, (s_hard, g_hard) = sizes
     assert s_easy > s_hard and g_easy < g_hard  # harder: smaller stones, wider gaps
+
+
+@pytest.mark.parametrize("kind,params", [("gaps", dict(gap_min_m=0.1)), ("stepping_stones", {})])
+def test_pits_deepen_from_depth_start_fraction_to_depth_m_across_the_rows(kind, params):
+    """With depth_start_fraction 0.1 the pits on the easiest row with a pit are shallow (a foot that drops in
+    stumbles) and the hardest row's are the full depth_m; the platforms stay at z = 0."""
+    cfg = small_cfg(kind, rows=3, params={kind: dict(params, depth_m=1.0, depth_start_fraction=0.1)})
+    grid = TerrainGrid(cfg)
+    model, data = compile_grid(grid)
+    L = grid.tile_size_m
+    floors = []
+    for row in range(3):
+        d = grid.levels[row]
+        x = np.linspace(row * L + 0.005, row * L + L / 2, 8001)
+        y = np.full_like(x, 0.5 * L + 0.2137)
+        z = ray_heights(model, data, x_w=x, y_w=y)[0]  # what the scanner sees: boxes and heightfield together
+        floors.append(z.min())
+        assert z.min() == pytest.approx(-1.0 * (0.1 + 0.9 * d), abs=1e-3)
+        assert z.max() <= (d * 0.05 if kind == "stepping_stones" else 0.0) + 1e-6
+    assert floors[0] > -0.11 and floors[2] == pytest.approx(-1.0, abs=1e-3) and floors[0] > floors[1] > floors[2]
+
+
+@pytest.mark.parametrize("bad", [0.0, 1.5])
+def test_a_depth_start_fraction_outside_0_1_is_refused_with_its_key(bad):
+    from terrains.types import validate_type_params
+
+    with pytest.raises(ValueError, match=r"params\.gaps\.depth_start_fraction: got .*must be in \(0, 1\]"):
+        validate_type_params("gaps", {"depth_start_fraction": bad}, small_cfg("gaps"))
