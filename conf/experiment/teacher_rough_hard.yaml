@@ -8,8 +8,9 @@
 # The baseline it must beat (the 90-minute teacher's three runs, which never saw a gap) is in docs/benchmarks.md
 # sections 32 and 33; its first run (section 34, seed 0, on stepping stones since fixed, gaps from 5 cm) met the 16
 # and 20 cm stairs-up rows but not the descent, 25 cm blocks, gaps or stones; with this file as it is (section 35,
-# seed 0) all three stairs rows were met, 25 cm blocks got worse, and robots halt at gaps and stones; section 38 adds
-# the shallow first pits and the stones' solid first row.
+# seed 0) all three stairs rows were met, 25 cm blocks got worse, and robots halt at gaps and stones. Pits that
+# deepen with the row (gaps and stones depth_start_fraction=0.05) and a solid first stones row made every row but
+# the 12 cm climb, fractal and pushes worse (section 38: robots walk into 1 m pits), so they are not in this file.
 defaults:
   - teacher_rough
 terrain:
@@ -25,11 +26,7 @@ terrain:
     # the curriculum's first gaps row is solid ground (legged_gym's gaps also grow from 0 m); with the default 5 cm
     # the first rows were 1 m deep slots that take a foot and that the star scan rarely sees, and the gaps columns'
     # level never passed 0.6 (section 34's run, which had the default)
-    gaps: {gap_min_m: 0.0, depth_start_fraction: 0.05}
-    # pits deepen with the row (5 cm at difficulty 0, 1 m at 1: 15 cm under the first 5 cm gaps): with 1 m pits on
-    # every row the robots learned to halt at the first pit (section 35); evaluation always builds 1 m pits.
-    # The stones' first row is solid ground, as the gaps' is (section 35's had 5 cm cracks every 0.85 m).
-    stepping_stones: {stone_gap_min_m: 0.0, depth_start_fraction: 0.05}
+    gaps: {gap_min_m: 0.0}
 max_time_min: 110.0
 hydra:
   run:
