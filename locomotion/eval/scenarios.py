@@ -50,7 +50,7 @@ TRAVERSAL_KINDS = {
     "stepping_stones": "stepping_stones",
 }
 # pits are evaluated at their full depth_m, whatever shallower pits a run trained on
-EVAL_PARAMS = {"gaps": {"depth_start_fraction": 1.0}, "stepping_stones": {"depth_start_fraction": 1.0}}
+EVAL_PARAMS = {kind: {"depth_start_fraction": 1.0} for kind in ("gaps", "stepping_stones")}
 STAIRS_SPAWN_OUTSIDE_M = 0.3  # stairs_up spawns this far outside the tile edge
 PUSH_AT_S = 3.0
 
@@ -235,13 +235,12 @@ def _terrain_extra(su: _Setup, kind: str, difficulty: float) -> dict:
     """The row's exact terrain parameter, for the table (e.g. blocks 5-20 cm)."""
     t = _tile_cfg(su.train_cfg, kind, difficulty, params=EVAL_PARAMS.get(kind))
     p = resolve_params(kind, t.params[kind], t)  # the generator's defaults under the run's own
+    pit = {"pit_depth_m": pit_depth_m(p, difficulty)} if kind in EVAL_PARAMS else {}
     if kind == "gaps":
         g, _ = gaps_layout(p, difficulty)  # as built: snapped to the box grid
-        return {"terrain": f"gaps {100 * g:.0f} cm", "pit_depth_m": pit_depth_m(p, difficulty)}
-    if kind == "stepping_stones":
-        return {"terrain": f"{kind} difficulty {difficulty:g}", "pit_depth_m": pit_depth_m(p, difficulty)}
+        return {"terrain": f"gaps {100 * g:.0f} cm", **pit}
     if kind != "discrete_blocks":
-        return {"terrain": f"{kind} difficulty {difficulty:g}"}
+        return {"terrain": f"{kind} difficulty {difficulty:g}", **pit}
     lo = p["block_height_min_m"]
     top = lerp(lo, p["block_height_max_m"], difficulty)
     return {"terrain": f"blocks {100 * lo:.4g}-{100 * top:.4g} cm"}
