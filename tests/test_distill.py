@@ -107,6 +107,20 @@ def test_a_teacher_group_that_differs_from_the_teachers_inputs_is_refused(teache
     assert not (tmp_path / "run").exists()
 
 
+@pytest.mark.parametrize("preset", ["teacher_rough_payload", "teacher_rough_payload_anymal_c"])
+def test_the_payload_student_reads_what_a_payload_teacher_read(preset):
+    from locomotion.errors import ConfigError
+    from locomotion.schemas import make_train_cfg
+    from locomotion.terms.observations import check_same_layout
+    policy = make_train_cfg([f"+experiment={preset}"]).task.observations.policy
+    student = make_train_cfg(["teacher=x", "student_obs=rough_payload"], config_name="distill").observations
+    check_same_layout("observations.teacher", student.teacher, policy, whose="the teacher's policy")
+    assert "payload_estimate" in student.policy.terms and "payload_params" in student.reconstruction.terms
+    plain = make_train_cfg(["teacher=x"], config_name="distill").observations  # student_obs=rough: no estimate
+    with pytest.raises(ConfigError, match=r"^observations\.teacher\.terms: 11 terms, the teacher's policy group has 12"):
+        check_same_layout("observations.teacher", plain.teacher, policy, whose="the teacher's policy")
+
+
 @pytest.mark.slow
 def test_distill_trains_resumes_evaluates_and_exports_a_recurrent_student(teacher, tmp_path):
     import onnxruntime as ort
