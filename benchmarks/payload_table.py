@@ -5,7 +5,8 @@
 
 flat: `evaluate scenario=dynamics` JSONs, one per training run; each cell is every seed's value and their
 median (lin err m/s, yaw err rad/s, falls %). stairs: `evaluate scenario=stairs_up|stairs_down` JSONs, one
-row each. Not a test; results go in docs/benchmarks.md.
+row each, and for policies named <arm>_s<seed> each arm's mean and spread over its seeds. Not a test; results
+go in docs/benchmarks.md.
 """
 
 import json
@@ -58,9 +59,16 @@ def flat(root: Path) -> None:
         print(f"| {row} | {' | '.join(cells)} |")
 
 
+def _mean_sd(values: list[float], fmt: str) -> str:
+    m = sum(values) / len(values)
+    sd = math.sqrt(sum((v - m) ** 2 for v in values) / (len(values) - 1)) if len(values) > 1 else 0.0
+    return f"{m:{fmt}} +- {sd:{fmt}}"
+
+
 def stairs(root: Path) -> None:
     print("| policy | scenario | payload (kg) | success (%) | falls (%) | lin err (m/s) | time to goal (s) | robots |")
     print("|---|---|---|---|---|---|---|---|")
+    by_arm: dict[tuple[str, str, str], list[dict]] = {}  # policies named <arm>_s<seed>: one cell per arm
     for f in sorted(root.glob("*_stairs_*_*kg.json")):
         policy, scenario, kg = re.match(r"(.+)_(stairs_up|stairs_down)_(.+)kg$", f.stem).groups()  # pyright: ignore[reportOptionalMemberAccess]
         for r in json.loads(f.read_text())["rows"]:
@@ -68,6 +76,19 @@ def stairs(root: Path) -> None:
                 f"| {policy} | {scenario} {r['row']} | {kg} | {100 * r['success_rate']:.1f} | {100 * r['fall_rate']:.1f} "
                 f"| {r['lin_vel_error_m_s']:.3f} | {r['time_to_goal_s']:.1f} | {r['envs']} |"
             )
+            if seeded := re.match(r"(.+)_s\d+$", policy):
+                by_arm.setdefault((seeded.group(1), f"{scenario} {r['row']}", kg), []).append(r)
+    if not by_arm:
+        return
+    print("\nover training seeds (mean +- sd):\n")
+    print("| arm | scenario | payload (kg) | success (%) | falls (%) | lin err (m/s) | runs |")
+    print("|---|---|---|---|---|---|---|")
+    for (arm, row, kg), rs in sorted(by_arm.items(), key=lambda kv: (kv[0][1], float(kv[0][2]), kv[0][0])):
+        print(
+            f"| {arm} | {row} | {kg} | {_mean_sd([100 * r['success_rate'] for r in rs], '.1f')} "
+            f"| {_mean_sd([100 * r['fall_rate'] for r in rs], '.1f')} "
+            f"| {_mean_sd([r['lin_vel_error_m_s'] for r in rs], '.3f')} | {len(rs)} |"
+        )
 
 
 if __name__ == "__main__":
