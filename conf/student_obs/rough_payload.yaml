@@ -10,7 +10,8 @@ observations:
   policy:
     terms:
       payload_estimate: {params: {noise_fraction: 0.1}}
-  teacher:   # the teacher's own term, same noise: its layout must match the teacher's policy group
+  teacher:   # the teacher's own term and noise (its layout must match the teacher's policy group); with the
+    # same params both groups share one term instance, so teacher and student read the same estimate
     terms:
       payload_estimate: {params: {noise_fraction: 0.1}}
   reconstruction:
