@@ -12,6 +12,7 @@ go in docs/benchmarks.md.
 import json
 import math
 import re
+import statistics
 import sys
 from pathlib import Path
 
@@ -60,9 +61,8 @@ def flat(root: Path) -> None:
 
 
 def _mean_sd(values: list[float], fmt: str) -> str:
-    m = sum(values) / len(values)
-    sd = math.sqrt(sum((v - m) ** 2 for v in values) / (len(values) - 1)) if len(values) > 1 else 0.0
-    return f"{m:{fmt}} +- {sd:{fmt}}"
+    sd = statistics.stdev(values) if len(values) > 1 else 0.0
+    return f"{statistics.fmean(values):{fmt}} +- {sd:{fmt}}"
 
 
 def stairs(root: Path) -> None:
