@@ -224,7 +224,7 @@ class LocomotionEnv(VecEnv):
                 done = ids if faulted is None else ids[~faulted]
                 walked = torch.linalg.norm(self.state.base_pos_w[done, :2] - self.spawn_origins_w[done, :2], dim=1)
                 asked = torch.linalg.norm(self.command.vel[done, :2], dim=1) * self.cfg.task.episode_length_s
-                self.curriculum.update(done, walked, asked)
+                self.curriculum.update(done, walked, asked, fell=self.terminated[done])
             self.spawn_origins_w[ids] = self.curriculum.origin(ids)
             for t, lvl in self.curriculum.mean_level_by_type().items():
                 log[f"Curriculum/level_{t}"] = lvl

@@ -33,13 +33,13 @@ def test_curriculum_moves_up_far_walkers_and_down_short_ones():
     walked = torch.tensor([3.0, 0.1, 1.0, 3.0])  # tile 4 m: > 2 m is up
     asked = torch.tensor([4.0, 4.0, 1.0, 4.0])
     cur.level[3] = cur.num_rows - 1
-    cur.update(ids, walked, asked)
+    cur.update(ids, walked, asked, fell=torch.zeros(4, dtype=torch.bool))
     assert cur.level[0] == 2 and cur.level[1] == 0 and cur.level[2] == 1
     assert 0 <= cur.level[3] < cur.num_rows
     levels = []
     for _ in range(16):  # past the top: a random level (a clamp would leave every one at the top)
         cur.level[:] = cur.num_rows - 1
-        cur.update(ids, torch.full((4,), 3.0), torch.full((4,), 4.0))
+        cur.update(ids, torch.full((4,), 3.0), torch.full((4,), 4.0), fell=torch.zeros(4, dtype=torch.bool))
         levels += cur.level.tolist()
     assert set(levels) == set(range(cur.num_rows))
 
@@ -145,13 +145,55 @@ def test_a_real_episode_end_promotes_a_far_walker_and_demotes_a_stayer():
     assert cur.level.tolist() == [2, 0]
 
 
+def test_on_a_fall_only_type_a_halted_robot_keeps_its_level_and_a_fallen_one_moves_down():
+    """curriculum.demote_on_fall_only=[pyramid_stairs]: the grid's stairs-up column (0) demotes only on a
+    termination; its stairs-down column (1) keeps the rule of the command's distance."""
+    env = LocomotionEnv(make_env_cfg(terrain="stairs", num_envs=4, **SMALL_GRID,
+                                     **{"curriculum.demote_on_fall_only": ["pyramid_stairs"]}))
+    cur = env.curriculum
+    assert cur.types[:2] == ["pyramid_stairs", "pyramid_stairs_inverted"]
+    cur.col[:] = torch.tensor([0, 0, 1, 1])
+    cur.level[:] = 2
+    halted, asked = torch.zeros(4), torch.full((4,), 4.0)  # nobody walked: all short of the command
+    cur.update(torch.arange(4), halted, asked, fell=torch.tensor([False, True, False, True]))
+    assert cur.level.tolist() == [2, 1, 1, 1]
+    cur.update(torch.arange(4), torch.full((4,), 3.0), asked, fell=torch.tensor([True, True, True, True]))
+    assert cur.level.tolist() == [3, 2, 2, 2]  # walking far still promotes, fall or not
+
+
+def test_the_env_tells_the_curriculum_which_episodes_ended_in_a_fall():
+    """Both envs stay where they spawned on fall-only columns; the one turned upside down (bad_orientation, a
+    termination) moves down, the one that times out keeps its level."""
+    env = LocomotionEnv(make_env_cfg(terrain="stairs", num_envs=2, **SMALL_GRID,
+                                     **{"curriculum.demote_on_fall_only": ["pyramid_stairs", "pyramid_stairs_inverted"]}))
+    cur = env.curriculum
+    cur.level[:] = 1
+    env.command.set(torch.tensor([[1.0, 0.0, 0.0], [1.0, 0.0, 0.0]]))  # 20 m asked of each
+    b = env.info.base_qpos_adr
+    env.sim.qpos[0, b + 3 : b + 7] = torch.tensor([0.0, 1.0, 0.0, 0.0]).double()  # env 0: rolled 180 degrees
+    env.sim.batch.forward()
+    env.episode_length_buf[1] = env.max_episode_length - 1  # env 1 times out on this step
+    _, _, done, extras = env.step(torch.zeros(2, 12))
+    assert done.all() and not extras["time_outs"][0] and extras["time_outs"][1]
+    assert cur.level.tolist() == [0, 1]
+
+
+def test_a_fall_only_type_must_be_a_terrain_type():
+    import pytest
+    from locomotion.envcfg import validate_env
+    from locomotion.errors import ConfigError
+    cfg = make_env_cfg(terrain="stairs", num_envs=2, **SMALL_GRID, **{"curriculum.demote_on_fall_only": ["gap"]})
+    with pytest.raises(ConfigError, match=r"curriculum.demote_on_fall_only: unknown terrain type 'gap'; known: .*gaps"):
+        validate_env(cfg)
+
+
 def test_levels_clamp_at_zero_start_below_max_init_level_and_round_trip_a_checkpoint():
     env = LocomotionEnv(make_env_cfg(terrain="stairs", num_envs=64, **SMALL_GRID, **{"curriculum.max_init_level": 1}))
     cur = env.curriculum
     assert set(cur.level.tolist()) == {0, 1}  # drawn in [0, max_init_level]
     ids = torch.arange(64)
     cur.level[:] = 0
-    cur.update(ids, torch.zeros(64), torch.full((64,), 4.0))  # everyone fell short: level 0 stays 0
+    cur.update(ids, torch.zeros(64), torch.full((64,), 4.0), fell=torch.ones(64, dtype=torch.bool))  # all fell short: level 0 stays 0
     assert (cur.level == 0).all()
     cur.level[:] = torch.arange(64) % 4
     saved = env.state_dict()
@@ -164,5 +206,5 @@ def test_without_a_curriculum_levels_never_move():
     env = LocomotionEnv(make_env_cfg(terrain="stairs", num_envs=4, **SMALL_GRID, **{"terrain.curriculum": False}))
     cur = env.curriculum
     before = cur.level.clone()
-    cur.update(torch.arange(4), torch.full((4,), 3.0), torch.full((4,), 4.0))  # far enough to go up
+    cur.update(torch.arange(4), torch.full((4,), 3.0), torch.full((4,), 4.0), fell=torch.zeros(4, dtype=torch.bool))
     assert torch.equal(cur.level, before)

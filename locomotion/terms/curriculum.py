@@ -3,17 +3,20 @@
 Each env owns a tile (level = row, type = column). At reset it moves up a level if it
 walked more than half a tile, down if it covered less than half the distance its command
 asked for; envs that pass the top level go to a random level, so the hardest tiles stay
-in the mix. With random_tile_at_reset, every reset draws a fresh random tile instead
+in the mix. On the tile types in demote_on_fall_only (gaps: a robot that stops at a pit it cannot
+cross is safe, and demoting it moves it away from the pits it must learn) only an episode that ended
+in a termination moves an env down. With random_tile_at_reset, every reset draws a fresh random tile instead
 (seed 001 section 4.4).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import torch
 
-from locomotion.errors import check_fraction, check_positive
+from locomotion.errors import check_choice, check_fraction, check_positive
+from terrains.types import TERRAIN_TYPES
 
 
 @dataclass
@@ -26,6 +29,7 @@ class CurriculumCfg:
     random_tile_at_reset: bool = False  # seed 001: a fresh random tile every episode, no curriculum
     spawn_jitter_m: float = 0.3  # uniform xy offset around the tile origin, inside its flat patch
     out_of_terrain_margin_m: float = 1.0  # the out_of_terrain termination fires this close to the edge
+    demote_on_fall_only: list[str] = field(default_factory=list)  # tile types: halting short is no demotion
 
 
 def validate(cu: CurriculumCfg, key: str = "curriculum") -> None:
@@ -35,6 +39,8 @@ def validate(cu: CurriculumCfg, key: str = "curriculum") -> None:
     check_fraction(f"{key}.move_down_fraction", cu.move_down_fraction)
     check_positive(f"{key}.spawn_jitter_m", cu.spawn_jitter_m, allow_zero=True)
     check_positive(f"{key}.out_of_terrain_margin_m", cu.out_of_terrain_margin_m, allow_zero=True)
+    for name in cu.demote_on_fall_only:
+        check_choice(f"{key}.demote_on_fall_only", name, sorted(TERRAIN_TYPES), what="terrain type")
 
 
 class TerrainCurriculum:
@@ -47,6 +53,7 @@ class TerrainCurriculum:
         self.level = torch.randint(0, top + 1, (num_envs,), generator=gen)
         self.col = torch.arange(num_envs) % self.num_cols
         self.enabled = bool(grid.cfg.curriculum)
+        self.fall_only_col = torch.tensor([t in cfg.demote_on_fall_only for t in self.types])  # (C,)
 
     def origin(self, ids: torch.Tensor) -> torch.Tensor:
         """(n, 3) spawn points: the tile's origin plus a small jitter inside its flat patch."""
@@ -55,8 +62,11 @@ class TerrainCurriculum:
         o[:, :2] += j * (2 * torch.rand(len(ids), 2, generator=self.gen) - 1)
         return o
 
-    def update(self, ids: torch.Tensor, distance_m: torch.Tensor, commanded_distance_m: torch.Tensor) -> None:
-        """Move the envs being reset between levels, from how far they walked this episode."""
+    def update(
+        self, ids: torch.Tensor, distance_m: torch.Tensor, commanded_distance_m: torch.Tensor, *, fell: torch.Tensor
+    ) -> None:
+        """Move the envs being reset between levels, from how far they walked this episode; fell (len(ids),):
+        the episode ended in a termination (not a time-out)."""
         if len(ids) == 0:
             return
         if self.cfg.random_tile_at_reset:
@@ -67,6 +77,7 @@ class TerrainCurriculum:
             return
         up = distance_m > self.cfg.move_up_fraction * self.grid.tile_size_m
         down = (distance_m < self.cfg.move_down_fraction * commanded_distance_m) & ~up
+        down &= fell | ~self.fall_only_col[self.col[ids]]
         lvl = self.level[ids] + up.long() - down.long()
         past_top = lvl >= self.num_rows
         lvl[past_top] = torch.randint(0, self.num_rows, (int(past_top.sum()),), generator=self.gen)
