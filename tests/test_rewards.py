@@ -211,3 +211,27 @@ def test_feet_clearance_is_measured_from_the_ground_under_the_foot(env_cfg):
     s.foot_pos_w[0, 0, 2] = top + env.cfg.robot.foot_radius_m + 0.06
     out = R.feet_clearance(env, target_m=0.12)
     assert out[0] == pytest.approx(0.5 / 4, abs=1e-4)  # 6 of 12 cm, one foot of four
+
+
+def test_feet_below_platform_counts_a_foot_in_a_pit_on_the_types_named(env_cfg):
+    """A 20 cm gaps tile: the robot spawns on the centre platform (z = 0); a sole 10 cm into the pit beyond it
+    counts, one on the platform or within the margin does not, nor the same foot when gaps is not named."""
+    from locomotion.eval import scenarios
+    from locomotion.envcfg import load_env_cfg
+    cfg = load_env_cfg(env_cfg(num_envs=1))
+    t = scenarios._tile_cfg(cfg, "gaps", 0.4, params={"gap_min_m": 0.0, "gap_max_m": 0.5})
+    env = scenarios._make_env(cfg, 1, t, duration_s=1.0, seed=0, threads=1)
+    assert env.curriculum.types[env.curriculum.col[0]] == "gaps"
+    centre = env.spawn_origins_w[0]
+    assert abs(float(centre[2])) < 1e-6  # the platforms' top
+    r = env.cfg.robot.foot_radius_m
+    s = env.state
+    s.foot_pos_w[0, :, 2] = centre[2] + r  # all four soles on the platform
+    assert R.feet_below_platform(env).tolist() == [0.0]
+    s.foot_pos_w[0, 1, 2] = centre[2] + r - 0.02  # within the 3 cm margin (a stone 2 cm lower)
+    tile_centre = torch.as_tensor(env.terrain.origins_w[0, 0, :2], dtype=torch.float32)
+    s.foot_pos_w[0, 2, :2] = tile_centre + torch.tensor([0.75 + 0.1, 0.0])  # in the pit past the 1.5 m platform
+    s.foot_pos_w[0, 2, 2] = centre[2] + r - 0.1
+    assert float(env.terrain.height_at(s.foot_pos_w[0, 2, :1].numpy(), s.foot_pos_w[0, 2, 1:2].numpy())[0]) < -0.5
+    assert R.feet_below_platform(env).tolist() == [1.0]
+    assert R.feet_below_platform(env, tile_types=["stepping_stones"]).tolist() == [0.0]

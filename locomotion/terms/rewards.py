@@ -157,6 +157,18 @@ def feet_stumble(env, ratio: float = 5.0) -> torch.Tensor:
     return torch.any(torch.linalg.norm(f[..., :2], dim=-1) > ratio * f[..., 2].abs(), dim=1).float()
 
 
+def feet_below_platform(env, margin_m: float = 0.03, tile_types=("gaps", "stepping_stones")) -> torch.Tensor:
+    """Number of feet more than margin_m below the platform the robot spawned on, on tiles of tile_types (a
+    foot stepping into a pit between platforms or stones; a penalty weight). 0 elsewhere and off a grid."""
+    cur = env.curriculum
+    if cur is None:
+        return torch.zeros(env.num_envs)
+    on_type = torch.tensor([t in tile_types for t in cur.types])[cur.col]  # (N,)
+    sole_z = env.state.foot_pos_w[..., 2] - env.cfg.robot.foot_radius_m  # (N, feet)
+    below = sole_z < env.spawn_origins_w[:, 2:3] - margin_m
+    return below.sum(dim=1).float() * on_type
+
+
 def collision(env) -> torch.Tensor:
     """Number of penalized bodies (thighs and shanks for Go1) touching anything."""
     return torch.sum(env.state.penalized_contact.float(), dim=1)
@@ -285,6 +297,7 @@ TERMS = {
         feet_air_time,
         feet_clearance,
         feet_stumble,
+        feet_below_platform,
         collision,
         direction_progress,
         direction_sideways,
