@@ -10,6 +10,7 @@ a YAML file is a name in this one file.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -157,7 +158,9 @@ def feet_stumble(env, ratio: float = 5.0) -> torch.Tensor:
     return torch.any(torch.linalg.norm(f[..., :2], dim=-1) > ratio * f[..., 2].abs(), dim=1).float()
 
 
-def feet_below_platform(env, margin_m: float = 0.03, tile_types=("gaps", "stepping_stones")) -> torch.Tensor:
+def feet_below_platform(
+    env, margin_m: float = 0.03, tile_types: Sequence[str] = ("gaps", "stepping_stones")
+) -> torch.Tensor:
     """Number of feet more than margin_m below the platform the robot spawned on, on tiles of tile_types (a
     foot stepping into a pit between platforms or stones; a penalty weight). 0 elsewhere and off a grid."""
     cur = env.curriculum
