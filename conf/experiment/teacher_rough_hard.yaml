@@ -11,6 +11,8 @@
 # seed 0) all three stairs rows were met, 25 cm blocks got worse, and robots halt at gaps and stones. Pits that
 # deepen with the row (gaps and stones depth_start_fraction=0.05) and a solid first stones row made every row but
 # the 12 cm climb, fractal and pushes worse (section 38: robots walk into 1 m pits), so they are not in this file.
+# Nor are section 41's levers (400-iteration fine-tunes): curriculum.demote_on_fall_only=[gaps,stepping_stones],
+# the feet_below_platform penalty, a tighter velocity kernel; none crossed a 20 cm pit.
 defaults:
   - teacher_rough
 terrain:
