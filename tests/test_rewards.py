@@ -235,3 +235,10 @@ def test_feet_below_platform_counts_a_foot_in_a_pit_on_the_types_named(env_cfg):
     assert float(env.terrain.height_at(s.foot_pos_w[0, 2, :1].numpy(), s.foot_pos_w[0, 2, 1:2].numpy())[0]) < -0.5
     assert R.feet_below_platform(env).tolist() == [1.0]
     assert R.feet_below_platform(env, tile_types=["stepping_stones"]).tolist() == [0.0]
+
+
+def test_feet_below_platform_refuses_a_tile_type_that_does_not_exist():
+    from locomotion.errors import ConfigError
+    cfg = {"feet_below_platform": R.RewardTermCfg(weight=-1.0, params={"tile_types": ["gaps", "stone"]})}
+    with pytest.raises(ConfigError, match=r"feet_below_platform.params.tile_types: unknown terrain type 'stone'"):
+        R.validate(cfg)

@@ -11,10 +11,11 @@ from __future__ import annotations
 
 import importlib
 import inspect
-from collections.abc import Callable, Mapping
-from typing import Any
+from collections.abc import Callable, Mapping, Sequence
+from typing import Any, cast
 
-from locomotion.errors import POSITIVE, PROBABILITY, ConfigError
+from locomotion.errors import POSITIVE, PROBABILITY, ConfigError, check_choice
+from terrains.types import TERRAIN_TYPES
 
 
 def resolve(table: Mapping[str, Callable], func: str, key: str) -> Callable:
@@ -46,7 +47,8 @@ def parameters(term: Callable) -> list[str] | None:
 def check_terms(key: str, terms: Mapping[str, Any], table: Mapping[str, Callable]) -> None:
     """Each term names a known (or importable) term, and its params are arguments that term takes, of the
     kind its default is (a number for a number, a list for a list, a bool for a bool; a default of None takes
-    anything); probabilities and fractions (`*prob`, `*fraction`) in [0, 1], `sigma*` > 0."""
+    anything); probabilities and fractions (`*prob`, `*fraction`) in [0, 1], `sigma*` > 0, `tile_types` names of
+    terrain types."""
     for name, term in terms.items():
         func = resolve(table, term.func or name, f"{key}.{name}")
         allowed = parameters(func)
@@ -67,7 +69,7 @@ def _defaults(term: Callable) -> dict[str, Any]:
     return {n: p.default for n, p in sig.parameters.items()}
 
 
-def check_param(key: str, value, default) -> None:
+def check_param(key: str, value: Any, default: Any) -> None:
     """value is of its default's kind; named probabilities, fractions and widths are in range."""
     name = key.rsplit(".", 1)[-1]
     if default is None or default is inspect.Parameter.empty:
@@ -84,6 +86,9 @@ def check_param(key: str, value, default) -> None:
         return
     if not ok:
         raise ConfigError(key, f"expected a {type(default).__name__} like its default {default!r}, got {value!r}")
+    if name == "tile_types":
+        for t in cast("Sequence[str]", value):  # a list, checked above
+            check_choice(key, t, sorted(TERRAIN_TYPES), what="terrain type")
     if isinstance(default, (int, float)) and not isinstance(default, bool):
         if name.endswith(("prob", "fraction")):
             PROBABILITY.check(key, value)
