@@ -53,7 +53,11 @@ class TerrainCurriculum:
         self.level = torch.randint(0, top + 1, (num_envs,), generator=gen)
         self.col = torch.arange(num_envs) % self.num_cols
         self.enabled = bool(grid.cfg.curriculum)
-        self.fall_only_col = torch.tensor([t in cfg.demote_on_fall_only for t in self.types])  # (C,)
+        self.fall_only_col = self.columns_of(cfg.demote_on_fall_only)
+
+    def columns_of(self, tile_types) -> torch.Tensor:
+        """(C,) bool: the grid's columns whose tile type is one of tile_types."""
+        return torch.tensor([t in tile_types for t in self.types], dtype=torch.bool)
 
     def origin(self, ids: torch.Tensor) -> torch.Tensor:
         """(n, 3) spawn points: the tile's origin plus a small jitter inside its flat patch."""

@@ -166,7 +166,7 @@ def feet_below_platform(
     cur = env.curriculum
     if cur is None:
         return torch.zeros(env.num_envs)
-    on_type = torch.tensor([t in tile_types for t in cur.types])[cur.col]  # (N,)
+    on_type = cur.columns_of(tile_types)[cur.col]  # (N,)
     sole_z = env.state.foot_pos_w[..., 2] - env.cfg.robot.foot_radius_m  # (N, feet)
     below = sole_z < env.spawn_origins_w[:, 2:3] - margin_m
     return below.sum(dim=1).float() * on_type
