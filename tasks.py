@@ -5,8 +5,8 @@
     python3 tasks.py test  [pytest args...]       # lint, types and the test suite (what CI runs)
 
 Needs only Python >= 3.11. The first call creates .venv/ and installs the pinned
-dependencies (torch==2.13.0 first, so pip takes the CPU build); later calls
-reuse it unless pyproject.toml changed.
+dependencies (torch==2.13.0 first, so pip takes the CPU build; then every package at the version
+constraints.txt names); later calls reuse it unless pyproject.toml or constraints.txt changed.
 """
 import hashlib
 import os
@@ -20,6 +20,7 @@ BIN = VENV / ("Scripts" if os.name == "nt" else "bin")
 PY = BIN / "python"
 STAMP = VENV / ".installed"
 TORCH = "torch==2.13.0"
+CONSTRAINTS = ROOT / "constraints.txt"
 
 
 def _run(cmd, **kw):
@@ -28,14 +29,16 @@ def _run(cmd, **kw):
 
 
 def ensure_venv():
-    want = hashlib.sha256((ROOT / "pyproject.toml").read_bytes() + TORCH.encode()).hexdigest()
+    want = hashlib.sha256(
+        (ROOT / "pyproject.toml").read_bytes() + CONSTRAINTS.read_bytes() + TORCH.encode()
+    ).hexdigest()
     if STAMP.exists() and STAMP.read_text() == want and PY.exists():
         return
     if not PY.exists():
         _run([sys.executable, "-m", "venv", VENV])
     pip = [PY, "-m", "pip", "install", "-q", "--disable-pip-version-check"]
     _run(pip + [TORCH])
-    _run(pip + ["-e", f"{ROOT}[dev]"])
+    _run(pip + ["-c", CONSTRAINTS, "-e", f"{ROOT}[dev]"])
     STAMP.write_text(want)
 
 

@@ -1,10 +1,12 @@
-"""A fixed-seed rollout whose every number must survive refactors bit for bit.
+"""A fixed-seed rollout that must survive refactors (tests/test_behaviour_fixture.py says to what precision).
 
 Two configs: the rough teacher (teacher randomization, star scan, pushes, a small curriculum grid) and the
-flat default. Random actions, 2 s episodes: falls, time-outs and resets all happen inside 200 steps.
+flat default. Random actions, 1 s (teacher) and 2 s (flat) episodes: falls, time-outs and resets all
+happen inside 200 steps.
 `python tests/rollout_fixture.py` rewrites tests/fixtures/rollout_*.npz from the current code (only when
-a change of behaviour is intended; the teacher's file is this CPU kind's, see PER_CPU_KIND);
-tests/test_behaviour_fixture.py compares against them.
+a change of behaviour is intended, or a pin moved: docs/reliability.md "Moving a pin"); each file records
+the versions of the libraries the rollout depends on (VERSIONED). tests/test_behaviour_fixture.py compares
+against them.
 """
 from __future__ import annotations
 
@@ -20,7 +22,7 @@ FIXTURE_DIR = Path(__file__).resolve().parent / "fixtures"
 STEPS = 200
 CASES = {
     "teacher": ["+experiment=teacher_rough", "num_envs=6", "terrain.num_rows=3", "terrain.num_cols=5",
-                "task.episode_length_s=2.0", "randomization.push_interval_s=0.5", "sim.num_threads=1"],
+                "task.episode_length_s=1.0", "randomization.push_interval_s=0.5", "sim.num_threads=1"],
     # the flat default as the fixture was recorded (before docs/benchmarks.md section 26's 100 Hz and sidesteps):
     # the fixture guards the code's behaviour; a changed default is not a changed behaviour
     "flat": ["num_envs=6", "task.episode_length_s=2.0", "sim.num_threads=1", "sim=200hz",
@@ -28,17 +30,21 @@ CASES = {
 }
 
 
-# Cases whose trajectories depend on the CPU kind: on the rough grid the contacts turn last-bit differences
-# between SIMD code paths (numpy's and torch's AVX512 against AVX2 kernels) into different trajectories within a
-# step (measured: 3.6e-15 in one robot's qpos, 7 mm in another's after the first step), so they keep one fixture
-# per torch CPU capability. The flat case is bit-identical across the CPUs tried.
-PER_CPU_KIND = {"teacher"}
+# The libraries whose release changes a rollout: mujoco (4.0.1, 4.1.0 and 4.2.0 give three teacher
+# trajectories, measured 2026-12-24) and torch (its float32 kernels feed the actions and resets); numpy 2.3.5
+# and 2.4.6 gave bit-identical rollouts (the same day), it is recorded because it computes the terrain.
+VERSIONED = ("mujoco", "torch", "numpy")
 
 
 def fixture_path(case: str) -> Path:
-    if case in PER_CPU_KIND:
-        return FIXTURE_DIR / f"rollout_{case}_{torch.backends.cpu.get_cpu_capability()}.npz"
     return FIXTURE_DIR / f"rollout_{case}.npz"
+
+
+def installed_versions() -> np.ndarray:
+    """["mujoco==4.2.0", ...], as stored in a fixture's `versions` entry."""
+    from importlib.metadata import version
+
+    return np.array([f"{name}=={version(name).split('+')[0]}" for name in VERSIONED])
 
 
 def _digest(t: torch.Tensor) -> str:
@@ -67,6 +73,7 @@ def record(case: str) -> dict:
             digests[g].append(_digest(obs[g]))
     arrays = {k: np.stack(v) for k, v in out.items()}
     arrays.update({f"obs_{g}": np.array(d) for g, d in digests.items()})
+    arrays["versions"] = installed_versions()
     return arrays
 
 
