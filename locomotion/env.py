@@ -98,6 +98,11 @@ class LocomotionEnv(VecEnv):
         self.goal = GoalCommand(t.goal, self.num_envs, self.gen) if t.goal is not None else None
         self.air_time = FootAirTime(self.num_envs, self.info.num_legs)  # the feet's contact sensor state
         self.obs_manager = ObservationManager(t.observations, self.gen)
+        dr, rz = self.randomization, cfg.randomization
+        if dr is not None and rz.imu_gyro_bias_rad_s is not None:
+            self.obs_manager.sensor_bias["base_ang_vel"] = lambda: dr.imu_bias[:, :3]
+        if dr is not None and rz.imu_gravity_bias is not None:
+            self.obs_manager.sensor_bias["projected_gravity"] = lambda: dr.imu_bias[:, 3:]
         self.reward_manager = RewardManager(t.rewards, self, t.clip_reward_at_zero)
         self.termination_manager = TerminationManager(t.terminations, self)
         self.spawn_origins_w = events.spawn_grid(self.num_envs, t.reset.spawn_spacing_m)

@@ -100,3 +100,121 @@ def test_a_motor_strength_of_half_halves_the_saturated_torque():
         tau.append(env.state.joint_torque.abs().amax(0))
     assert torch.all(tau[0] > 0)
     assert torch.allclose(tau[1], 0.5 * tau[0], rtol=1e-5)
+
+
+# --- the robot's model beyond the base, per-joint motor strength, the IMU's bias (issue #62) ---
+
+STILL = {"sim.num_threads": 1, "task.reset.joint_vel_noise_rad_s": [0, 0], "task.reset.joint_pos_noise_rad": [0, 0],
+         "task.reset.base_lin_vel_noise_m_s": [0, 0], "task.reset.base_ang_vel_noise_rad_s": [0, 0]}
+KNEE = 2  # FR calf
+
+
+def _env(n=2, **rz):
+    return LocomotionEnv(make_env_cfg(num_envs=n, **STILL, **{f"randomization.{k}": v for k, v in rz.items()}))
+
+
+def _knee_speed_after_one_substep(env, v0=4.0):
+    """Every world from the same state, the knee spinning at v0 rad/s, PD holding the current pose: the knee's
+    speed one physics substep later."""
+    dof = env.info.qvel_adr[KNEE]
+    env.sim.qvel[:, dof] = v0
+    env.sim.batch.forward(None)
+    env.sim.step(1)
+    return env.sim.qvel[:, dof].clone()
+
+
+def test_model_terms_reach_each_worlds_compiled_model():
+    rz = {"link_mass_scale": [0.8, 1.2], "link_inertia_scale": [0.7, 1.3], "joint_friction_loss_Nm": [0.0, 0.3],
+          "joint_damping_Nms_rad": [0.0, 1.0], "joint_armature_kg_m2": [0.0, 0.02]}
+    env = _env(4, **rz)
+    dr, m0 = env.randomization, env.model
+    links, dofs = dr._links, env.info.qvel_adr
+    assert env.info.base_body_id not in links and len(links) == 16  # hip, thigh, calf and foot per leg
+    for i in range(4):
+        m = env.sim.batch.get_model(i)
+        d = {k: v[i].numpy() for k, v in dr.model_draws.items()}
+        np.testing.assert_allclose(m.body_mass[links], m0.body_mass[links] * d["link_mass_scale"], rtol=1e-6)
+        np.testing.assert_allclose(m.body_inertia[links], m0.body_inertia[links] * d["link_inertia_scale"][:, None], rtol=1e-6)
+        np.testing.assert_allclose(m.dof_frictionloss[dofs], d["joint_friction_loss_Nm"], rtol=1e-6)
+        np.testing.assert_allclose(m.dof_damping[dofs], d["joint_damping_Nms_rad"], rtol=1e-6)
+        np.testing.assert_allclose(m.dof_armature[dofs], d["joint_armature_kg_m2"], rtol=1e-6)
+        assert m.body_mass[env.info.base_body_id] == m0.body_mass[env.info.base_body_id]
+    for k, (lo, hi) in rz.items():
+        draws = dr.model_draws[k]
+        assert draws.min() >= lo and draws.max() <= hi and draws.std() > 0.1 * (hi - lo), k
+    before = dr.model_draws["joint_armature_kg_m2"].clone()
+    env.reset_all()  # a reset draws again
+    assert not torch.equal(before, dr.model_draws["joint_armature_kg_m2"])
+
+
+def test_joint_damping_friction_and_rotor_inertia_slow_a_spinning_knee():
+    def speed(**rz):
+        return _knee_speed_after_one_substep(_env(**rz))[0].item()
+
+    free = speed(joint_damping_Nms_rad=[0.0, 0.0], joint_friction_loss_Nm=[0.0, 0.0])
+    assert speed(joint_damping_Nms_rad=[1.0, 1.0], joint_friction_loss_Nm=[0.0, 0.0]) < free - 0.05
+    assert speed(joint_damping_Nms_rad=[0.0, 0.0], joint_friction_loss_Nm=[0.3, 0.3]) < free - 0.05
+    # a heavier rotor or heavier links: the same PD torque decelerates the knee less (speed stays higher)
+    light = speed(joint_armature_kg_m2=[0.0, 0.0])
+    assert speed(joint_armature_kg_m2=[0.02, 0.02]) > light + 0.05
+    assert speed(link_inertia_scale=[1.5, 1.5]) > speed(link_inertia_scale=[0.5, 0.5]) + 0.01
+
+
+def test_heavier_links_press_harder_on_the_ground():
+    def stance_force_n(scale):
+        env = _env(link_mass_scale=[scale, scale])
+        for _ in range(60):
+            env.step(torch.zeros(2, 12))
+        return env.state.foot_force_w[..., 2].sum(1).mean().item(), env
+
+    light, env = stance_force_n(0.5)
+    heavy, _ = stance_force_n(1.5)
+    legs_kg = float(env.model.body_mass[env.randomization._links].sum())
+    assert abs((heavy - light) - legs_kg * 9.81) < 0.15 * legs_kg * 9.81
+
+
+def test_motor_strength_per_joint_draws_each_actuators_torque_limit():
+    env = _env(4, motor_strength=[0.6, 1.2], motor_strength_per_joint=True)
+    a = env.info.actuator_ids
+    for i in range(4):
+        m = env.sim.batch.get_model(i)
+        s = env.randomization.model_draws["motor_strength"][i].numpy()
+        np.testing.assert_allclose(m.actuator_forcerange[a, 1], env.model.actuator_forcerange[a, 1] * s, rtol=1e-6)
+        assert s.std() > 0.05  # joints of one robot differ
+    one = _env(4, motor_strength=[0.6, 1.2]).randomization.model_draws["motor_strength"]
+    assert torch.all(one.std(1) == 0)  # the default: one scale per robot
+
+
+def test_imu_bias_offsets_the_policys_gyro_and_gravity_and_leaves_the_critic_exact():
+    cfg = make_env_cfg(num_envs=3, **STILL, **{"randomization.imu_gyro_bias_rad_s": [-0.2, 0.2],
+                                                "randomization.imu_gravity_bias": [-0.05, 0.05]})
+    for t in cfg.task.observations.policy.terms.values():
+        t.noise = 0.0  # only the bias
+    env = LocomotionEnv(cfg)
+    obs = env.get_observations()
+    pol, cri = env.obs_manager.term_slices("policy"), env.obs_manager.term_slices("critic")
+    bias = env.randomization.imu_bias
+    assert bias[:, :3].abs().max() > 0.02 and bias.std(0).min() > 0
+    gyro = (obs["policy"][:, pol["base_ang_vel"]] - obs["critic"][:, cri["base_ang_vel"]]) / 0.25
+    grav = obs["policy"][:, pol["projected_gravity"]] - obs["critic"][:, cri["projected_gravity"]]
+    torch.testing.assert_close(gyro, bias[:, :3], atol=1e-5, rtol=0)
+    torch.testing.assert_close(grav, bias[:, 3:], atol=1e-6, rtol=0)
+    env.set_observation_noise(False)  # evaluation: an ideal sensor
+    obs, *_ = env.step(torch.zeros(3, 12))
+    torch.testing.assert_close(obs["policy"][:, pol["base_ang_vel"]], obs["critic"][:, cri["base_ang_vel"]])
+
+
+def test_bad_model_ranges_are_refused_naming_the_key():
+    from locomotion.envcfg import load_env_cfg
+    from locomotion.errors import ConfigError
+
+    for key, value, says in (("joint_damping_Nms_rad", [-0.1, 0.5], "outside the allowed"),
+                             ("joint_friction_loss_Nm", [0.3, 0.1], "min 0.3 > max 0.1"),
+                             ("link_inertia_scale", [0.0, 1.2], "must be > 0"),
+                             ("imu_gravity_bias", [0.1, -0.1], "min 0.1 > max -0.1")):
+        try:
+            load_env_cfg(make_env_cfg(num_envs=2, **{f"randomization.{key}": value}))
+        except ConfigError as e:
+            assert f"randomization.{key}" in str(e) and says in str(e) and "\n" not in str(e)
+        else:
+            raise AssertionError(f"{key}={value} was accepted")

@@ -96,7 +96,7 @@ def test_bad_scenario_settings_name_the_key(tiny_run, key, value):
         validate_evaluate(cfg)
 
 
-def test_a_robot_that_reached_the_goal_is_not_counted_as_falling_afterwards():
+def test_a_fall_after_the_goal_is_a_fall_and_is_told_apart_from_one_before_it():
     env = stairs_env(2)
     n = env.num_envs
     at_goal = torch.tensor([True, False])
@@ -109,9 +109,9 @@ def test_a_robot_that_reached_the_goal_is_not_counted_as_falling_afterwards():
     o = rollout.rollout(env, standing_policy, torch.zeros(n), speed_m_s=0.0, duration_s=3.0,
                         goal=lambda e: at_goal, on_step=topple)
     assert o.t_goal_s[0] == pytest.approx(env.step_dt) and torch.isnan(o.t_goal_s[1])
-    row = rollout.row("r", [o], falls_after_goal=False)
-    assert row["fall_rate"] == 0.5 and row["ended_before_goal"]["fall"] == 1  # robot 1's fall only
-    assert rollout.row("r", [o], falls_after_goal=True)["fall_rate"] == 1.0  # traversal counts both
+    row = rollout.row("r", [o])
+    assert row["fall_rate"] == 1.0 and row["success_rate"] == 0.5  # robot 0 reached its goal, then fell: both
+    assert row["fall_before_goal_rate"] == 0.5 and row["ended_before_goal"]["fall"] == 1  # robot 1's fall only
 
 
 def test_an_episode_that_ends_before_the_goal_fails_by_its_cause_though_it_restarts_on_the_goal():
@@ -134,8 +134,9 @@ def test_an_episode_that_ends_before_the_goal_fails_by_its_cause_though_it_resta
     assert goal(env)[:2].all()  # robots 0 and 1 stand on the top platform now...
     assert o.end_cause.tolist() == [rollout.TIME_OUT, rollout.FAULT, rollout.FALL, rollout.RUNNING]
     assert not o.reached.any()  # ... and none of them climbed
-    row = rollout.row("step_12cm", [o], falls_after_goal=False)
+    row = rollout.row("step_12cm", [o])
     assert row["success_rate"] == 0.0 and row["ended_before_goal"] == {"fall": 1, "time_out": 1, "fault": 1}
+    assert row["walking_rate"] == 0.25  # robot 3 stood at the foot of the stairs until the limit: its own column
 
 
 def test_progress_is_measured_along_the_commanded_heading():

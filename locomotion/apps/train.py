@@ -30,11 +30,16 @@ def train(cfg: DictConfig):
         out = train_sac(cfg, run_dir(cfg, "train"))
     else:
         out = train_ppo(cfg, run_dir(cfg, "train"))
-    if not cfg.evaluate_at_end or int(os.environ.get("RANK", "0")) != 0:
+    if int(os.environ.get("RANK", "0")) != 0:
+        return out
+    ckpt = max(out.glob("model_*.pt"), key=lambda p: int(p.stem.split("_")[1]), default=None)
+    if not cfg.evaluate_at_end:
+        if cfg.quick_check and ckpt is not None:
+            quick_check(ckpt, num_threads=int(cfg.sim.num_threads))
         return out
     from locomotion.eval import evaluate_checkpoint
 
-    ckpt = max(out.glob("model_*.pt"), key=lambda p: int(p.stem.split("_")[1]))
+    assert ckpt is not None
     result = evaluate_checkpoint(
         ckpt, envs_per_command=8, num_threads=int(cfg.sim.num_threads), output_json=str(out / "eval_velocity_grid.json")
     )
@@ -46,6 +51,41 @@ def train(cfg: DictConfig):
     fall = float(result["summary"]["fall_rate"])
     log.info(f"evaluate: {cfg.sweep_metric} {value:.4f}, fall rate {fall:.3f}")
     return value if value == value else 10.0 + fall  # NaN (every env of a command fell): rank last
+
+
+FLAT_TARGETS = {"lin_vel_error_m_s": 0.10, "yaw_rate_error_rad_s": 0.15, "fall_rate": 0.01}  # the README's
+
+
+def quick_check(ckpt, *, num_threads: int = 0, envs_per_command: int = 4, episode_length_s: float = 10.0):
+    """Whether the final policy walks: a small velocity grid (nominal physics, noise off), one line, and
+    <run>/quick_check.json. Only for policies that observe a velocity command (not goals, not direction bits)."""
+    import json
+
+    from locomotion.eval import velocity_grid as vg
+    from locomotion.learn.policy import load_checkpoint
+
+    policy, train_cfg = load_checkpoint(ckpt)
+    if "velocity_command" not in train_cfg.task.observations["policy"].terms:
+        return None
+    result = vg.evaluate_velocity_grid(
+        policy,
+        train_cfg,
+        envs_per_command=envs_per_command,
+        episode_length_s=episode_length_s,
+        num_threads=num_threads,
+        commands=vg.velocity_grid(train_cfg),
+    )
+    s = result["summary"]
+    met = all(s[k] <= v for k, v in FLAT_TARGETS.items())  # NaN (all of a command fell): not met
+    log.info(
+        f"quick check of {ckpt.name} ({envs_per_command} robots x {len(result['rows'])} commands, "
+        f"{episode_length_s:g} s, nominal physics): lin err {s['lin_vel_error_m_s']:.3f} m/s, "
+        f"yaw err {s['yaw_rate_error_rad_s']:.3f} rad/s, falls {100 * s['fall_rate']:.1f} % "
+        f"(targets <= 0.10, <= 0.15, <= 1 %: {'met' if met else 'not met'}; "
+        f"`evaluate checkpoint={ckpt.parent}` for the full grid)"
+    )
+    (ckpt.parent / "quick_check.json").write_text(json.dumps({**result, "checkpoint": str(ckpt), "met": met}, indent=2))
+    return result
 
 
 def _threads_for_this_job(cfg: DictConfig) -> None:

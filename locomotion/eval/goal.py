@@ -20,10 +20,14 @@ from locomotion.learn.replay import reset_done_envs
 GOAL_TILE_DIFFICULTY = 0.5
 
 
-def _rollout(su, terrain_name: str) -> dict:
+def _rollout(su, terrain_name: str, layout_seed: int = 7) -> dict:
     c = su.cfg
     k = int(c.goal_directions)
-    terrain = None if terrain_name == "flat" else tile_cfg(su.train_cfg, terrain_name, GOAL_TILE_DIFFICULTY, tiles=3)
+    terrain = (
+        None
+        if terrain_name == "flat"
+        else tile_cfg(su.train_cfg, terrain_name, GOAL_TILE_DIFFICULTY, tiles=3, seed=layout_seed)
+    )
     env = su.make_env(terrain, c.goal_time_limit_s)
     if env.goal is None:
         raise ValueError("scenario=goal needs a policy trained with task.goal")
@@ -79,7 +83,40 @@ def _rollout(su, terrain_name: str) -> dict:
 
 
 def goal_rows(su) -> list[dict]:
-    return [_rollout(su, name) for name in su.cfg.goal_terrains]
+    """One row per terrain; a terrain's row runs once per layout seed (flat ground: once)."""
+    return [_over_layouts([_rollout(su, name, s) for s in _seeds(su, name)]) for name in su.cfg.goal_terrains]
+
+
+def _seeds(su, terrain_name: str) -> list[int]:
+    return [7] if terrain_name == "flat" else [int(s) for s in su.cfg.layout_seeds]
+
+
+def _over_layouts(rows: list[dict]) -> dict:
+    """Rows of one terrain on several layouts as one: rates averaged over robots, the success spread across
+    layouts, times and paths averaged over the robots that reached the goal."""
+    envs = [r["envs"] for r in rows]
+    total = sum(envs)
+
+    def mean(key):  # over robots (each layout weighted by its robots; NaN layouts left out)
+        pairs = [(r[key], e) for r, e in zip(rows, envs, strict=True) if not math.isnan(r[key])]
+        return sum(v * e for v, e in pairs) / sum(e for _, e in pairs) if pairs else math.nan
+
+    per_layout = [r["success_rate"] for r in rows]
+    mu = sum(per_layout) / len(per_layout)
+    sd = math.sqrt(sum((x - mu) ** 2 for x in per_layout) / (len(rows) - 1)) if len(rows) > 1 else 0.0
+    out = {**rows[0], "envs": total, "layouts": len(rows)}
+    for key in ("success_rate", "fall_rate", "time_to_goal_s", "path_over_straight", "mean_abs_pitch_deg"):
+        out[key] = mean(key)
+    out["success_rate_per_direction"] = [
+        sum(r["success_rate_per_direction"][i] * e for r, e in zip(rows, envs, strict=True)) / total
+        for i in range(len(rows[0]["success_rate_per_direction"]))
+    ]
+    out["air_time_fraction"] = [
+        sum(r["air_time_fraction"][i] * e for r, e in zip(rows, envs, strict=True)) / total
+        for i in range(len(rows[0]["air_time_fraction"]))
+    ]
+    out["success_rate_per_layout"], out["success_rate_std_across_layouts"] = per_layout, sd
+    return out
 
 
 def format_table(result) -> str:
@@ -88,7 +125,7 @@ def format_table(result) -> str:
         f"scenario: goal ({c['goal_directions']} directions at {c['goal_distance_m']:g} m, within "
         f"{c['goal_time_limit_s']:g} s)",
         "| terrain | physics | success | falls | time to goal (s) | path / straight | mean abs pitch (deg) "
-        "| air-time fraction per foot | envs |",
+        "| air-time fraction per foot | envs x layouts |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
     for r in result["rows"]:
@@ -97,6 +134,6 @@ def format_table(result) -> str:
         air = " ".join(f"{a:.2f}" for a in r["air_time_fraction"])
         lines.append(
             f"| {r['row']} | {r['randomization']} | {100 * r['success_rate']:.1f} % | {100 * r['fall_rate']:.1f} % "
-            f"| {t} | {p} | {r['mean_abs_pitch_deg']:.1f} | {air} | {r['envs']} |"
+            f"| {t} | {p} | {r['mean_abs_pitch_deg']:.1f} | {air} | {r['envs'] // r['layouts']} x {r['layouts']} |"
         )
     return "\n".join(lines)

@@ -83,12 +83,14 @@ def _cat(outcomes: list[Outcome], name: str) -> torch.Tensor:
     return torch.cat([getattr(o, name) for o in outcomes])
 
 
-def row(name: str, outcomes: list[Outcome], *, falls_after_goal: bool, extra: dict | None = None) -> dict:
+def row(name: str, outcomes: list[Outcome], *, extra: dict | None = None) -> dict:
     """A table row over rollouts (one per layout): success = goal met before any end; the spread is across
-    layouts. falls_after_goal: the fall rate counts falls after the goal too (traversal: the whole episode)."""
+    layouts. The fall rate counts every fall of the rollout, after the goal too (a robot that climbs the stairs
+    and falls off the far side fell); `fall_before_goal_rate` only those before it. `walking_rate`: robots
+    that neither met the goal nor ended by the rollout's time limit."""
     per_layout = [o.reached.float().mean().item() for o in outcomes]
     cause, reached = _cat(outcomes, "end_cause"), _cat(outcomes, "t_goal_s")
-    fell = (cause == FALL) if falls_after_goal else (cause == FALL) & torch.isnan(reached)
+    fell = cause == FALL
     err, has = _cat(outcomes, "lin_err_m_s"), _cat(outcomes, "has_err")
     t = reached[~torch.isnan(reached)]
     mean = sum(per_layout) / len(per_layout)
@@ -99,6 +101,8 @@ def row(name: str, outcomes: list[Outcome], *, falls_after_goal: bool, extra: di
         "success_rate_std_across_layouts": spread,
         "success_rate_per_layout": per_layout,
         "fall_rate": fell.float().mean().item(),
+        "fall_before_goal_rate": (fell & torch.isnan(reached)).float().mean().item(),
+        "walking_rate": ((cause == RUNNING) & torch.isnan(reached)).float().mean().item(),
         "ended_before_goal": {
             c: int(sum(o.ended_before_goal(i).sum().item() for o in outcomes)) for i, c in CAUSES.items()
         },

@@ -14,7 +14,8 @@ run once per terrain layout (layout_seeds) and give the spread across layouts. E
   fractal      3 x 3 tiles of the fractal type at each difficulty, spawn on the centre tile, random
                headings; success: min_progress_m covered along the heading before any end (traversal);
                falls over the whole episode_length_s
-  blocks       the same on discrete_blocks (gaps, stepping_stones: the same on theirs)
+  blocks       the same on discrete_blocks, each heading redrawn until its path crosses a block (gaps,
+               stepping_stones: the same on theirs)
   push         flat ground, walking; at push_at_s a lateral base-velocity kick of each magnitude;
                success: no end of the episode in episode_length_s
   friction     fractal at difficulty 1 with every contact's friction set to each value; traversal
@@ -52,6 +53,8 @@ TRAVERSAL_KINDS = {
 # pits are evaluated at their full depth_m, whatever shallower pits a run trained on
 EVAL_PARAMS = {kind: {"depth_start_fraction": 1.0} for kind in ("gaps", "stepping_stones")}
 STAIRS_SPAWN_OUTSIDE_M = 0.3  # stairs_up spawns this far outside the tile edge
+PATH_HALF_WIDTH_M = 0.15  # a traversal path is this wide either side of its line (a Go1's feet: ~0.13 m)
+HEADING_TRIES = 64
 PUSH_AT_S = 3.0
 
 
@@ -83,6 +86,34 @@ def _make_env(
         randomization=rz,
         terrain=terrain_preset("flat") if terrain is None else terrain,
     )
+
+
+def path_meets_blocks(env, start_xy, yaw, *, length_m: float, min_height_m: float) -> torch.Tensor:
+    """(m,) whether the path of each robot (length_m from start_xy along yaw, PATH_HALF_WIDTH_M either side)
+    crosses ground higher than min_height_m."""
+    along = torch.arange(0.3, length_m + 1e-6, 0.02)
+    side = torch.tensor([-PATH_HALF_WIDTH_M, 0.0, PATH_HALF_WIDTH_M])
+    fwd = torch.stack([torch.cos(yaw), torch.sin(yaw)], 1)
+    left = torch.stack([-fwd[:, 1], fwd[:, 0]], 1)
+    pts = (
+        start_xy[:, None, None]
+        + along[None, :, None, None] * fwd[:, None, None]
+        + side[None, None, :, None] * left[:, None, None]
+    )
+    h = ground_height_m(env.terrain, pts.reshape(-1, 2)).reshape(len(yaw), -1)
+    return h.max(1).values > min_height_m
+
+
+def headings_over_blocks(env, start_xy, yaw, *, gen, length_m: float, min_height_m: float):
+    """Each robot's heading redrawn (up to HEADING_TRIES times) until its path meets a block: a blocks row
+    measures walking over blocks, not between them. (yaw, whether each path meets one)."""
+    ok = path_meets_blocks(env, start_xy, yaw, length_m=length_m, min_height_m=min_height_m)
+    for _ in range(HEADING_TRIES):
+        if bool(ok.all()):
+            break
+        yaw = torch.where(ok, yaw, (2 * torch.rand(len(yaw), generator=gen) - 1) * math.pi)
+        ok = path_meets_blocks(env, start_xy, yaw, length_m=length_m, min_height_m=min_height_m)
+    return yaw, ok
 
 
 def ground_under_base_m(env) -> torch.Tensor:
@@ -162,6 +193,12 @@ def _walk(su: _Setup, kind, difficulty: float, *, layout_seed: int = 7, friction
         if env.terrain is None
         else torch.as_tensor(env.terrain.origins_w[1, 1, :2], dtype=torch.float32).repeat(m, 1)
     )
+    if kind == "discrete_blocks":
+        assert terrain is not None
+        lowest = float(resolve_params(kind, terrain.params[kind], terrain)["block_height_min_m"])
+        yaw, _ = headings_over_blocks(
+            env, centre, yaw, gen=g, length_m=su.cfg.min_progress_m, min_height_m=0.5 * lowest
+        )
     env.place(torch.arange(m), centre, yaw)
     on_step = None
     if push is not None:
@@ -209,19 +246,19 @@ def _rows_of(su: _Setup, scenario: str) -> list[dict]:
         limit = stairs_time_limit_s(c, scenario)
         for h in c.step_heights_m:
             o = _stairs(su, up=scenario == "stairs_up", step_height_m=h, limit_s=limit)
-            rows.append(row(f"step_{100 * h:.0f}cm", [o], falls_after_goal=False, extra={"step_height_m": h}))
+            rows.append(row(f"step_{100 * h:.0f}cm", [o], extra={"step_height_m": h}))
     elif scenario in TRAVERSAL_KINDS:
         kind = TRAVERSAL_KINDS[scenario]
         for d in c.difficulties:
             outs = [_walk(su, kind, d, layout_seed=s) for s in seeds]
-            rows.append(row(f"difficulty_{d:g}", outs, falls_after_goal=True, extra=_terrain_extra(su, kind, d)))
+            rows.append(row(f"difficulty_{d:g}", outs, extra=_terrain_extra(su, kind, d)))
     elif scenario == "push":  # one layout: flat ground
         for p in c.push_velocities_m_s:
-            rows.append(row(f"push_{p:g}_m_s", [_walk(su, None, 0.0, push=p)], falls_after_goal=True))
+            rows.append(row(f"push_{p:g}_m_s", [_walk(su, None, 0.0, push=p)]))
     elif scenario == "friction":
         for mu in c.frictions:
             outs = [_walk(su, "fractal", 1.0, layout_seed=s, friction=mu) for s in seeds]
-            rows.append(row(f"friction_{mu:g}", outs, falls_after_goal=True))
+            rows.append(row(f"friction_{mu:g}", outs))
     elif scenario == "goal":
         from locomotion.eval.goal import goal_rows
 
@@ -274,9 +311,9 @@ def format_table(result) -> str:
     goal = f" (success: {result['min_progress_m']:g} m along the heading)" if "min_progress_m" in result else ""
     lines = [
         f"scenario: {result['scenario']}{limit}{goal}",
-        "| row | physics | success (spread across layouts) | falls | ended before goal: fall / time-out / fault "
-        "| progress (m) | lin err (m/s) | time to goal (s) | envs x layouts |",
-        "|---|---|---|---|---|---|---|---|---|",
+        "| row | physics | success (spread across layouts) | falls (before the goal) | ended before goal: fall / "
+        "time-out / fault | walking at the limit | progress (m) | lin err (m/s) | time to goal (s) | envs x layouts |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in result["rows"]:
         t = "-" if math.isnan(r["time_to_goal_s"]) else f"{r['time_to_goal_s']:.1f}"
@@ -285,7 +322,8 @@ def format_table(result) -> str:
         name = f"{r['row']} ({r['terrain']})" if "terrain" in r else r["row"]
         lines.append(
             f"| {name} | {r['randomization']} | {100 * r['success_rate']:.1f}{spread} % | {100 * r['fall_rate']:.1f} % "
-            f"| {e['fall']} / {e['time_out']} / {e['fault']} | {r['progress_m']:.2f} | {r['lin_vel_error_m_s']:.3f} "
+            f"({100 * r['fall_before_goal_rate']:.1f} %) | {e['fall']} / {e['time_out']} / {e['fault']} "
+            f"| {100 * r['walking_rate']:.1f} % | {r['progress_m']:.2f} | {r['lin_vel_error_m_s']:.3f} "
             f"| {t} | {r['envs'] // r['layouts']} x {r['layouts']} |"
         )
     return "\n".join(lines)

@@ -44,9 +44,11 @@ def evaluate_velocity_grid(
     height_noise_scale: float = 1.0,
     randomization=None,
 ) -> dict:
-    """Tracking errors, falls, torque, cost of transport and air time per command, robots that fell excluded
-    from the metrics; training noise off, a student's height noise at height_noise_scale; randomization (a
-    RandomizationCfg) replaces the training one when given."""
+    """Tracking errors, falls, torque, cost of transport and air time per command; training noise off, a
+    student's height noise at height_noise_scale; randomization (a RandomizationCfg) replaces the training one
+    when given. A robot is read until its first end: a fall (a termination) or another end (a simulation
+    fault, out_of_terrain), never its restart. The metrics average over the robots that never ended
+    (`lin_vel_error_m_s`, ...), and over every robot until its end (`..._all`)."""
     m = envs_per_command
     env = eval_env(
         train_cfg,
@@ -63,75 +65,86 @@ def evaluate_velocity_grid(
     reset_policy(policy)
     steps, settle = int(round(episode_length_s / env.step_dt)), int(round(settle_s / env.step_dt))
     n = env.num_envs
-    fell = torch.zeros(n, dtype=torch.bool)
-    lin_err, yaw_err, speed, power, torque = (torch.zeros(n) for _ in range(5))
+    fell, ended = torch.zeros(n, dtype=torch.bool), torch.zeros(n, dtype=torch.bool)
+    lin_err, yaw_err, speed, power, torque, read = (torch.zeros(n) for _ in range(6))
     air = torch.zeros(n, env.info.num_legs)
     tripod, swinging = torch.zeros(n), torch.zeros(n)  # a hexapod's alternating-tripod steps, and steps with a swing
-    count = 0
     with torch.inference_mode():
         for t in range(steps):
             obs, _, done, extras = env.step(policy(obs))
             reset_done_envs(policy, done)
-            fell |= done & ~extras["time_outs"]
+            fell |= done & extras["terminated"] & ~ended
+            ended |= done  # the eval env has no time-out inside the rollout: any end is early
             env.command.set(cmd)  # resets resample commands; keep the grid fixed
             if t < settle:
                 continue
             s = env.state
-            ok = ~fell  # an env that falls later is masked out again at the end
+            ok = ~ended  # this episode's state, not a restart's
             lin_err += torch.linalg.norm(s.base_lin_vel_b[:, :2] - cmd[:, :2], dim=1) * ok
             yaw_err += (s.base_ang_vel_b[:, 2] - cmd[:, 2]).abs() * ok
             speed += torch.linalg.norm(s.base_lin_vel_b[:, :2], dim=1) * ok
             power += (s.joint_torque * s.joint_vel).abs().sum(1) * ok
             torque += s.joint_torque.abs().mean(1) * ok
             air += (~s.foot_contact).float() * ok[:, None]
+            read += ok.float()
             if env.info.num_legs == 6:
                 alternating, swing = tripod_steps(s.foot_contact)
                 tripod += alternating.float() * ok
                 swinging += swing.float() * ok
-            count += 1
     rows = []
     weight = env.info.total_mass_kg * 9.81
-    survived = ~fell  # metrics: only envs that never fell, numerator and denominator alike
-    for acc in (lin_err, yaw_err, speed, power, torque):
-        acc *= survived
-    air *= survived[:, None]
+    nan = float("nan")
     for i, (name, vx, vy, wz) in enumerate(commands):
         sl = slice(i * m, (i + 1) * m)
-        ok = ~fell[sl]
-        k = int(ok.sum()) * count  # metrics average over the envs that never fell
-        nan = float("nan")
-        v = speed[sl].sum().item() / k if k else nan
+        kept = ~ended[sl]  # the robots that never ended: numerator and denominator alike
+        k = float(read[sl][kept].sum())
+        mean_kept = lambda x, sl=sl, kept=kept, k=k: float(x[sl][kept].sum()) / k if k else nan
+        mean_all = lambda x, sl=sl: float(x[sl].sum()) / float(read[sl].sum()) if float(read[sl].sum()) else nan
+
+        v = mean_kept(speed)
         rows.append(
             {
                 "command": name,
                 "vx": vx,
                 "vy": vy,
                 "yaw_rate": wz,
-                "lin_vel_error_m_s": lin_err[sl].sum().item() / k if k else nan,
-                "yaw_rate_error_rad_s": yaw_err[sl].sum().item() / k if k else nan,
+                "lin_vel_error_m_s": mean_kept(lin_err),
+                "yaw_rate_error_rad_s": mean_kept(yaw_err),
+                "lin_vel_error_all_m_s": mean_all(lin_err),
+                "yaw_rate_error_all_rad_s": mean_all(yaw_err),
                 "fall_rate": fell[sl].float().mean().item(),
-                "mean_abs_torque_Nm": torque[sl].sum().item() / k if k else nan,
-                "cost_of_transport": (power[sl].sum().item() / k) / (weight * v) if k and v > 0.05 else nan,
-                "air_time_fraction": (air[sl].sum(0) / k).tolist() if k else [nan] * env.info.num_legs,
+                "other_end_rate": (ended[sl] & ~fell[sl]).float().mean().item(),
+                "completed_rate": kept.float().mean().item(),
+                "mean_abs_torque_Nm": mean_kept(torque),
+                "cost_of_transport": mean_kept(power) / (weight * v) if k and v > 0.05 else nan,
+                "air_time_fraction": (air[sl][kept].sum(0) / k).tolist() if k else [nan] * env.info.num_legs,
             }
         )
         if env.info.num_legs == 6:  # fraction of the steps with a foot in the air where one tripod stands alone
-            sw = float((swinging[sl] * ~fell[sl]).sum())
-            rows[-1]["tripod_index"] = float((tripod[sl] * ~fell[sl]).sum()) / sw if sw else nan
+            sw = float(swinging[sl][kept].sum())
+            rows[-1]["tripod_index"] = float(tripod[sl][kept].sum()) / sw if sw else nan
     moving = [r for r in rows if abs(r["vx"]) <= 1.0 and (r["vx"], r["vy"]) != (0.0, 0.0)]
-    summary = {  # NaN if every env of some command fell: then the fall rate is the story
+    summary = {  # NaN if every env of some command ended: then the fall rate is the story
         "lin_vel_error_m_s": float(np.mean([r["lin_vel_error_m_s"] for r in moving])),
         "yaw_rate_error_rad_s": float(np.mean([r["yaw_rate_error_rad_s"] for r in rows])),
+        "lin_vel_error_all_m_s": float(np.mean([r["lin_vel_error_all_m_s"] for r in moving])),
+        "yaw_rate_error_all_rad_s": float(np.mean([r["yaw_rate_error_all_rad_s"] for r in rows])),
         "fall_rate": float(fell.float().mean().item()),
+        "other_end_rate": float((ended & ~fell).float().mean().item()),
+        "completed_rate": float((~ended).float().mean().item()),
         "envs": n,
         "episode_length_s": episode_length_s,
+        "errors_over": "robots that never ended (_all: every robot until its end)",
     }
     return {"rows": rows, "summary": summary}
 
 
 def format_table(result) -> str:
-    head = "| command | lin err (m/s) | yaw err (rad/s) | falls | mean abs torque (N m) | CoT | air-time fraction per foot |"
-    lines = [head, "|---|---|---|---|---|---|---|"]
+    head = (
+        "| command | lin err (m/s) | yaw err (rad/s) | lin / yaw err, every robot until its end | falls "
+        "| other ends | walking at the end | mean abs torque (N m) | CoT | air-time fraction per foot |"
+    )
+    lines = [head, "|---|---|---|---|---|---|---|---|---|---|"]
     for r in result["rows"]:
         air = " ".join(f"{a:.2f}" for a in r["air_time_fraction"])
         if "tripod_index" in r:  # a hexapod
@@ -139,11 +152,15 @@ def format_table(result) -> str:
         cot = "-" if math.isnan(r["cost_of_transport"]) else f"{r['cost_of_transport']:.2f}"
         lines.append(
             f"| {r['command']} | {r['lin_vel_error_m_s']:.3f} | {r['yaw_rate_error_rad_s']:.3f} | "
-            f"{100 * r['fall_rate']:.1f} % | {r['mean_abs_torque_Nm']:.2f} | {cot} | {air} |"
+            f"{r['lin_vel_error_all_m_s']:.3f} / {r['yaw_rate_error_all_rad_s']:.3f} | {100 * r['fall_rate']:.1f} % | "
+            f"{100 * r['other_end_rate']:.1f} % | {100 * r['completed_rate']:.1f} % | "
+            f"{r['mean_abs_torque_Nm']:.2f} | {cot} | {air} |"
         )
     s = result["summary"]
     lines.append(
         f"| **summary** | {s['lin_vel_error_m_s']:.3f} | {s['yaw_rate_error_rad_s']:.3f} | "
-        f"{100 * s['fall_rate']:.1f} % | | | |"
+        f"{s['lin_vel_error_all_m_s']:.3f} / {s['yaw_rate_error_all_rad_s']:.3f} | {100 * s['fall_rate']:.1f} % | "
+        f"{100 * s['other_end_rate']:.1f} % | {100 * s['completed_rate']:.1f} % | | | |"
     )
+    lines.append("lin / yaw err: the robots that walked the whole episode; falls and other ends: of every robot")
     return "\n".join(lines)

@@ -72,6 +72,7 @@ class TrainCfg(EnvCfg):
     run_name: str = ""
     export: bool = True  # TorchScript + ONNX of the final policy into <run>/exported
     evaluate_at_end: bool = False  # run `evaluate` on the final checkpoint; train returns its metric (sweeps)
+    quick_check: bool = True  # velocity tasks: one line of a small velocity grid on the final policy (apps/train.py)
     sweep_metric: str = "lin_vel_error_m_s"  # the evaluate summary key a sweep optimizes
     video_every: int = bounded(0, COUNT_OR_ZERO)  # every K iterations, record env 0 for video_length_s (0: never)
     video_length_s: float = bounded(4.0, POSITIVE)

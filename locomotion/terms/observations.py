@@ -428,9 +428,13 @@ class ObservationManager:
         self.gen = gen
         self.groups_cfg = groups_cfg
         self.groups = {}  # name -> (terms, noise, lo, hi, scale); the vectors are built on first compute
+        self._bias: dict = {}  # name -> [(columns, bias function)]
         self.instances = {}  # (term, params) -> the class term's one instance
         self._updating, self._resetting = [], []  # the instances with update / reset, found once at build
         self.noise_enabled = True
+        # term function name -> () -> (N, k) per-episode sensor bias (the IMU's: DomainRandomization.imu_bias),
+        # added with the noise to the groups that enable noise; set by the env before the first compute
+        self.sensor_bias: dict = {}
         self._env = None
 
     def instance(self, func, params: dict):
@@ -458,8 +462,19 @@ class ObservationManager:
                 scale += [t.scale] * k
             vec = lambda x: torch.tensor(x, dtype=torch.float32)
             self.groups[gname] = (terms, vec(noise), vec(lo), vec(hi), vec(scale))
+            self._bias[gname] = self._bias_slices(g, terms)
         self._updating = [t for t in self.instances.values() if hasattr(t, "update")]
         self._resetting = [t for t in self.instances.values() if hasattr(t, "reset")]
+
+    def _bias_slices(self, g, terms) -> list:
+        """(columns, bias function) of the group's terms that carry a sensor bias."""
+        out, i = [], 0
+        for _, func, _, k in terms:
+            name = getattr(func, "__name__", type(func).__name__)
+            if g.enable_noise and name in self.sensor_bias:
+                out.append((slice(i, i + k), self.sensor_bias[name]))
+            i += k
+        return out
 
     def update(self, env, reset_ids: torch.Tensor) -> None:
         """Once per step, after the resets and before compute: class terms with state advance (histories)."""
@@ -486,6 +501,9 @@ class ObservationManager:
             x = torch.cat([func(env, **params).float() for _, func, params, _ in terms], dim=-1)
             if self.noise_enabled and bool(noise.any()):
                 x = x + noise * (2 * torch.rand(x.shape, generator=self.gen) - 1)
+            if self.noise_enabled:
+                for cols, bias in self._bias[gname]:
+                    x[:, cols] += bias()
             x = torch.minimum(torch.maximum(x, lo), hi) * scale
             out[gname] = torch.nan_to_num(x, nan=0.0, posinf=0.0, neginf=0.0)
         return out

@@ -4,7 +4,9 @@ switches it off, and `randomization=none` switches all of them off.
 
 The drawn values are kept per env (`params`, the privileged `randomized_params` observation):
 friction coefficient, motor strength scale, added base mass (kg), base CoM offset (m, xyz),
-kp scale, kd scale.
+kp scale, kd scale. The model's other parts (link masses and inertias, joint friction loss, damping and
+armature, per-joint motor strength) and the IMU's bias are drawn per env too (`joint_params`, `imu_bias`)
+and not observed: a real robot's state estimator does not know them.
 """
 
 from __future__ import annotations
@@ -16,7 +18,7 @@ import numpy as np
 
 import torch
 
-from locomotion.errors import check_positive, check_range
+from locomotion.errors import ConfigError, check_positive, check_range
 from locomotion.math import uniform as _uniform
 
 PARAM_NAMES = (
@@ -52,12 +54,30 @@ class RandomizationCfg:
     payload_x_m: list[float] = field(default_factory=lambda: [-0.1, 0.1])  # where it sits, base frame
     payload_y_m: list[float] = field(default_factory=lambda: [-0.05, 0.05])
     payload_z_m: list[float] = field(default_factory=lambda: [0.06, 0.06])
+    # the robot's model beyond the base (seed 000 section 5.1): one draw per body or joint and env
+    link_mass_scale: list[float] | None = None  # every robot body but the base (the base: added_base_mass_kg)
+    link_inertia_scale: list[float] | None = None  # the same bodies' rotational inertia
+    joint_friction_loss_Nm: list[float] | None = None  # each actuated joint's dry friction (replaces the MJCF's)
+    joint_damping_Nms_rad: list[float] | None = None  # each actuated joint's viscous damping (replaces it)
+    joint_armature_kg_m2: list[float] | None = None  # each actuated joint's rotor inertia (replaces it)
+    motor_strength_per_joint: bool = False  # motor_strength drawn per joint instead of one scale per robot
+    # the IMU's per-episode bias, added where the policy's observation noise is (off in evaluation)
+    imu_gyro_bias_rad_s: list[float] | None = None  # each axis of base_ang_vel
+    imu_gravity_bias: list[float] | None = None  # each axis of projected_gravity (unit vector)
 
 
 def validate(rz: RandomizationCfg, key: str = "randomization") -> None:
     """Each range on its own; the latency's bound (the decimation) is checked with the env."""
     for k in ("friction", "motor_strength", "kp_scale", "kd_scale"):
         check_range(f"{key}.{k}", getattr(rz, k), lo_bound=0.0)
+    for k in ("link_mass_scale", "link_inertia_scale"):
+        check_range(f"{key}.{k}", getattr(rz, k), lo_bound=0.0)
+        if getattr(rz, k) is not None and float(getattr(rz, k)[0]) <= 0:
+            raise ConfigError(f"{key}.{k}", f"a scale must be > 0, got {list(getattr(rz, k))}")
+    for k in ("joint_friction_loss_Nm", "joint_damping_Nms_rad", "joint_armature_kg_m2"):
+        check_range(f"{key}.{k}", getattr(rz, k), lo_bound=0.0)
+    check_range(f"{key}.imu_gyro_bias_rad_s", rz.imu_gyro_bias_rad_s)
+    check_range(f"{key}.imu_gravity_bias", rz.imu_gravity_bias)
     check_range(f"{key}.added_base_mass_kg", rz.added_base_mass_kg)
     check_range(f"{key}.com_offset_m", rz.com_offset_m)
     check_range(f"{key}.action_latency_steps", rz.action_latency_steps, lo_bound=0)
@@ -67,6 +87,16 @@ def validate(rz: RandomizationCfg, key: str = "randomization") -> None:
     check_range(f"{key}.payload_inertia_kg_m2", rz.payload_inertia_kg_m2, lo_bound=0.0)
     for k in ("payload_x_m", "payload_y_m", "payload_z_m"):
         check_range(f"{key}.{k}", getattr(rz, k))
+
+
+# entry -> (model field, whether its draws are per robot body (else per actuated joint), scale (else value))
+MODEL_FIELDS = {
+    "link_mass_scale": ("body_mass", True, True),
+    "link_inertia_scale": ("body_inertia", True, True),
+    "joint_friction_loss_Nm": ("dof_frictionloss", False, False),
+    "joint_damping_Nms_rad": ("dof_damping", False, False),
+    "joint_armature_kg_m2": ("dof_armature", False, False),
+}
 
 
 def is_active(rz: RandomizationCfg) -> bool:
@@ -83,6 +113,9 @@ def is_active(rz: RandomizationCfg) -> bool:
             "action_latency_steps",
             "push_interval_s",
             "payload_mass_kg",
+            *MODEL_FIELDS,
+            "imu_gyro_bias_rad_s",
+            "imu_gravity_bias",
         )
     )
 
@@ -141,6 +174,17 @@ class DomainRandomization:
             for name in ("body_mass", "body_ipos", "body_inertia", "body_iquat"):
                 if name not in self._fields:
                     self._fields[name] = sim.expand(name)
+        # the robot's bodies but the base (the terrain's boxes are the world's), and its actuated joints' dofs
+        self._links = np.flatnonzero((m.body_rootid == m.body_rootid[self._base]) & (np.arange(m.nbody) != self._base))
+        self._dofs = np.asarray(info.qvel_adr)
+        for entry, (name, _, _) in MODEL_FIELDS.items():
+            if getattr(c, entry) is not None and name not in self._fields:
+                self._fields[name] = sim.expand(name)
+        self._nominal["body_mass_all"] = m.body_mass.copy()
+        self._nominal["body_inertia_all"] = m.body_inertia.copy()
+        # per env: each MODEL_FIELDS entry's draws (scale per link, or value per joint), for tests and logs
+        self.model_draws: dict[str, torch.Tensor] = {}
+        self.imu_bias = torch.zeros(n, 6)  # gyro (rad/s) xyz, then projected gravity xyz
         self.payload = torch.zeros(n, 7)  # mass (kg), diagonal inertia (kg m^2), position in the base frame (m)
         self.latency_steps = torch.zeros(n, dtype=torch.long)
         self.push_timer_s = torch.zeros(n)
@@ -156,9 +200,12 @@ class DomainRandomization:
             self.params[ids, 0] = mu
             f["geom_friction"][idx, :, 0] = mu.numpy()[:, None]  # every geom: MuJoCo mixes pairs by max
         if c.motor_strength is not None:
-            s = _uniform(c.motor_strength, n, g)
-            self.params[ids, 1] = s
-            f["actuator_forcerange"][idx[:, None], self._act] = nom["forcerange"][None] * s.numpy()[:, None, None]
+            per_joint = len(self._act) if c.motor_strength_per_joint else 1
+            s = torch.stack([_uniform(c.motor_strength, n, g) for _ in range(per_joint)], 1)  # (n, J or 1)
+            self.params[ids, 1] = s.mean(1)
+            draws = self.model_draws.setdefault("motor_strength", torch.ones(self.env.num_envs, len(self._act)))
+            draws[ids] = s.expand(n, len(self._act))
+            f["actuator_forcerange"][idx[:, None], self._act] = nom["forcerange"][None] * s.numpy()[:, :, None]
         if c.added_base_mass_kg is not None:
             dm = _uniform(c.added_base_mass_kg, n, g)
             self.params[ids, 2] = dm
@@ -175,15 +222,39 @@ class DomainRandomization:
             f["actuator_gainprm"][idx[:, None], self._act, 0] = gain
             f["actuator_biasprm"][idx[:, None], self._act, 1] = -gain
             f["actuator_biasprm"][idx[:, None], self._act, 2] = nom["bias"][None, :, 2] * kd.numpy()[:, None]
+        self._draw_model(ids)
         if c.payload_mass_kg is not None:
             self._draw_payload(ids)
-        if "body_mass" in f or "body_ipos" in f:
+        for entry, rng in (("gyro", c.imu_gyro_bias_rad_s), ("gravity", c.imu_gravity_bias)):
+            if rng is not None:
+                cols = slice(0, 3) if entry == "gyro" else slice(3, 6)
+                self.imu_bias[ids, cols] = torch.stack([_uniform(rng, n, g) for _ in range(3)], 1)
+        if "body_mass" in f or "body_ipos" in f or "body_inertia" in f:
             self.env.sim.batch.set_const(idx)  # derived inertia quantities follow the new mass/CoM
         if c.action_latency_steps is not None:
             lo, hi = int(c.action_latency_steps[0]), int(c.action_latency_steps[1])
             self.latency_steps[ids] = torch.randint(lo, hi + 1, (n,), generator=g)
         if c.push_interval_s is not None:
             self.push_timer_s[ids] = c.push_interval_s
+
+    def _draw_model(self, ids: torch.Tensor) -> None:
+        """Link masses and inertias (scales of the MJCF's) and joint friction loss, damping and armature
+        (values that replace the MJCF's), one draw per link or joint and env."""
+        idx = ids.numpy()
+        for entry, (name, per_body, scale) in MODEL_FIELDS.items():
+            rng = getattr(self.cfg, entry)
+            if rng is None:
+                continue
+            cols = self._links if per_body else self._dofs
+            d = torch.stack([_uniform(rng, len(ids), self.env.gen) for _ in cols], 1)  # (n, links or joints)
+            self.model_draws.setdefault(entry, torch.ones(self.env.num_envs, len(cols)))[ids] = d
+            field = self._fields[name]
+            if not scale:
+                field[idx[:, None], cols] = d.numpy()
+            elif name == "body_mass":
+                field[idx[:, None], cols] = self._nominal["body_mass_all"][cols][None] * d.numpy()
+            else:  # body_inertia: the three principal moments scale together
+                field[idx[:, None], cols] = self._nominal["body_inertia_all"][cols][None] * d.numpy()[:, :, None]
 
     def _draw_payload(self, ids: torch.Tensor) -> None:
         c, g, n, f, nom = self.cfg, self.env.gen, len(ids), self._fields, self._nominal
