@@ -45,6 +45,11 @@ def evaluate_checkpoint(checkpoint, cfg: EvaluateCfg | None = None, **settings) 
 
         result = dynamics.evaluate_dynamics(policy, train_cfg, cfg)
         table = dynamics.format_table(result)
+    elif cfg.scenario == "robustness":
+        from locomotion.eval import robustness
+
+        result = robustness.evaluate_robustness(policy, train_cfg, cfg)
+        table = robustness.format_table(result)
     elif cfg.scenario == "episodes":
         from locomotion.eval import episodes
 

@@ -69,6 +69,11 @@ class EvaluateCfg:
     direction_max_heading_drift_deg: float = bounded(30.0, POSITIVE)
     # scenario=dynamics (eval/dynamics.py): the velocity grid with one physical parameter held per row; these
     # rows: RMA's training range's ends (conf/randomization/rma.yaml) and beyond
+    # scenario=robustness (eval/robustness.py): randomized rows from this preset (conf/randomization/) and
+    # widened this many times; pushes: push_velocities_m_s; the model variant: this preset
+    robustness_randomization: str = "robust"
+    robustness_widen: float = bounded(1.5, Bound(1.0, 5.0))
+    model_variant: str = "go1_model_variant"
     dynamics: list[str] = field(
         default_factory=lambda: [
             "nominal",
@@ -98,6 +103,7 @@ SCENARIOS = (
     "stepping_stones",
     "goal",
     "dynamics",
+    "robustness",
     "directions",
     "episodes",
 )
@@ -151,6 +157,13 @@ def validate_evaluate(cfg) -> None:
             raise ConfigError("dynamics", "needs at least one row (nominal or <parameter>=<value>)")
         for text in cfg.dynamics:
             parse_dynamics_row(str(text))
+    if cfg.scenario == "robustness":
+        from locomotion.eval.robustness import randomization_preset
+
+        randomization_preset(cfg.robustness_randomization, "robustness_randomization")
+        randomization_preset(cfg.model_variant, "model_variant")
+        if cfg.episode_length_s < cfg.settle_s + 1.0 + 3.0 + 1.0:
+            raise ConfigError("episode_length_s", "robustness pushes need >= settle_s + 5 s (a push and 3 s after it)")
     if not cfg.layout_seeds or len(set(cfg.layout_seeds)) != len(cfg.layout_seeds):
         raise ConfigError("layout_seeds", f"needs at least one seed, no repeats; got {list(cfg.layout_seeds)}")
     if cfg.settle_s >= cfg.episode_length_s:

@@ -43,12 +43,15 @@ def evaluate_velocity_grid(
     commands=VELOCITY_GRID,
     height_noise_scale: float = 1.0,
     randomization=None,
+    push_m_s: float | None = None,
 ) -> dict:
     """Tracking errors, falls, torque, cost of transport and air time per command; training noise off, a
     student's height noise at height_noise_scale; randomization (a RandomizationCfg) replaces the training one
     when given. A robot is read until its first end: a fall (a termination) or another end (a simulation
     fault, out_of_terrain), never its restart. The metrics average over the robots that never ended
-    (`lin_vel_error_m_s`, ...), and over every robot until its end (`..._all`)."""
+    (`lin_vel_error_m_s`, ...), and over every robot until its end (`..._all`). push_m_s: each robot is
+    pushed once while walking, at a random time in [settle_s + 1, episode_length_s - PUSH_WINDOW_S] s, in a
+    random horizontal direction; `push_fall_rate` counts the falls within PUSH_WINDOW_S of the push."""
     m = envs_per_command
     env = eval_env(
         train_cfg,
@@ -66,14 +69,22 @@ def evaluate_velocity_grid(
     steps, settle = int(round(episode_length_s / env.step_dt)), int(round(settle_s / env.step_dt))
     n = env.num_envs
     fell, ended = torch.zeros(n, dtype=torch.bool), torch.zeros(n, dtype=torch.bool)
+    fell_at = torch.full((n,), -1)  # the step of the fall
+    push_at, push_dir = _push_schedule(n, steps, env.step_dt, settle_s, seed) if push_m_s else (None, None)
     lin_err, yaw_err, speed, power, torque, read = (torch.zeros(n) for _ in range(6))
     air = torch.zeros(n, env.info.num_legs)
     tripod, swinging = torch.zeros(n), torch.zeros(n)  # a hexapod's alternating-tripod steps, and steps with a swing
     with torch.inference_mode():
         for t in range(steps):
+            if push_at is not None and push_dir is not None:
+                due = torch.nonzero((push_at == t) & ~ended).flatten()
+                v = env.info.base_qvel_adr
+                env.sim.qvel[due, v : v + 2] += (float(push_m_s or 0.0) * push_dir[due]).double()
             obs, _, done, extras = env.step(policy(obs))
             reset_done_envs(policy, done)
-            fell |= done & extras["terminated"] & ~ended
+            fell_now = done & extras["terminated"] & ~ended
+            fell |= fell_now
+            fell_at[fell_now] = t
             ended |= done  # the eval env has no time-out inside the rollout: any end is early
             env.command.set(cmd)  # resets resample commands; keep the grid fixed
             if t < settle:
@@ -120,10 +131,12 @@ def evaluate_velocity_grid(
                 "air_time_fraction": (air[sl][kept].sum(0) / k).tolist() if k else [nan] * env.info.num_legs,
             }
         )
+        if push_at is not None:
+            rows[-1]["push_fall_rate"] = _push_falls(fell, fell_at, push_at, env.step_dt)[sl].float().mean().item()
         if env.info.num_legs == 6:  # fraction of the steps with a foot in the air where one tripod stands alone
             sw = float(swinging[sl][kept].sum())
             rows[-1]["tripod_index"] = float(tripod[sl][kept].sum()) / sw if sw else nan
-    moving = [r for r in rows if abs(r["vx"]) <= 1.0 and (r["vx"], r["vy"]) != (0.0, 0.0)]
+    moving = [r for r in rows if abs(r["vx"]) <= 1.0 and (r["vx"], r["vy"]) != (0.0, 0.0)] or rows
     summary = {  # NaN if every env of some command ended: then the fall rate is the story
         "lin_vel_error_m_s": float(np.mean([r["lin_vel_error_m_s"] for r in moving])),
         "yaw_rate_error_rad_s": float(np.mean([r["yaw_rate_error_rad_s"] for r in rows])),
@@ -136,7 +149,29 @@ def evaluate_velocity_grid(
         "episode_length_s": episode_length_s,
         "errors_over": "robots that never ended (_all: every robot until its end)",
     }
+    if push_at is not None:
+        summary["push_m_s"] = push_m_s
+        summary["push_fall_rate"] = _push_falls(fell, fell_at, push_at, env.step_dt).float().mean().item()
     return {"rows": rows, "summary": summary}
+
+
+PUSH_WINDOW_S = 3.0  # a fall this soon after a push is the push's
+
+
+def _push_schedule(n: int, steps: int, dt: float, settle_s: float, seed: int):
+    """Each robot's push step and unit direction (world frame), from their own generator (the env's draws
+    stay as without pushes)."""
+    g = torch.Generator().manual_seed(10_000 + seed)
+    lo, hi = settle_s + 1.0, steps * dt - PUSH_WINDOW_S
+    if hi <= lo:
+        raise ValueError(f"an episode of {steps * dt:g} s has no room for a push and {PUSH_WINDOW_S:g} s after it")
+    at = ((lo + (hi - lo) * torch.rand(n, generator=g)) / dt).long()
+    angle = 2 * math.pi * torch.rand(n, generator=g)
+    return at, torch.stack([torch.cos(angle), torch.sin(angle)], 1)
+
+
+def _push_falls(fell, fell_at, push_at, dt: float) -> torch.Tensor:
+    return fell & (fell_at >= push_at) & (fell_at <= push_at + int(round(PUSH_WINDOW_S / dt)))
 
 
 def format_table(result) -> str:
