@@ -46,7 +46,7 @@ def test_each_robot_is_pushed_once_at_its_time_by_the_push_speed(monkeypatch):
 
     monkeypatch.setattr(vg, "eval_env", eval_env)
     n, steps, dt = 6, 300, 0.02
-    at, direction = vg._push_schedule(n, steps, dt, 1.0, seed=1)
+    at, direction = vg._push_schedule(n, steps, dt, settle_s=1.0, seed=1)
     assert torch.all(at * dt >= 2.0) and torch.all(at * dt <= steps * dt - vg.PUSH_WINDOW_S)
     torch.testing.assert_close(torch.linalg.norm(direction, dim=1), torch.ones(n))
     assert at.unique().numel() > 1  # random times, not one moment for all
@@ -70,7 +70,7 @@ def test_a_fall_long_after_its_push_is_not_the_pushs():
     fell = torch.tensor([True, True, True, False])
     fell_at = torch.tensor([100, 260, 99, -1])
     push_at = torch.tensor([100, 100, 100, 100])
-    assert vg._push_falls(fell, fell_at, push_at, 0.02).tolist() == [True, False, False, False]  # 3 s = 150 steps
+    assert vg._push_falls(fell, fell_at, push_at, dt=0.02).tolist() == [True, False, False, False]  # 3 s = 150 steps
 
 
 def test_the_model_variant_reaches_the_physics():

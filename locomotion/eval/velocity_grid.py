@@ -70,7 +70,9 @@ def evaluate_velocity_grid(
     n = env.num_envs
     fell, ended = torch.zeros(n, dtype=torch.bool), torch.zeros(n, dtype=torch.bool)
     fell_at = torch.full((n,), -1)  # the step of the fall
-    push_at, push_dir = _push_schedule(n, steps, env.step_dt, settle_s, seed) if push_m_s else (None, None)
+    push_at, push_dir = (
+        _push_schedule(n, steps, env.step_dt, settle_s=settle_s, seed=seed) if push_m_s else (None, None)
+    )
     lin_err, yaw_err, speed, power, torque, read = (torch.zeros(n) for _ in range(6))
     air = torch.zeros(n, env.info.num_legs)
     tripod, swinging = torch.zeros(n), torch.zeros(n)  # a hexapod's alternating-tripod steps, and steps with a swing
@@ -132,7 +134,7 @@ def evaluate_velocity_grid(
             }
         )
         if push_at is not None:
-            rows[-1]["push_fall_rate"] = _push_falls(fell, fell_at, push_at, env.step_dt)[sl].float().mean().item()
+            rows[-1]["push_fall_rate"] = _push_falls(fell, fell_at, push_at, dt=env.step_dt)[sl].float().mean().item()
         if env.info.num_legs == 6:  # fraction of the steps with a foot in the air where one tripod stands alone
             sw = float(swinging[sl][kept].sum())
             rows[-1]["tripod_index"] = float(tripod[sl][kept].sum()) / sw if sw else nan
@@ -151,14 +153,14 @@ def evaluate_velocity_grid(
     }
     if push_at is not None:
         summary["push_m_s"] = push_m_s
-        summary["push_fall_rate"] = _push_falls(fell, fell_at, push_at, env.step_dt).float().mean().item()
+        summary["push_fall_rate"] = _push_falls(fell, fell_at, push_at, dt=env.step_dt).float().mean().item()
     return {"rows": rows, "summary": summary}
 
 
 PUSH_WINDOW_S = 3.0  # a fall this soon after a push is the push's
 
 
-def _push_schedule(n: int, steps: int, dt: float, settle_s: float, seed: int):
+def _push_schedule(n: int, steps: int, dt: float, *, settle_s: float, seed: int):
     """Each robot's push step and unit direction (world frame), from their own generator (the env's draws
     stay as without pushes)."""
     g = torch.Generator().manual_seed(10_000 + seed)
@@ -170,7 +172,7 @@ def _push_schedule(n: int, steps: int, dt: float, settle_s: float, seed: int):
     return at, torch.stack([torch.cos(angle), torch.sin(angle)], 1)
 
 
-def _push_falls(fell, fell_at, push_at, dt: float) -> torch.Tensor:
+def _push_falls(fell, fell_at, push_at, *, dt: float) -> torch.Tensor:
     return fell & (fell_at >= push_at) & (fell_at <= push_at + int(round(PUSH_WINDOW_S / dt)))
 
 
