@@ -82,3 +82,27 @@ def test_the_model_variant_reaches_the_physics():
     dofs = env.info.qvel_adr
     assert m.dof_damping[dofs].tolist() == [1.0] * 12 and m.dof_frictionloss[dofs] == pytest.approx([0.3] * 12)
     assert not math.isclose(m.body_mass[env.info.base_body_id], env.model.body_mass[env.info.base_body_id])
+
+
+def test_sim2sim_model_variant_reaches_the_plain_mujoco_model_and_pushes_topple_a_robot(tiny_run):
+    import numpy as np
+
+    from locomotion.deploy import scenarios as ds
+    from locomotion.deploy.policy import OnnxPolicy
+    from locomotion.deploy.runner import Sim2Sim
+
+    policy = OnnxPolicy(tiny_run / "exported/policy.onnx")
+    cfg = ds.Sim2SimCfg(robots_per_command=1, episode_length_s=6.0, **ds.ROBUSTNESS_VARIANT)
+    sim = Sim2Sim(policy, 2)
+    mass0 = sim.model.body_mass.copy()
+    applied = ds.apply_model_variant(sim, cfg)
+    dofs = sim.index.qvel_adr
+    assert applied == ds.ROBUSTNESS_VARIANT
+    assert np.all(sim.model.dof_damping[dofs] == 1.0) and np.allclose(sim.model.dof_frictionloss[dofs], 0.3)
+    ratio = sim.model.body_mass[1:] / mass0[1:]
+    assert np.all((ratio >= 0.85) & (ratio <= 1.15)) and ratio.std() > 0.02  # each body its own draw
+    out = ds.robustness(policy, ds.Sim2SimCfg(robots_per_command=1, episode_length_s=6.0, push_velocities_m_s=[4.0]))
+    nominal, push, variant = out["rows"]
+    assert [r["row"] for r in out["rows"]] == ["nominal", "push 4 m/s", "model variant"]
+    assert "push_fall_rate" not in nominal and push["push_fall_rate"] > 0  # 4 m/s topples an untrained policy
+    assert variant["model_variant"]["joint_damping_Nms_rad"] == 1.0

@@ -4,6 +4,13 @@ velocity_grid  evaluate's ten commands; the lin/yaw errors of the robots that ne
 stairs_up      spawn 0.3 m outside a pyramid_stairs tile facing its centre, walk at speed_m_s with the
                heading held; success: over the top platform within the limit (10 s), before any fall
 stairs_down    spawn on the top platform facing out; success: back on the ground level within 20 s
+robustness     the velocity grid as evaluate's scenario=robustness runs it outside the training env: nominal;
+               pushes (push_velocities_m_s, each robot once at a random time and direction while walking, a
+               fall within 3 s of it counted); the model variant (below)
+
+The model variant (any scenario, and robustness's last row): joint_damping_Nms_rad, joint_friction_loss_Nm,
+joint_armature_kg_m2 replace the MJCF's on the policy's joints; link_mass_scale / link_inertia_scale
+[lo, hi] scale each robot body (the base too) by its own draw (seed), one model for every robot.
 """
 
 from __future__ import annotations
@@ -11,6 +18,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+import mujoco
 import numpy as np
 
 from locomotion.deploy.commands import scaled_grid
@@ -21,7 +29,15 @@ from locomotion.errors import ConfigError
 
 HEADING_GAIN = 1.0  # as evaluate's rollout: commanded yaw rate (rad/s) per rad of heading error
 STAIRS_SPAWN_OUTSIDE_M = 0.3
-SCENARIOS = ("velocity_grid", "stairs_up", "stairs_down")
+SCENARIOS = ("velocity_grid", "stairs_up", "stairs_down", "robustness")
+PUSH_WINDOW_S = 3.0  # as evaluate's: a fall this soon after a push is the push's
+VARIANT_KEYS = (
+    "joint_damping_Nms_rad",
+    "joint_friction_loss_Nm",
+    "joint_armature_kg_m2",
+    "link_mass_scale",
+    "link_inertia_scale",
+)
 
 
 @dataclass
@@ -47,6 +63,13 @@ class Sim2SimCfg:
     mjcf: str | None = None  # another MJCF of the robot; None: the one it trained with
     joint_map: dict[str, str] = field(default_factory=dict)  # policy joint -> the MJCF's joint name
     body_map: dict[str, str] = field(default_factory=dict)  # policy body -> the MJCF's body name
+    # robustness: the pushes, and the model variant's values (also usable alone in any scenario)
+    push_velocities_m_s: list[float] = field(default_factory=lambda: [0.5, 1.0, 1.5])
+    joint_damping_Nms_rad: float | None = None  # robustness's variant row: 1.0
+    joint_friction_loss_Nm: float | None = None  # robustness: 0.3
+    joint_armature_kg_m2: float | None = None  # robustness: 0.02
+    link_mass_scale: list[float] | None = None  # robustness: [0.85, 1.15]
+    link_inertia_scale: list[float] | None = None  # robustness: [0.85, 1.15]
     seed: int = 1
     output_json: str | None = None  # default: sim2sim_<scenario>.json beside the policy
     video: str | None = None  # an .mp4 of robot 0 of the first row
@@ -68,6 +91,18 @@ def validate(cfg: Sim2SimCfg) -> None:
         raise ConfigError("settle_s", f"must be in [0, episode_length_s={cfg.episode_length_s}), got {cfg.settle_s}")
     if any(not 0 < h <= 0.5 for h in cfg.step_heights_m):
         raise ConfigError("step_heights_m", f"values must be in (0, 0.5], got {list(cfg.step_heights_m)}")
+    if any(not 0 <= v <= 10 for v in cfg.push_velocities_m_s):
+        raise ConfigError("push_velocities_m_s", f"values must be in [0, 10], got {list(cfg.push_velocities_m_s)}")
+    for k in VARIANT_KEYS[:3]:
+        v = getattr(cfg, k)
+        if v is not None and not (math.isfinite(v) and v >= 0):
+            raise ConfigError(k, f"must be a number >= 0, got {v}")
+    for k in VARIANT_KEYS[3:]:
+        r = getattr(cfg, k)
+        if r is not None and (len(r) != 2 or not 0 < r[0] <= r[1] or not math.isfinite(r[1])):
+            raise ConfigError(k, f"must be [lo, hi] with 0 < lo <= hi, got {list(r)}")
+    if cfg.scenario == "robustness" and cfg.episode_length_s < cfg.settle_s + 1.0 + PUSH_WINDOW_S + 1.0:
+        raise ConfigError("episode_length_s", "robustness pushes need >= settle_s + 5 s (a push and 3 s after it)")
 
 
 def physics_options(cfg: Sim2SimCfg) -> PhysicsOptions:
@@ -111,7 +146,39 @@ class _Recording:
             self.stream.close()
 
 
-def velocity_grid(policy: OnnxPolicy, cfg: Sim2SimCfg) -> dict:
+def apply_model_variant(sim: Sim2Sim, cfg: Sim2SimCfg) -> dict:
+    """The cfg's model variant written into the sim's model (shared by its robots); what was applied."""
+    m, ix = sim.model, sim.index
+    dofs = ix.qvel_adr
+    applied: dict = {}
+    for key, field_name in (
+        ("joint_damping_Nms_rad", "dof_damping"),
+        ("joint_friction_loss_Nm", "dof_frictionloss"),
+        ("joint_armature_kg_m2", "dof_armature"),
+    ):
+        v = getattr(cfg, key)
+        if v is not None:
+            getattr(m, field_name)[dofs] = v
+            applied[key] = v
+    base = int(m.jnt_bodyid[np.flatnonzero(m.jnt_type == mujoco.mjtJoint.mjJNT_FREE)[0]])
+    bodies = np.flatnonzero(m.body_rootid == m.body_rootid[base])
+    rng = np.random.default_rng(cfg.seed)
+    for key, field_name in (("link_mass_scale", "body_mass"), ("link_inertia_scale", "body_inertia")):
+        r = getattr(cfg, key)
+        if r is not None:
+            scale = rng.uniform(r[0], r[1], len(bodies))
+            f = getattr(m, field_name)
+            f[bodies] = f[bodies] * (scale[:, None] if f.ndim == 2 else scale)
+            applied[key] = list(r)
+    if applied:
+        mujoco.mj_setConst(m, sim.datas[0])
+        for i in range(sim.n):
+            sim.place(i, (0.0, 0.0), 0.0)
+    return applied
+
+
+def velocity_grid(policy: OnnxPolicy, cfg: Sim2SimCfg, *, push_m_s: float | None = None, variant: bool = True) -> dict:
+    """variant: apply the cfg's model variant keys (robustness's nominal and push rows pass False)."""
     c = policy.meta["command"]
     grid = scaled_grid(c["lin_vel_x_m_s"], c["ang_vel_z_rad_s"], cfg.command_scale)
     m = cfg.robots_per_command
@@ -123,12 +190,22 @@ def velocity_grid(policy: OnnxPolicy, cfg: Sim2SimCfg) -> dict:
         joint_map=cfg.joint_map,
         body_map=cfg.body_map,
     )
+    applied = apply_model_variant(sim, cfg) if variant else {}
     cmd = np.repeat(np.array([g[1:] for g in grid], float), m, 0)
     steps, settle = round(cfg.episode_length_s / sim.control_dt), round(cfg.settle_s / sim.control_dt)
     lin, yaw, count = np.zeros(sim.n), np.zeros(sim.n), 0
+    rng = np.random.default_rng(10_000 + cfg.seed)
+    lo, hi = cfg.settle_s + 1.0, cfg.episode_length_s - PUSH_WINDOW_S
+    push_at = ((lo + (hi - lo) * rng.random(sim.n)) / sim.control_dt).astype(int)
+    angle = 2 * math.pi * rng.random(sim.n)
+    fell_at = np.full(sim.n, -1)
     rec = _Recording(sim, cfg.video, cfg.rrd)
     for t in range(steps):
-        sim.step(cmd)
+        if push_m_s:
+            v = sim.index.base_qvel_adr
+            for i in np.flatnonzero((push_at == t) & ~sim.fallen):
+                sim.datas[i].qvel[v : v + 2] += push_m_s * np.array([math.cos(angle[i]), math.sin(angle[i])])
+        fell_at[sim.step(cmd)] = t
         rec.frame(cmd)
         if t < settle:
             continue
@@ -137,6 +214,7 @@ def velocity_grid(policy: OnnxPolicy, cfg: Sim2SimCfg) -> dict:
         yaw += np.abs(s["base_ang_vel_b"][:, 2] - cmd[:, 2])
         count += 1
     rec.close()
+    after_push = sim.fallen & (fell_at >= push_at) & (fell_at <= push_at + round(PUSH_WINDOW_S / sim.control_dt))
     rows = []
     for i, (name, vx, vy, wz) in enumerate(grid):
         sl = slice(i * m, (i + 1) * m)
@@ -161,7 +239,36 @@ def velocity_grid(policy: OnnxPolicy, cfg: Sim2SimCfg) -> dict:
         "robots": sim.n,
         "episode_length_s": cfg.episode_length_s,
     }
+    if push_m_s:
+        summary["push_m_s"], summary["push_fall_rate"] = push_m_s, float(after_push.mean())
+    if applied:
+        summary["model_variant"] = applied
     return {"rows": rows, "summary": summary, "physics": sim.physics}
+
+
+ROBUSTNESS_VARIANT = {  # evaluate's conf/randomization/go1_model_variant.yaml, as sim2sim keys
+    "joint_damping_Nms_rad": 1.0,
+    "joint_friction_loss_Nm": 0.3,
+    "joint_armature_kg_m2": 0.02,
+    "link_mass_scale": [0.85, 1.15],
+    "link_inertia_scale": [0.85, 1.15],
+}
+
+
+def robustness(policy: OnnxPolicy, cfg: Sim2SimCfg) -> dict:
+    """Rows: nominal, a push row per push_velocities_m_s, the model variant (cfg's keys where set, else
+    ROBUSTNESS_VARIANT's)."""
+    import dataclasses
+
+    runs = [("nominal", velocity_grid(policy, cfg, variant=False))]
+    runs += [
+        (f"push {p:g} m/s", velocity_grid(policy, cfg, push_m_s=p, variant=False)) for p in cfg.push_velocities_m_s
+    ]
+    given = {k: getattr(cfg, k) for k in VARIANT_KEYS if getattr(cfg, k) is not None}
+    variant = dataclasses.replace(cfg, **{**ROBUSTNESS_VARIANT, **given})
+    runs.append(("model variant", velocity_grid(policy, variant)))
+    rows = [{"row": name, **r["summary"]} for name, r in runs]
+    return {"rows": rows, "physics": runs[0][1]["physics"]}
 
 
 def stairs_terrain(meta: dict, step_height_m: float):

@@ -4,6 +4,8 @@
   sim2sim pretrained=go1_flat timestep_s=0.002 cone=elliptic        # other physics, same 50 Hz control
   sim2sim pretrained=teacher_rough scenario=stairs_up               # 12 cm stairs, ray-cast heights
   sim2sim policy=... mjcf=vendor/go1.xml joint_map='{FR_hip_joint: FR_hip}'   # another model of the robot
+  sim2sim pretrained=go1_flat scenario=robustness                   # nominal, pushes, another Go1 model
+  sim2sim pretrained=go1_flat joint_damping_Nms_rad=1.0 joint_friction_loss_Nm=0.3   # the grid, other joints
 
 Scenarios: velocity_grid (evaluate's grid: lin/yaw tracking errors of the robots that never fell, falls),
 stairs_up and stairs_down (evaluate's stairs: spawn, heading controller, success = over the top platform /
@@ -19,14 +21,25 @@ from pathlib import Path
 
 
 from locomotion.deploy.policy import OnnxPolicy
-from locomotion.deploy.scenarios import Sim2SimCfg, stairs, validate, velocity_grid
+from locomotion.deploy.scenarios import Sim2SimCfg, robustness, stairs, validate, velocity_grid
 from locomotion.errors import ConfigError
 
 log = logging.getLogger("sim2sim")
 
 
 def format_table(result: dict, scenario: str) -> str:
-    if scenario == "velocity_grid":
+    if scenario == "robustness":
+        lines = [
+            "| physics | lin err (m/s) | yaw err (rad/s) | falls | falls after the push | robots |",
+            "|---|---|---|---|---|---|",
+        ]
+        for r in result["rows"]:
+            push = f"{100 * r['push_fall_rate']:.1f} %" if "push_fall_rate" in r else "-"
+            lines.append(
+                f"| {r['row']} | {r['lin_vel_error_m_s']:.3f} | {r['yaw_rate_error_rad_s']:.3f} | "
+                f"{100 * r['fall_rate']:.1f} % | {push} | {r['robots']} |"
+            )
+    elif scenario == "velocity_grid":
         lines = ["| command | lin err (m/s) | yaw err (rad/s) | falls |", "|---|---|---|---|"]
         for r in result["rows"]:
             lines.append(
@@ -76,6 +89,8 @@ def run(cfg: Sim2SimCfg) -> dict:
     policy = OnnxPolicy(path, threads=cfg.threads)
     if cfg.scenario == "velocity_grid":
         result = velocity_grid(policy, cfg)
+    elif cfg.scenario == "robustness":
+        result = robustness(policy, cfg)
     else:
         result = stairs(policy, cfg, up=cfg.scenario == "stairs_up")
     result["policy"] = str(path)
