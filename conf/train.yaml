@@ -10,13 +10,13 @@ defaults:
   - terrain: flat
   - algo: ppo_fast   # conf/algo/ppo.yaml with the 2-core levers of docs/benchmarks.md section 24
   - sim: 100hz       # 10 ms physics on flat ground (section 26); sim=200hz: the 5 ms of every earlier experiment
-  - randomization: none
+  - randomization: robust   # friction, masses, gains, joints, latency, IMU bias, pushes (issue #62); none: off
   - override hydra/job_logging: locomotion
 
 num_envs: 1024
 seed: 0
-max_iterations: 600   # 12-step iterations (ppo_fast): 600 = the 300 x 24 steps of before
-max_time_min: 3.0      # the default run is "walking in 3 minutes" (docs/benchmarks.md section 26); first limit wins
+max_iterations: 800   # 12-step iterations (ppo_fast); the budget is iterations, so the result does not depend on the CPU
+max_time_min: null     # or a wall-clock limit (minutes); the first limit reached wins
 save_interval: 50
 torch_threads: 2
 logger: tensorboard   # or wandb / neptune (pip install -e .[trackers]); wandb_project, neptune_project

@@ -23,10 +23,11 @@ STEPS = 200
 CASES = {
     "teacher": ["+experiment=teacher_rough", "num_envs=6", "terrain.num_rows=3", "terrain.num_cols=5",
                 "task.episode_length_s=1.0", "randomization.push_interval_s=0.5", "sim.num_threads=1"],
-    # the flat default as the fixture was recorded (before docs/benchmarks.md section 26's 100 Hz and sidesteps):
+    # the flat default as the fixture was recorded (before docs/benchmarks.md section 26's 100 Hz and sidesteps
+    # and section 42's randomization):
     # the fixture guards the code's behaviour; a changed default is not a changed behaviour
     "flat": ["num_envs=6", "task.episode_length_s=2.0", "sim.num_threads=1", "sim=200hz",
-             "task.commands.sidestep_fraction=0"],
+             "task.commands.sidestep_fraction=0", "randomization=none"],
 }
 
 

@@ -125,7 +125,7 @@ def _knee_speed_after_one_substep(env, v0=4.0):
 
 def test_model_terms_reach_each_worlds_compiled_model():
     rz = {"link_mass_scale": [0.8, 1.2], "link_inertia_scale": [0.7, 1.3], "joint_friction_loss_Nm": [0.0, 0.3],
-          "joint_damping_Nms_rad": [0.0, 1.0], "joint_armature_kg_m2": [0.0, 0.02]}
+          "joint_damping_Nms_rad": [0.0, 1.0], "joint_armature_scale": [0.5, 2.0]}
     env = _env(4, **rz)
     dr, m0 = env.randomization, env.model
     links, dofs = dr._links, env.info.qvel_adr
@@ -137,14 +137,14 @@ def test_model_terms_reach_each_worlds_compiled_model():
         np.testing.assert_allclose(m.body_inertia[links], m0.body_inertia[links] * d["link_inertia_scale"][:, None], rtol=1e-6)
         np.testing.assert_allclose(m.dof_frictionloss[dofs], d["joint_friction_loss_Nm"], rtol=1e-6)
         np.testing.assert_allclose(m.dof_damping[dofs], d["joint_damping_Nms_rad"], rtol=1e-6)
-        np.testing.assert_allclose(m.dof_armature[dofs], d["joint_armature_kg_m2"], rtol=1e-6)
+        np.testing.assert_allclose(m.dof_armature[dofs], m0.dof_armature[dofs] * d["joint_armature_scale"], rtol=1e-6)
         assert m.body_mass[env.info.base_body_id] == m0.body_mass[env.info.base_body_id]
     for k, (lo, hi) in rz.items():
         draws = dr.model_draws[k]
         assert draws.min() >= lo and draws.max() <= hi and draws.std() > 0.1 * (hi - lo), k
-    before = dr.model_draws["joint_armature_kg_m2"].clone()
+    before = dr.model_draws["joint_armature_scale"].clone()
     env.reset_all()  # a reset draws again
-    assert not torch.equal(before, dr.model_draws["joint_armature_kg_m2"])
+    assert not torch.equal(before, dr.model_draws["joint_armature_scale"])
 
 
 def test_joint_damping_friction_and_rotor_inertia_slow_a_spinning_knee():
@@ -155,8 +155,8 @@ def test_joint_damping_friction_and_rotor_inertia_slow_a_spinning_knee():
     assert speed(joint_damping_Nms_rad=[1.0, 1.0], joint_friction_loss_Nm=[0.0, 0.0]) < free - 0.05
     assert speed(joint_damping_Nms_rad=[0.0, 0.0], joint_friction_loss_Nm=[0.3, 0.3]) < free - 0.05
     # a heavier rotor or heavier links: the same PD torque decelerates the knee less (speed stays higher)
-    light = speed(joint_armature_kg_m2=[0.0, 0.0])
-    assert speed(joint_armature_kg_m2=[0.02, 0.02]) > light + 0.05
+    light = speed(joint_armature_scale=[0.1, 0.1])
+    assert speed(joint_armature_scale=[2.0, 2.0]) > light + 0.05
     assert speed(link_inertia_scale=[1.5, 1.5]) > speed(link_inertia_scale=[0.5, 0.5]) + 0.01
 
 

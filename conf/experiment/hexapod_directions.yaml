@@ -5,6 +5,7 @@
 defaults:
   - override /algo: ppo   # the recipe this experiment was measured with (not the default's ppo_fast)
   - override /sim: 200hz   # the physics this experiment was measured with (not the default's 100 Hz)
+  - override /randomization: none   # measured without randomization (not the default's robust)
   - override /robot: hexapod
   - override /task: hexapod_directions
 algo:

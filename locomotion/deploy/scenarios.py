@@ -9,8 +9,8 @@ robustness     the velocity grid as evaluate's scenario=robustness runs it outsi
                fall within 3 s of it counted); the model variant (below)
 
 The model variant (any scenario, and robustness's last row): joint_damping_Nms_rad, joint_friction_loss_Nm,
-joint_armature_kg_m2 replace the MJCF's on the policy's joints; link_mass_scale / link_inertia_scale
-[lo, hi] scale each robot body (the base too) by its own draw (seed), one model for every robot.
+replace the MJCF's on the policy's joints, joint_armature_scale scales theirs; link_mass_scale /
+link_inertia_scale [lo, hi] scale each robot body (the base too) by its own draw (seed), one model for all.
 """
 
 from __future__ import annotations
@@ -34,7 +34,7 @@ PUSH_WINDOW_S = 3.0  # as evaluate's: a fall this soon after a push is the push'
 VARIANT_KEYS = (
     "joint_damping_Nms_rad",
     "joint_friction_loss_Nm",
-    "joint_armature_kg_m2",
+    "joint_armature_scale",
     "link_mass_scale",
     "link_inertia_scale",
 )
@@ -67,7 +67,7 @@ class Sim2SimCfg:
     push_velocities_m_s: list[float] = field(default_factory=lambda: [0.5, 1.0, 1.5])
     joint_damping_Nms_rad: float | None = None  # robustness's variant row: 1.0
     joint_friction_loss_Nm: float | None = None  # robustness: 0.3
-    joint_armature_kg_m2: float | None = None  # robustness: 0.02
+    joint_armature_scale: float | None = None  # robustness: 2.0
     link_mass_scale: list[float] | None = None  # robustness: [0.85, 1.15]
     link_inertia_scale: list[float] | None = None  # robustness: [0.85, 1.15]
     seed: int = 1
@@ -154,11 +154,12 @@ def apply_model_variant(sim: Sim2Sim, cfg: Sim2SimCfg) -> dict:
     for key, field_name in (
         ("joint_damping_Nms_rad", "dof_damping"),
         ("joint_friction_loss_Nm", "dof_frictionloss"),
-        ("joint_armature_kg_m2", "dof_armature"),
+        ("joint_armature_scale", "dof_armature"),
     ):
         v = getattr(cfg, key)
         if v is not None:
-            getattr(m, field_name)[dofs] = v
+            f = getattr(m, field_name)
+            f[dofs] = f[dofs] * v if key.endswith("_scale") else v
             applied[key] = v
     base = int(m.jnt_bodyid[np.flatnonzero(m.jnt_type == mujoco.mjtJoint.mjJNT_FREE)[0]])
     bodies = np.flatnonzero(m.body_rootid == m.body_rootid[base])
@@ -249,7 +250,7 @@ def velocity_grid(policy: OnnxPolicy, cfg: Sim2SimCfg, *, push_m_s: float | None
 ROBUSTNESS_VARIANT = {  # evaluate's conf/randomization/go1_model_variant.yaml, as sim2sim keys
     "joint_damping_Nms_rad": 1.0,
     "joint_friction_loss_Nm": 0.3,
-    "joint_armature_kg_m2": 0.02,
+    "joint_armature_scale": 2.0,
     "link_mass_scale": [0.85, 1.15],
     "link_inertia_scale": [0.85, 1.15],
 }

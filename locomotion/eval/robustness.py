@@ -35,7 +35,7 @@ WIDENED = {
     "imu_gravity_bias": -math.inf,
     **dict.fromkeys(MODEL_FIELDS, 0.0),
 }
-SCALES = ("link_mass_scale", "link_inertia_scale")  # must stay > 0
+SCALES = ("link_mass_scale", "link_inertia_scale", "joint_armature_scale")  # must stay > 0
 
 
 def randomization_preset(name: str, key: str = "robustness_randomization") -> RandomizationCfg:

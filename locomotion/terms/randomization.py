@@ -59,7 +59,7 @@ class RandomizationCfg:
     link_inertia_scale: list[float] | None = None  # the same bodies' rotational inertia
     joint_friction_loss_Nm: list[float] | None = None  # each actuated joint's dry friction (replaces the MJCF's)
     joint_damping_Nms_rad: list[float] | None = None  # each actuated joint's viscous damping (replaces it)
-    joint_armature_kg_m2: list[float] | None = None  # each actuated joint's rotor inertia (replaces it)
+    joint_armature_scale: list[float] | None = None  # each actuated joint's rotor inertia, a scale of the MJCF's
     motor_strength_per_joint: bool = False  # motor_strength drawn per joint instead of one scale per robot
     # the IMU's per-episode bias, added where the policy's observation noise is (off in evaluation)
     imu_gyro_bias_rad_s: list[float] | None = None  # each axis of base_ang_vel
@@ -70,11 +70,11 @@ def validate(rz: RandomizationCfg, key: str = "randomization") -> None:
     """Each range on its own; the latency's bound (the decimation) is checked with the env."""
     for k in ("friction", "motor_strength", "kp_scale", "kd_scale"):
         check_range(f"{key}.{k}", getattr(rz, k), lo_bound=0.0)
-    for k in ("link_mass_scale", "link_inertia_scale"):
+    for k in ("link_mass_scale", "link_inertia_scale", "joint_armature_scale"):
         check_range(f"{key}.{k}", getattr(rz, k), lo_bound=0.0)
         if getattr(rz, k) is not None and float(getattr(rz, k)[0]) <= 0:
             raise ConfigError(f"{key}.{k}", f"a scale must be > 0, got {list(getattr(rz, k))}")
-    for k in ("joint_friction_loss_Nm", "joint_damping_Nms_rad", "joint_armature_kg_m2"):
+    for k in ("joint_friction_loss_Nm", "joint_damping_Nms_rad"):
         check_range(f"{key}.{k}", getattr(rz, k), lo_bound=0.0)
     check_range(f"{key}.imu_gyro_bias_rad_s", rz.imu_gyro_bias_rad_s)
     check_range(f"{key}.imu_gravity_bias", rz.imu_gravity_bias)
@@ -95,7 +95,7 @@ MODEL_FIELDS = {
     "link_inertia_scale": ("body_inertia", True, True),
     "joint_friction_loss_Nm": ("dof_frictionloss", False, False),
     "joint_damping_Nms_rad": ("dof_damping", False, False),
-    "joint_armature_kg_m2": ("dof_armature", False, False),
+    "joint_armature_scale": ("dof_armature", False, True),
 }
 
 
@@ -182,6 +182,7 @@ class DomainRandomization:
                 self._fields[name] = sim.expand(name)
         self._nominal["body_mass_all"] = m.body_mass.copy()
         self._nominal["body_inertia_all"] = m.body_inertia.copy()
+        self._nominal["dof_armature"] = m.dof_armature[self._dofs].copy()
         # per env: each MODEL_FIELDS entry's draws (scale per link, or value per joint), for tests and logs
         self.model_draws: dict[str, torch.Tensor] = {}
         self.imu_bias = torch.zeros(n, 6)  # gyro (rad/s) xyz, then projected gravity xyz
@@ -238,7 +239,7 @@ class DomainRandomization:
             self.push_timer_s[ids] = c.push_interval_s
 
     def _draw_model(self, ids: torch.Tensor) -> None:
-        """Link masses and inertias (scales of the MJCF's) and joint friction loss, damping and armature
+        """Link masses and inertias and joint armature (scales of the MJCF's), joint friction loss and damping
         (values that replace the MJCF's), one draw per link or joint and env."""
         idx = ids.numpy()
         for entry, (name, per_body, scale) in MODEL_FIELDS.items():
@@ -253,6 +254,8 @@ class DomainRandomization:
                 field[idx[:, None], cols] = d.numpy()
             elif name == "body_mass":
                 field[idx[:, None], cols] = self._nominal["body_mass_all"][cols][None] * d.numpy()
+            elif name == "dof_armature":
+                field[idx[:, None], cols] = self._nominal["dof_armature"][None] * d.numpy()
             else:  # body_inertia: the three principal moments scale together
                 field[idx[:, None], cols] = self._nominal["body_inertia_all"][cols][None] * d.numpy()[:, :, None]
 
