@@ -218,3 +218,18 @@ def test_bad_model_ranges_are_refused_naming_the_key():
             assert f"randomization.{key}" in str(e) and says in str(e) and "\n" not in str(e)
         else:
             raise AssertionError(f"{key}={value} was accepted")
+
+
+def test_armature_as_a_value_replaces_the_mjcfs_and_cannot_be_given_with_a_scale():
+    from locomotion.envcfg import load_env_cfg
+    from locomotion.errors import ConfigError
+
+    env = _env(2, joint_armature_kg_m2=[0.03, 0.03])
+    assert np.allclose(env.sim.batch.get_model(1).dof_armature[env.info.qvel_adr], 0.03)
+    try:
+        load_env_cfg(make_env_cfg(num_envs=2, **{"randomization.joint_armature_kg_m2": [0.01, 0.02],
+                                                 "randomization.joint_armature_scale": [0.5, 2.0]}))
+    except ConfigError as e:
+        assert str(e).startswith("randomization.joint_armature_kg_m2: give joint_armature_scale or")
+    else:
+        raise AssertionError("both armature entries were accepted")

@@ -60,6 +60,7 @@ class RandomizationCfg:
     joint_friction_loss_Nm: list[float] | None = None  # each actuated joint's dry friction (replaces the MJCF's)
     joint_damping_Nms_rad: list[float] | None = None  # each actuated joint's viscous damping (replaces it)
     joint_armature_scale: list[float] | None = None  # each actuated joint's rotor inertia, a scale of the MJCF's
+    joint_armature_kg_m2: list[float] | None = None  # or a value that replaces it (one of the two)
     motor_strength_per_joint: bool = False  # motor_strength drawn per joint instead of one scale per robot
     # the IMU's per-episode bias, added where the policy's observation noise is (off in evaluation)
     imu_gyro_bias_rad_s: list[float] | None = None  # each axis of base_ang_vel
@@ -74,8 +75,10 @@ def validate(rz: RandomizationCfg, key: str = "randomization") -> None:
         check_range(f"{key}.{k}", getattr(rz, k), lo_bound=0.0)
         if getattr(rz, k) is not None and float(getattr(rz, k)[0]) <= 0:
             raise ConfigError(f"{key}.{k}", f"a scale must be > 0, got {list(getattr(rz, k))}")
-    for k in ("joint_friction_loss_Nm", "joint_damping_Nms_rad"):
+    for k in ("joint_friction_loss_Nm", "joint_damping_Nms_rad", "joint_armature_kg_m2"):
         check_range(f"{key}.{k}", getattr(rz, k), lo_bound=0.0)
+    if rz.joint_armature_scale is not None and rz.joint_armature_kg_m2 is not None:
+        raise ConfigError(f"{key}.joint_armature_kg_m2", "give joint_armature_scale or joint_armature_kg_m2, not both")
     check_range(f"{key}.imu_gyro_bias_rad_s", rz.imu_gyro_bias_rad_s)
     check_range(f"{key}.imu_gravity_bias", rz.imu_gravity_bias)
     check_range(f"{key}.added_base_mass_kg", rz.added_base_mass_kg)
@@ -96,6 +99,7 @@ MODEL_FIELDS = {
     "joint_friction_loss_Nm": ("dof_frictionloss", False, False),
     "joint_damping_Nms_rad": ("dof_damping", False, False),
     "joint_armature_scale": ("dof_armature", False, True),
+    "joint_armature_kg_m2": ("dof_armature", False, False),
 }
 
 
