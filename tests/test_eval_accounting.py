@@ -114,3 +114,25 @@ def test_goal_rows_on_a_terrain_run_every_layout_seed_and_report_the_spread(monk
     assert fractal["success_rate"] == pytest.approx(0.5) and fractal["success_rate_per_layout"] == [1.0, 0.5, 0.0]
     assert fractal["success_rate_std_across_layouts"] == pytest.approx(0.5)
     assert fractal["time_to_goal_s"] == 2.0  # over the layouts where robots reached it
+
+
+def test_the_velocity_grid_of_a_randomized_policy_is_nominal_unless_asked_for_its_training_physics(tiny_run,
+                                                                                                  monkeypatch):
+    from locomotion.eval import evaluate_checkpoint
+    from locomotion.terms.randomization import is_active
+
+    seen = []
+    made = vg.eval_env
+
+    def eval_env(*a, **kw):
+        seen.append(kw["randomization"])
+        return made(*a, **kw)
+
+    monkeypatch.setattr(vg, "eval_env", eval_env)
+    ck = tiny_run / "model_0.pt"  # the default recipe: randomization=robust, pushes every 10 s
+    out = tiny_run / "grid.json"
+    r = evaluate_checkpoint(ck, envs_per_command=1, episode_length_s=2.0, num_threads=1, output_json=str(out))
+    assert not is_active(seen[-1]) and r["summary"]["physics"] == "nominal"
+    r = evaluate_checkpoint(ck, envs_per_command=1, episode_length_s=2.0, num_threads=1, output_json=str(out),
+                            physics="training")
+    assert seen[-1].name == "robust" and seen[-1].push_interval_s == 10.0 and r["summary"]["physics"] == "training"

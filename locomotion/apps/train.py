@@ -63,6 +63,7 @@ def quick_check(ckpt, *, num_threads: int = 0, envs_per_command: int = 4, episod
 
     from locomotion.eval import velocity_grid as vg
     from locomotion.learn.policy import load_checkpoint
+    from locomotion.terms.randomization import RandomizationCfg
 
     policy, train_cfg = load_checkpoint(ckpt)
     if "velocity_command" not in train_cfg.task.observations["policy"].terms:
@@ -74,6 +75,7 @@ def quick_check(ckpt, *, num_threads: int = 0, envs_per_command: int = 4, episod
         episode_length_s=episode_length_s,
         num_threads=num_threads,
         commands=vg.velocity_grid(train_cfg),
+        randomization=RandomizationCfg(name="nominal"),
     )
     s = result["summary"]
     met = all(s[k] <= v for k, v in FLAT_TARGETS.items())  # NaN (all of a command fell): not met

@@ -12,6 +12,7 @@ from locomotion.eval import goal, scenarios
 from locomotion.eval import velocity_grid as vg
 from locomotion.eval.config import EvaluateCfg
 from locomotion.learn.policy import load_checkpoint
+from locomotion.terms.randomization import RandomizationCfg
 
 log = logging.getLogger(__name__)
 
@@ -23,6 +24,8 @@ def evaluate_checkpoint(checkpoint, cfg: EvaluateCfg | None = None, **settings) 
     cfg = dataclasses.replace(cfg or EvaluateCfg(checkpoint=str(checkpoint)), checkpoint=str(checkpoint), **settings)
     policy, train_cfg = load_checkpoint(checkpoint, stochastic=cfg.stochastic)
     if cfg.scenario == "velocity_grid":
+        # nominal physics unless physics=training (the policy's own randomization, pushes included)
+        rz = train_cfg.randomization if cfg.physics == "training" else RandomizationCfg(name="nominal")
         result = vg.evaluate_velocity_grid(
             policy,
             train_cfg,
@@ -33,7 +36,9 @@ def evaluate_checkpoint(checkpoint, cfg: EvaluateCfg | None = None, **settings) 
             seed=cfg.seed,
             commands=vg.velocity_grid(train_cfg, cfg.command_scale),
             height_noise_scale=cfg.height_noise_scale,
+            randomization=rz,
         )
+        result["summary"]["physics"] = "training" if cfg.physics == "training" else "nominal"
         table = vg.format_table(result)
     elif cfg.scenario == "directions":
         from locomotion.eval import directions

@@ -53,7 +53,7 @@ class EvaluateCfg:
     min_progress_m: float = bounded(4.0, POSITIVE)
     layout_seeds: list[int] = field(default_factory=lambda: [7, 8, 9, 10, 11])  # terrain seeds: one layout each
     # each row under nominal physics, under the policy's training randomization, or both (`randomization` is
-    # a config group of train, so this key has another name)
+    # a config group of train, so this key has another name); the velocity grid: nominal unless `training`
     physics: str = "both"  # nominal, training, both
     # every terrain/goal row's robots carry this payload on the base (kg; its inertia and position: the
     # RandomizationCfg defaults), under either physics pass; null: none beyond the pass's own
