@@ -1,6 +1,7 @@
 """The small apps read what a run wrote: plot-run's curves come from metrics.csv, not from anywhere else."""
 
 import csv
+import json
 
 import numpy as np
 import pytest
@@ -58,3 +59,7 @@ def test_every_app_logs_to_its_run_dir_and_verbose_0_keeps_only_warnings(tmp_pat
     assert "it 2/2 |" in log and "[INFO][locomotion.learn.runner]" in log  # Hydra's job log, time and level
     assert "it 2/2 |" in out[1] and "it 1/2 |" not in out[0] and "training wall time" not in out[0]
     assert (runs[0] / "model_1.pt").is_file()  # quiet, not idle
+    # the run ends with one line saying whether the policy walks, and its JSON
+    (line,) = [x for x in log.splitlines() if "quick check of model_1.pt" in x]
+    assert "nominal physics): lin err" in line and "targets <= 0.10, <= 0.15, <= 1 %: not met" in line  # 2 iterations
+    assert json.loads((runs[1] / "quick_check.json").read_text())["met"] is False
