@@ -5,6 +5,7 @@ env and its terms read; `make_env_cfg` composes one from conf/ groups without Hy
 from __future__ import annotations
 
 import dataclasses
+import logging
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -29,6 +30,8 @@ from locomotion.terms.randomization import RandomizationCfg
 from locomotion.terms.rewards import RewardTermCfg
 from locomotion.terms.terminations import TerminationTermCfg
 from terrains.config import TerrainConfig
+
+log = logging.getLogger(__name__)
 
 CONF_DIR = Path(__file__).resolve().parent.parent / "conf"
 
@@ -117,6 +120,13 @@ def validate_env(cfg) -> None:
     curriculum.validate(cfg.curriculum)
     # across parts: what the action term drives decides what can be randomized
     term, rz = actions.ACTIONS[t.actions.kind], cfg.randomization
+    if rz.only_where_applicable:
+        off = [k for k in ("kp_scale", "kd_scale") if term.torque_mode and getattr(rz, k) is not None]
+        off += ["action_latency_steps"] if term.physics_rate and rz.action_latency_steps is not None else []
+        for k in off:
+            setattr(rz, k, None)
+        if off:
+            log.info(f"randomization: {', '.join(off)} off: task.actions.kind={t.actions.kind} computes torques itself")
     check_range("randomization.action_latency_steps", rz.action_latency_steps, lo_bound=0, hi_bound=cfg.sim.decimation)
     if term.physics_rate and rz.action_latency_steps is not None:
         raise ConfigError(

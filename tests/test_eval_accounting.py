@@ -67,7 +67,7 @@ def test_a_fallen_robot_counts_as_a_fall_and_its_errors_until_the_fall_are_repor
 
 
 def test_every_blocks_path_crosses_a_block_where_random_headings_miss_some():
-    from locomotion.eval import scenarios
+    from locomotion.eval import scenarios, tiles
     from locomotion.eval.tiles import tile_cfg
     from terrains.types import resolve_params
 
@@ -80,9 +80,9 @@ def test_every_blocks_path_crosses_a_block_where_random_headings_miss_some():
         centre = torch.as_tensor(env.terrain.origins_w[1, 1, :2], dtype=torch.float32).repeat(m, 1)
         g = torch.Generator().manual_seed(0)
         yaw = (2 * torch.rand(m, generator=g) - 1) * math.pi
-        random_ok = scenarios.path_meets_blocks(env, centre, yaw, length_m=length, min_height_m=0.5 * lowest)
+        random_ok = tiles.path_meets_blocks(env, centre, yaw, length_m=length, min_height_m=0.5 * lowest)
         assert not random_ok.all()  # the draw the scenario used to keep: some paths meet no block
-        yaw2, ok = scenarios.headings_over_blocks(env, centre, yaw, gen=g, length_m=length, min_height_m=0.5 * lowest)
+        yaw2, ok = tiles.headings_over_blocks(env, centre, yaw, gen=g, length_m=length, min_height_m=0.5 * lowest)
         assert ok.all() and torch.equal(yaw2[random_ok], yaw[random_ok])  # good headings are kept
         # the check is the terrain's: the heights under a path that meets a block include one above half its height
         d = torch.stack([torch.cos(yaw2), torch.sin(yaw2)], 1)

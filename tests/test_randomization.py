@@ -233,3 +233,22 @@ def test_armature_as_a_value_replaces_the_mjcfs_and_cannot_be_given_with_a_scale
         assert str(e).startswith("randomization.joint_armature_kg_m2: give joint_armature_scale or")
     else:
         raise AssertionError("both armature entries were accepted")
+
+
+def test_the_default_preset_serves_every_action_space_and_a_strict_one_refuses():
+    from locomotion.envcfg import load_env_cfg
+    from locomotion.errors import ConfigError
+
+    for kind, off in (("torque", ("kp_scale", "kd_scale")), ("task_space", ("kp_scale", "kd_scale",
+                                                                           "action_latency_steps"))):
+        cfg = load_env_cfg(make_env_cfg(num_envs=2, randomization="robust", **{"task.actions.kind": kind}))
+        for k in off:
+            assert getattr(cfg.randomization, k) is None, (kind, k)
+        assert cfg.randomization.motor_strength == [0.9, 1.1] and cfg.randomization.push_interval_s == 10.0
+    assert load_env_cfg(make_env_cfg(num_envs=2, randomization="robust")).randomization.kp_scale == [0.9, 1.1]
+    try:
+        load_env_cfg(make_env_cfg(num_envs=2, randomization="teacher", **{"task.actions.kind": "torque"}))
+    except ConfigError as e:
+        assert str(e).startswith("randomization.kp_scale: task.actions.kind=torque drives the motors directly")
+    else:
+        raise AssertionError("kp_scale with torque actions was accepted")

@@ -25,7 +25,7 @@ PAYLOAD_ON_PLANE = [
     "+task.observations.policy.terms.payload_estimate.params.noise_fraction=0",
     "+task.observations.critic.terms.payload_params={}",
 ]
-EVOLVING = {"flat": [], "teacher_on_plane": TEACHER_ON_PLANE, "payload_on_plane": PAYLOAD_ON_PLANE}
+EVOLVING = {"flat": ["randomization=none"], "teacher_on_plane": TEACHER_ON_PLANE, "payload_on_plane": PAYLOAD_ON_PLANE}
 ABDUCTION = ("hip_joint", "HAA", "coxa_joint")  # the joints about the base's x (or z): their sign flips
 
 

@@ -21,3 +21,4 @@ imu_gyro_bias_rad_s: [-0.05, 0.05]
 imu_gravity_bias: [-0.02, 0.02]
 push_interval_s: 10.0
 push_velocity_m_s: 1.0          # each horizontal axis uniform in [-1, 1] m/s
+only_where_applicable: true     # gains and latency off for action kinds that compute torques (torque, task_space, ...)

@@ -146,3 +146,37 @@ class Sim2Sim:
         roll = np.arctan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
         pitch = np.arcsin(np.clip(2 * (w * y - z * x), -1.0, 1.0))
         return bool(abs(roll) > self._limits[0] or abs(pitch) > self._limits[1])
+
+
+def apply_model_variant(sim: Sim2Sim, variant) -> dict:
+    """A model variant written into the sim's model (shared by its robots); what was applied. variant: any
+    object with joint_damping_Nms_rad, joint_friction_loss_Nm (values replacing the MJCF's), joint_armature_scale
+    (of the MJCF's), link_mass_scale, link_inertia_scale ([lo, hi], a draw per robot body) and seed; None: off."""
+    m, ix = sim.model, sim.index
+    dofs = ix.qvel_adr
+    applied: dict = {}
+    for key, field_name in (
+        ("joint_damping_Nms_rad", "dof_damping"),
+        ("joint_friction_loss_Nm", "dof_frictionloss"),
+        ("joint_armature_scale", "dof_armature"),
+    ):
+        v = getattr(variant, key)
+        if v is not None:
+            f = getattr(m, field_name)
+            f[dofs] = f[dofs] * v if key.endswith("_scale") else v
+            applied[key] = v
+    base = int(m.jnt_bodyid[np.flatnonzero(m.jnt_type == mujoco.mjtJoint.mjJNT_FREE)[0]])
+    bodies = np.flatnonzero(m.body_rootid == m.body_rootid[base])
+    rng = np.random.default_rng(variant.seed)
+    for key, field_name in (("link_mass_scale", "body_mass"), ("link_inertia_scale", "body_inertia")):
+        r = getattr(variant, key)
+        if r is not None:
+            scale = rng.uniform(r[0], r[1], len(bodies))
+            f = getattr(m, field_name)
+            f[bodies] = f[bodies] * (scale[:, None] if f.ndim == 2 else scale)
+            applied[key] = list(r)
+    if applied:
+        mujoco.mj_setConst(m, sim.datas[0])
+        for i in range(sim.n):
+            sim.place(i, (0.0, 0.0), 0.0)
+    return applied

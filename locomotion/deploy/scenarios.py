@@ -6,11 +6,8 @@ stairs_up      spawn 0.3 m outside a pyramid_stairs tile facing its centre, walk
 stairs_down    spawn on the top platform facing out; success: back on the ground level within 20 s
 robustness     the velocity grid as evaluate's scenario=robustness runs it outside the training env: nominal;
                pushes (push_velocities_m_s, each robot once at a random time and direction while walking, a
-               fall within 3 s of it counted); the model variant (below)
-
-The model variant (any scenario, and robustness's last row): joint_damping_Nms_rad, joint_friction_loss_Nm,
-replace the MJCF's on the policy's joints, joint_armature_scale scales theirs; link_mass_scale /
-link_inertia_scale [lo, hi] scale each robot body (the base too) by its own draw (seed), one model for all.
+               fall within 3 s of it counted); the model variant (runner.apply_model_variant; its keys
+               work in any scenario)
 """
 
 from __future__ import annotations
@@ -18,12 +15,11 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-import mujoco
 import numpy as np
 
 from locomotion.deploy.commands import scaled_grid
 from locomotion.deploy.policy import OnnxPolicy
-from locomotion.deploy.runner import Sim2Sim
+from locomotion.deploy.runner import Sim2Sim, apply_model_variant
 from locomotion.deploy.scene import PhysicsOptions
 from locomotion.errors import ConfigError
 
@@ -146,38 +142,6 @@ class _Recording:
             self.stream.close()
 
 
-def apply_model_variant(sim: Sim2Sim, cfg: Sim2SimCfg) -> dict:
-    """The cfg's model variant written into the sim's model (shared by its robots); what was applied."""
-    m, ix = sim.model, sim.index
-    dofs = ix.qvel_adr
-    applied: dict = {}
-    for key, field_name in (
-        ("joint_damping_Nms_rad", "dof_damping"),
-        ("joint_friction_loss_Nm", "dof_frictionloss"),
-        ("joint_armature_scale", "dof_armature"),
-    ):
-        v = getattr(cfg, key)
-        if v is not None:
-            f = getattr(m, field_name)
-            f[dofs] = f[dofs] * v if key.endswith("_scale") else v
-            applied[key] = v
-    base = int(m.jnt_bodyid[np.flatnonzero(m.jnt_type == mujoco.mjtJoint.mjJNT_FREE)[0]])
-    bodies = np.flatnonzero(m.body_rootid == m.body_rootid[base])
-    rng = np.random.default_rng(cfg.seed)
-    for key, field_name in (("link_mass_scale", "body_mass"), ("link_inertia_scale", "body_inertia")):
-        r = getattr(cfg, key)
-        if r is not None:
-            scale = rng.uniform(r[0], r[1], len(bodies))
-            f = getattr(m, field_name)
-            f[bodies] = f[bodies] * (scale[:, None] if f.ndim == 2 else scale)
-            applied[key] = list(r)
-    if applied:
-        mujoco.mj_setConst(m, sim.datas[0])
-        for i in range(sim.n):
-            sim.place(i, (0.0, 0.0), 0.0)
-    return applied
-
-
 def velocity_grid(policy: OnnxPolicy, cfg: Sim2SimCfg, *, push_m_s: float | None = None, variant: bool = True) -> dict:
     """variant: apply the cfg's model variant keys (robustness's nominal and push rows pass False)."""
     c = policy.meta["command"]
@@ -245,31 +209,6 @@ def velocity_grid(policy: OnnxPolicy, cfg: Sim2SimCfg, *, push_m_s: float | None
     if applied:
         summary["model_variant"] = applied
     return {"rows": rows, "summary": summary, "physics": sim.physics}
-
-
-ROBUSTNESS_VARIANT = {  # evaluate's conf/randomization/go1_model_variant.yaml, as sim2sim keys
-    "joint_damping_Nms_rad": 1.0,
-    "joint_friction_loss_Nm": 0.3,
-    "joint_armature_scale": 2.0,
-    "link_mass_scale": [0.85, 1.15],
-    "link_inertia_scale": [0.85, 1.15],
-}
-
-
-def robustness(policy: OnnxPolicy, cfg: Sim2SimCfg) -> dict:
-    """Rows: nominal, a push row per push_velocities_m_s, the model variant (cfg's keys where set, else
-    ROBUSTNESS_VARIANT's)."""
-    import dataclasses
-
-    runs = [("nominal", velocity_grid(policy, cfg, variant=False))]
-    runs += [
-        (f"push {p:g} m/s", velocity_grid(policy, cfg, push_m_s=p, variant=False)) for p in cfg.push_velocities_m_s
-    ]
-    given = {k: getattr(cfg, k) for k in VARIANT_KEYS if getattr(cfg, k) is not None}
-    variant = dataclasses.replace(cfg, **{**ROBUSTNESS_VARIANT, **given})
-    runs.append(("model variant", velocity_grid(policy, variant)))
-    rows = [{"row": name, **r["summary"]} for name, r in runs]
-    return {"rows": rows, "physics": runs[0][1]["physics"]}
 
 
 def stairs_terrain(meta: dict, step_height_m: float):

@@ -21,7 +21,8 @@ from pathlib import Path
 
 
 from locomotion.deploy.policy import OnnxPolicy
-from locomotion.deploy.scenarios import Sim2SimCfg, robustness, stairs, validate, velocity_grid
+from locomotion.deploy.robustness import robustness
+from locomotion.deploy.scenarios import Sim2SimCfg, stairs, validate, velocity_grid
 from locomotion.errors import ConfigError
 
 log = logging.getLogger("sim2sim")

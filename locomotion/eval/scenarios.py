@@ -34,7 +34,7 @@ from locomotion import math as lm
 from locomotion.env import LocomotionEnv
 from locomotion.eval.envs import eval_env
 from locomotion.eval.rollout import RUNNING, Outcome, rollout, row
-from locomotion.eval.tiles import terrain_preset
+from locomotion.eval.tiles import headings_over_blocks, terrain_preset
 from terrains.types import gaps_layout, lerp, pit_depth_m, resolve_params
 from locomotion.eval.tiles import tile_cfg as _tile_cfg
 from locomotion.envcfg import TerrainSchema
@@ -53,8 +53,6 @@ TRAVERSAL_KINDS = {
 # pits are evaluated at their full depth_m, whatever shallower pits a run trained on
 EVAL_PARAMS = {kind: {"depth_start_fraction": 1.0} for kind in ("gaps", "stepping_stones")}
 STAIRS_SPAWN_OUTSIDE_M = 0.3  # stairs_up spawns this far outside the tile edge
-PATH_HALF_WIDTH_M = 0.15  # a traversal path is this wide either side of its line (a Go1's feet: ~0.13 m)
-HEADING_TRIES = 64
 PUSH_AT_S = 3.0
 
 
@@ -86,34 +84,6 @@ def _make_env(
         randomization=rz,
         terrain=terrain_preset("flat") if terrain is None else terrain,
     )
-
-
-def path_meets_blocks(env, start_xy, yaw, *, length_m: float, min_height_m: float) -> torch.Tensor:
-    """(m,) whether the path of each robot (length_m from start_xy along yaw, PATH_HALF_WIDTH_M either side)
-    crosses ground higher than min_height_m."""
-    along = torch.arange(0.3, length_m + 1e-6, 0.02)
-    side = torch.tensor([-PATH_HALF_WIDTH_M, 0.0, PATH_HALF_WIDTH_M])
-    fwd = torch.stack([torch.cos(yaw), torch.sin(yaw)], 1)
-    left = torch.stack([-fwd[:, 1], fwd[:, 0]], 1)
-    pts = (
-        start_xy[:, None, None]
-        + along[None, :, None, None] * fwd[:, None, None]
-        + side[None, None, :, None] * left[:, None, None]
-    )
-    h = ground_height_m(env.terrain, pts.reshape(-1, 2)).reshape(len(yaw), -1)
-    return h.max(1).values > min_height_m
-
-
-def headings_over_blocks(env, start_xy, yaw, *, gen, length_m: float, min_height_m: float):
-    """Each robot's heading redrawn (up to HEADING_TRIES times) until its path meets a block: a blocks row
-    measures walking over blocks, not between them. (yaw, whether each path meets one)."""
-    ok = path_meets_blocks(env, start_xy, yaw, length_m=length_m, min_height_m=min_height_m)
-    for _ in range(HEADING_TRIES):
-        if bool(ok.all()):
-            break
-        yaw = torch.where(ok, yaw, (2 * torch.rand(len(yaw), generator=gen) - 1) * math.pi)
-        ok = path_meets_blocks(env, start_xy, yaw, length_m=length_m, min_height_m=min_height_m)
-    return yaw, ok
 
 
 def ground_under_base_m(env) -> torch.Tensor:

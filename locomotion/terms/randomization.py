@@ -7,6 +7,9 @@ friction coefficient, motor strength scale, added base mass (kg), base CoM offse
 kp scale, kd scale. The model's other parts (link masses and inertias, joint friction loss, damping and
 armature, per-joint motor strength) and the IMU's bias are drawn per env too (`joint_params`, `imu_bias`)
 and not observed: a real robot's state estimator does not know them.
+
+Long: every randomization entry, its checks and the one class that writes them into the per-sim model, as
+rewards.py holds every reward term: a new entry is added in one place.
 """
 
 from __future__ import annotations
@@ -65,6 +68,9 @@ class RandomizationCfg:
     # the IMU's per-episode bias, added where the policy's observation noise is (off in evaluation)
     imu_gyro_bias_rad_s: list[float] | None = None  # each axis of base_ang_vel
     imu_gravity_bias: list[float] | None = None  # each axis of projected_gravity (unit vector)
+    # true: gains and latency are switched off (one log line) for action kinds that compute torques themselves
+    # (torque, task_space, ...), so a preset serves every action space; false: such a config is refused
+    only_where_applicable: bool = False
 
 
 def validate(rz: RandomizationCfg, key: str = "randomization") -> None:
