@@ -15,7 +15,7 @@ from locomotion.learn.ppo import train, validate_train
 from locomotion.schemas import make_train_cfg
 
 ROOT = Path(__file__).resolve().parents[1]
-TINY = ["num_envs=8", "algo.num_steps_per_env=4", "max_time_min=null", "sim.num_threads=1", "torch_threads=1",
+TINY = ["quick_check=false", "num_envs=8", "algo.num_steps_per_env=4", "max_time_min=null", "sim.num_threads=1", "torch_threads=1",
         "export=false"]
 
 

@@ -13,7 +13,7 @@ from locomotion.learn.ppo import validate_train
 from locomotion.learn.sac_policy import ActionMap
 from locomotion.schemas import make_train_cfg
 
-TINY = ["algo=sac", "num_envs=8", "algo.num_steps_per_env=4", "max_time_min=null", "sim.num_threads=1",
+TINY = ["quick_check=false", "algo=sac", "num_envs=8", "algo.num_steps_per_env=4", "max_time_min=null", "sim.num_threads=1",
         "torch_threads=1", "algo.sac.batch_size=32", "algo.sac.learning_starts=16", "algo.sac.buffer_size=400",
         "algo.actor_hidden_dims=[32,32]", "algo.critic_hidden_dims=[32,32]"]
 

@@ -8,7 +8,7 @@ import pytest
 import torch
 
 ROOT = Path(__file__).resolve().parents[1]
-TINY = ["num_envs=8", "algo.num_steps_per_env=4", "max_iterations=1", "export=false", "torch_threads=1"]
+TINY = ["quick_check=false", "num_envs=8", "algo.num_steps_per_env=4", "max_iterations=1", "export=false", "torch_threads=1"]
 
 
 def _run(cmd, timeout=300, env=None):

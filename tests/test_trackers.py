@@ -15,7 +15,7 @@ import torch
 from locomotion.errors import ConfigError
 
 ROOT = Path(__file__).resolve().parents[1]
-TINY = ["num_envs=8", "algo.num_steps_per_env=4", "max_iterations=2", "max_time_min=null", "sim.num_threads=1",
+TINY = ["quick_check=false", "num_envs=8", "algo.num_steps_per_env=4", "max_iterations=2", "max_time_min=null", "sim.num_threads=1",
         "torch_threads=1", "export=false"]
 VIDEO = ["video_every=1", "video_length_s=0.08"]  # 4 policy steps: recorded during the 2nd iteration's rollout
 

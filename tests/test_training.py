@@ -14,7 +14,7 @@ import pytest
 import torch
 
 ROOT = Path(__file__).resolve().parents[1]
-SMALL = ["num_envs=32", "algo.num_steps_per_env=8", "sim.num_threads=1", "torch_threads=1"]
+SMALL = ["quick_check=false", "num_envs=32", "algo.num_steps_per_env=8", "sim.num_threads=1", "torch_threads=1"]
 
 
 def _train(run_dir, *extra, timeout=180):
