@@ -15,7 +15,8 @@ defaults:
 
 num_envs: 1024
 seed: 0
-max_iterations: 800   # 12-step iterations (ppo_fast); the budget is iterations, so the result does not depend on the CPU
+max_iterations: 400   # 12-step iterations (ppo_fast): the fewest with which 3 of 3 seeds met the flat targets
+                      # (docs/benchmarks.md section 42); a budget in iterations makes the result the CPU's to time, not to change
 max_time_min: null     # or a wall-clock limit (minutes); the first limit reached wins
 save_interval: 50
 torch_threads: 2

@@ -316,7 +316,8 @@ def test_sim2sim_and_evaluate_agree_on_the_same_policy_and_commands():
 
 def test_a_flat_policy_walks_the_same_at_100_and_200_hz_physics():
     """conf/sim/100hz.yaml is the default on flat ground because flat walking does not depend on the rate:
-    the shipped go1_flat, trained at 200 Hz, tracks as well with 10 ms steps as with its own 5 ms."""
+    the shipped go1_flat (trained at 100 Hz since 2026-12-24; the policy before it at 200 Hz) tracks as well with
+    5 ms steps as with 10 ms."""
     from locomotion.deploy.sim2sim import Sim2SimCfg, run
 
     _, onnx_path = _pretrained_or_skip()
