@@ -26,18 +26,7 @@ def evaluate_checkpoint(checkpoint, cfg: EvaluateCfg | None = None, **settings) 
     if cfg.scenario == "velocity_grid":
         # nominal physics unless physics=training (the policy's own randomization, pushes included)
         rz = train_cfg.randomization if cfg.physics == "training" else RandomizationCfg(name="nominal")
-        result = vg.evaluate_velocity_grid(
-            policy,
-            train_cfg,
-            envs_per_command=cfg.envs_per_command,
-            episode_length_s=cfg.episode_length_s,
-            settle_s=cfg.settle_s,
-            num_threads=cfg.num_threads,
-            seed=cfg.seed,
-            commands=vg.velocity_grid(train_cfg, cfg.command_scale),
-            height_noise_scale=cfg.height_noise_scale,
-            randomization=rz,
-        )
+        result = vg.grid_from_cfg(policy, train_cfg, cfg, randomization=rz)
         result["summary"]["physics"] = "training" if cfg.physics == "training" else "nominal"
         table = vg.format_table(result)
     elif cfg.scenario == "directions":

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import dataclasses
 
-from locomotion.eval.velocity_grid import evaluate_velocity_grid, velocity_grid
+from locomotion.eval.velocity_grid import grid_from_cfg
 from locomotion.eval.config import parse_dynamics_row
 from locomotion.terms.randomization import RandomizationCfg
 
@@ -24,17 +24,7 @@ def row_randomization(text: str) -> RandomizationCfg | None:
 def evaluate_dynamics(policy, train_cfg, cfg) -> dict:
     rows = []
     for text in cfg.dynamics:
-        r = evaluate_velocity_grid(
-            policy,
-            train_cfg,
-            envs_per_command=cfg.envs_per_command,
-            episode_length_s=cfg.episode_length_s,
-            settle_s=cfg.settle_s,
-            num_threads=cfg.num_threads,
-            seed=cfg.seed,
-            commands=velocity_grid(train_cfg, cfg.command_scale),
-            randomization=row_randomization(text) or RandomizationCfg(),
-        )
+        r = grid_from_cfg(policy, train_cfg, cfg, randomization=row_randomization(text) or RandomizationCfg())
         rows.append({"row": text, **r["summary"], "commands": r["rows"]})
     summary = {
         k: sum(r[k] for r in rows) / len(rows) for k in ("lin_vel_error_m_s", "yaw_rate_error_rad_s", "fall_rate")

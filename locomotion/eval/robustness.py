@@ -20,7 +20,7 @@ from omegaconf import OmegaConf
 
 from locomotion.envcfg import CONF_DIR, to_typed
 from locomotion.errors import ConfigError
-from locomotion.eval.velocity_grid import evaluate_velocity_grid, velocity_grid
+from locomotion.eval.velocity_grid import grid_from_cfg
 from locomotion.terms.randomization import MODEL_FIELDS, RandomizationCfg
 
 # [lo, hi] entries that widen about their centre, and the lowest value each may take
@@ -66,18 +66,8 @@ def without_pushes(rz: RandomizationCfg) -> RandomizationCfg:
 
 def evaluate_robustness(policy, train_cfg, cfg) -> dict:
     def grid(randomization=None, push_m_s=None) -> dict:
-        return evaluate_velocity_grid(
-            policy,
-            train_cfg,
-            envs_per_command=cfg.envs_per_command,
-            episode_length_s=cfg.episode_length_s,
-            settle_s=cfg.settle_s,
-            num_threads=cfg.num_threads,
-            seed=cfg.seed,
-            commands=velocity_grid(train_cfg, cfg.command_scale),
-            randomization=randomization or RandomizationCfg(name="nominal"),
-            push_m_s=push_m_s,
-        )
+        rz = randomization or RandomizationCfg(name="nominal")
+        return grid_from_cfg(policy, train_cfg, cfg, randomization=rz, push_m_s=push_m_s)
 
     rz = without_pushes(randomization_preset(cfg.robustness_randomization))
     variant = without_pushes(randomization_preset(cfg.model_variant, "model_variant"))

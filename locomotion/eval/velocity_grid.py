@@ -31,6 +31,23 @@ def velocity_grid(train_cfg: TrainCfg, lin_scale: float | None = None) -> list:
     return scaled_grid(c.lin_vel_x, c.ang_vel_z, lin_scale)
 
 
+def grid_from_cfg(policy, train_cfg: TrainCfg, cfg, **kw) -> dict:
+    """evaluate_velocity_grid with an EvaluateCfg's grid settings (robots per command, episode, settle time,
+    threads, seed, command scale, height noise); kw: randomization, push_m_s."""
+    return evaluate_velocity_grid(
+        policy,
+        train_cfg,
+        envs_per_command=cfg.envs_per_command,
+        episode_length_s=cfg.episode_length_s,
+        settle_s=cfg.settle_s,
+        num_threads=cfg.num_threads,
+        seed=cfg.seed,
+        commands=velocity_grid(train_cfg, cfg.command_scale),
+        height_noise_scale=cfg.height_noise_scale,
+        **kw,
+    )
+
+
 def evaluate_velocity_grid(
     policy,
     train_cfg: TrainCfg,
