@@ -1,5 +1,7 @@
 # @package _global_
-# A payload on the teacher's back (seed 004 section 6.2, issue #25): the shipped teacher fine-tuned with 0-5 kg
+# A payload on the teacher's back (seed 004 section 6.2, issue #25): pretrained/teacher_rough (the 110-minute
+# teacher of 2026-12-15, [512, 256, 128] nets; not the current preset's teacher_rough_mirror, whose networks differ:
+# docs/benchmarks.md section 28 measured the fine-tune from this one) fine-tuned with 0-5 kg
 # at a random point of its base (terms/randomization.py) and the payload's mass and inertia, each off by up to
 # 10 % per episode, among its inputs (payload_estimate, added at zero weight: learn/widen.py); the critic reads
 # the true payload. 51 iterations (~8 min on 2 cores). Without the estimate, the same fine-tune:
