@@ -187,14 +187,20 @@ class DomainRandomization:
         # the robot's bodies but the base (the terrain's boxes are the world's), and its actuated joints' dofs
         self._links = np.flatnonzero((m.body_rootid == m.body_rootid[self._base]) & (np.arange(m.nbody) != self._base))
         self._dofs = np.asarray(info.qvel_adr)
-        for entry, (name, _, _) in MODEL_FIELDS.items():
-            if getattr(c, entry) is not None and name not in self._fields:
-                self._fields[name] = sim.expand(name)
-        self._nominal["body_mass_all"] = m.body_mass.copy()
-        self._nominal["body_inertia_all"] = m.body_inertia.copy()
-        self._nominal["dof_armature"] = m.dof_armature[self._dofs].copy()
-        # per env: each MODEL_FIELDS entry's draws (scale per link, or value per joint), for tests and logs
+        # per env: each MODEL_FIELDS entry's draws (scale per link, or value per joint), for tests and logs;
+        # each entry's columns and, for scales, the MJCF's values of them
         self.model_draws: dict[str, torch.Tensor] = {}
+        self._model_cols: dict[str, tuple] = {}
+        for entry, (name, per_body, _) in MODEL_FIELDS.items():
+            if getattr(c, entry) is None:
+                continue
+            if name not in self._fields:
+                self._fields[name] = sim.expand(name)
+            cols = self._links if per_body else self._dofs
+            self._model_cols[entry] = (cols, getattr(m, name)[cols].copy())
+            self.model_draws[entry] = torch.ones(n, len(cols))
+        if c.motor_strength is not None:
+            self.model_draws["motor_strength"] = torch.ones(n, len(self._act))
         self.imu_bias = torch.zeros(n, 6)  # gyro (rad/s) xyz, then projected gravity xyz
         self.payload = torch.zeros(n, 7)  # mass (kg), diagonal inertia (kg m^2), position in the base frame (m)
         self.latency_steps = torch.zeros(n, dtype=torch.long)
@@ -214,8 +220,7 @@ class DomainRandomization:
             per_joint = len(self._act) if c.motor_strength_per_joint else 1
             s = torch.stack([_uniform(c.motor_strength, n, g) for _ in range(per_joint)], 1)  # (n, J or 1)
             self.params[ids, 1] = s.mean(1)
-            draws = self.model_draws.setdefault("motor_strength", torch.ones(self.env.num_envs, len(self._act)))
-            draws[ids] = s.expand(n, len(self._act))
+            self.model_draws["motor_strength"][ids] = s.expand(n, len(self._act))
             f["actuator_forcerange"][idx[:, None], self._act] = nom["forcerange"][None] * s.numpy()[:, :, None]
         if c.added_base_mass_kg is not None:
             dm = _uniform(c.added_base_mass_kg, n, g)
@@ -252,22 +257,12 @@ class DomainRandomization:
         """Link masses and inertias and joint armature (scales of the MJCF's), joint friction loss and damping
         (values that replace the MJCF's), one draw per link or joint and env."""
         idx = ids.numpy()
-        for entry, (name, per_body, scale) in MODEL_FIELDS.items():
-            rng = getattr(self.cfg, entry)
-            if rng is None:
-                continue
-            cols = self._links if per_body else self._dofs
-            d = torch.stack([_uniform(rng, len(ids), self.env.gen) for _ in cols], 1)  # (n, links or joints)
-            self.model_draws.setdefault(entry, torch.ones(self.env.num_envs, len(cols)))[ids] = d
-            field = self._fields[name]
-            if not scale:
-                field[idx[:, None], cols] = d.numpy()
-            elif name == "body_mass":
-                field[idx[:, None], cols] = self._nominal["body_mass_all"][cols][None] * d.numpy()
-            elif name == "dof_armature":
-                field[idx[:, None], cols] = self._nominal["dof_armature"][None] * d.numpy()
-            else:  # body_inertia: the three principal moments scale together
-                field[idx[:, None], cols] = self._nominal["body_inertia_all"][cols][None] * d.numpy()[:, :, None]
+        for entry, (cols, nominal) in self._model_cols.items():
+            name, _, scale = MODEL_FIELDS[entry]
+            d = torch.stack([_uniform(getattr(self.cfg, entry), len(ids), self.env.gen) for _ in cols], 1)
+            self.model_draws[entry][ids] = d
+            v = d.numpy().reshape(d.shape + (1,) * (nominal.ndim - 1))  # body_inertia: its 3 moments scale together
+            self._fields[name][idx[:, None], cols] = nominal[None] * v if scale else v
 
     def _draw_payload(self, ids: torch.Tensor) -> None:
         c, g, n, f, nom = self.cfg, self.env.gen, len(ids), self._fields, self._nominal
