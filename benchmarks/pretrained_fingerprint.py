@@ -54,7 +54,7 @@ def main(argv: list[str]) -> int:
         line = f"{name:28s} {args.steps} steps, {int(rec['dones'].sum())} ends, return {rec['rewards'].sum():.6f}"
         if args.compare is not None:
             ref = np.load(args.compare / f"{name}.npz")
-            diff = max(float(np.abs(rec[k] - ref[k]).max()) for k in rec)
+            diff = max(float(np.abs(rec[k].astype(float) - ref[k].astype(float)).max()) for k in rec)
             worst = max(worst, diff)
             line += f" | max abs diff vs {args.compare.name}: {diff:.3g}"
         print(line, flush=True)
