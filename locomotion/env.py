@@ -1,7 +1,7 @@
 """The batched locomotion env: rsl-rl's VecEnv over mujoco.batch.
 
 One step, as data flows (legged_gym's loop):
-  actions -> action term (actuates, steps the physics) -> state view -> commands
+  actions -> action term (joint targets) -> actuator (steps the physics) -> state view -> commands
   -> terminations -> rewards -> resets -> observations
 Every term reads the same EnvState; nothing steps MuJoCo outside BatchSim.
 """
@@ -14,6 +14,7 @@ from rsl_rl.env import VecEnv
 from tensordict import TensorDict
 
 from locomotion import math as lm
+from locomotion.actuator import Actuator
 from locomotion.envcfg import EnvCfg, load_env_cfg, terrain_config
 from locomotion.ground import ground_height_m
 from locomotion.robot import build_scene
@@ -71,7 +72,7 @@ class LocomotionEnv(VecEnv):
         self.decimation = cfg.sim.decimation
         self.step_dt = self.decimation * cfg.sim.timestep_s  # policy period (s)
         t = cfg.task
-        self.action_term = actions.ACTIONS[t.actions.kind](
+        self.action_term = actions.action_class(t.actions.kind)(
             t.actions,
             info=self.info,
             num_envs=self.num_envs,
@@ -80,7 +81,8 @@ class LocomotionEnv(VecEnv):
             step_dt=self.step_dt,
         )
         self.num_actions = self.action_term.dim
-        self.action_term.prepare_model(self.model)
+        self.actuator = Actuator(self.action_term, self.info)  # writes the term's targets, steps the physics
+        self.actuator.prepare_model(self.model)
         self.sim = BatchSim(
             self.model, self.num_envs, num_threads=cfg.sim.num_threads, skip_static=cfg.sim.skip_static_geoms
         )
@@ -161,7 +163,7 @@ class LocomotionEnv(VecEnv):
 
     def step(self, action: torch.Tensor):
         self.action_term.process(action.to("cpu"))
-        faults = self.action_term.actuate(self.sim, self.decimation, self._latency_steps)
+        faults = self.actuator.actuate(self.sim, self.decimation, self._latency_steps)
         if self.randomization is not None:
             self.randomization.push(self.step_dt)
         self.episode_length_buf += 1
@@ -237,7 +239,8 @@ class LocomotionEnv(VecEnv):
             self.randomization.reset(ids)
         qpos, qvel = events.reset_robot(self, ids)
         self.sim.reset(ids.numpy(), qpos, qvel)
-        self.action_term.reset(ids, self.sim.ctrl)
+        self.action_term.reset(ids)
+        self.actuator.reset(ids, self.sim.ctrl)
         self.air_time.reset(ids)
         self.obs_manager.reset(ids)
         self.termination_manager.reset(ids)

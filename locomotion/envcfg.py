@@ -20,7 +20,7 @@ from locomotion.robot import RobotCfg
 from locomotion.sim import SimCfg
 from locomotion.terms import actions, commands, curriculum, events, observations, randomization, rewards
 from locomotion.terms import goals, terminations
-from locomotion.terms.actions import ActionCfg
+from locomotion.terms.actions import default_node as default_action_node
 from locomotion.terms.commands import CommandCfg
 from locomotion.terms.curriculum import CurriculumCfg
 from locomotion.terms.events import ResetCfg
@@ -45,13 +45,19 @@ class TaskCfg:
     episode_length_s: float = 20.0
     commands: CommandCfg = field(default_factory=CommandCfg)
     goal: GoalCfg | None = None  # goal reaching (seed 002, terms/goals.py): the goal writes the velocity command
-    actions: ActionCfg = field(default_factory=ActionCfg)
+    # the kind's own config, a tagged union on `kind` (terms/actions): a node open to any kind's fields in the
+    # schema, the kind's ActionCfg subclass once validated or typed
+    actions: Any = field(default_factory=default_action_node)
     observations: dict[str, ObsGroupCfg] = field(default_factory=dict)
     rewards: dict[str, RewardTermCfg] = field(default_factory=dict)
     terminations: dict[str, TerminationTermCfg] = field(default_factory=dict)
     reset: ResetCfg = field(default_factory=ResetCfg)
     clip_reward_at_zero: bool = False  # seed 004 / legged_gym's only_positive_rewards
     max_joint_vel_rad_s: float = 100.0  # faster than this is a simulation fault, not motion
+
+    def __post_init__(self):
+        if isinstance(self.actions, dict):  # typed from a config not validated here (a checkpoint's)
+            self.actions = actions.action_cfg(self.actions)
 
 
 @dataclass
@@ -109,7 +115,7 @@ def validate_env(cfg) -> None:
     commands.validate(t.commands)
     goals.validate(t.goal)
     events.validate(t.reset)
-    actions.validate(t.actions)
+    t.actions = actions.validate(t.actions)  # the kind's typed node
     observations.validate(t.observations)
     rewards.validate(t.rewards)
     terminations.validate(t.terminations)
@@ -119,7 +125,7 @@ def validate_env(cfg) -> None:
     randomization.validate(cfg.randomization)
     curriculum.validate(cfg.curriculum)
     # across parts: what the action term drives decides what can be randomized
-    term, rz = actions.ACTIONS[t.actions.kind], cfg.randomization
+    term, rz = actions.action_class(t.actions.kind), cfg.randomization
     if rz.only_where_applicable:
         off = [k for k in ("kp_scale", "kd_scale") if term.torque_mode and getattr(rz, k) is not None]
         off += ["action_latency_steps"] if term.physics_rate and rz.action_latency_steps is not None else []

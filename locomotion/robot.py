@@ -18,11 +18,11 @@ import mujoco
 import numpy as np
 from omegaconf import MISSING, DictConfig, OmegaConf
 
+from locomotion.actuator import make_position_actuator
 from locomotion.errors import ConfigError, check_positive, check_range
 
 ROBOTS_DIR = Path(__file__).resolve().parent.parent / "robots"
 JOINT_TRN = (int(mujoco.mjtTrn.mjTRN_JOINT), int(mujoco.mjtTrn.mjTRN_JOINTINPARENT))  # ints: model arrays hold them
-FILTERS = (mujoco.mjtDyn.mjDYN_NONE, mujoco.mjtDyn.mjDYN_FILTER, mujoco.mjtDyn.mjDYN_FILTEREXACT)  # ctrl stays a target
 
 
 @dataclass
@@ -189,27 +189,6 @@ def _complete_description(spec: mujoco.MjSpec, robot_cfg) -> None:
             g.contype, g.conaffinity = 1, 0
 
 
-def _limited(flag, lo_hi) -> bool:
-    return flag != mujoco.mjtLimited.mjLIMITED_FALSE and lo_hi[0] < lo_hi[1]
-
-
-def _make_position_actuator(a, kp: float, kd: float) -> None:
-    """force = kp (ctrl - q) - kd qdot. A <motor>, <velocity>, <general> or geared joint actuator becomes a <position>
-    with gear 1: its ctrlrange, a torque or velocity range, no longer bounds the target; its joint torque bound, gear
-    x forcerange (for a motor without one, gear x gain x ctrlrange), stays as forcerange, so effort limits survive."""
-    fixed, affine = a.gaintype == mujoco.mjtGain.mjGAIN_FIXED, a.biastype == mujoco.mjtBias.mjBIAS_AFFINE
-    if not (fixed and affine and a.biasprm[1] != 0 and a.dyntype in FILTERS and a.gear[0] == 1):
-        motor = fixed and a.biastype == mujoco.mjtBias.mjBIAS_NONE and a.dyntype == mujoco.mjtDyn.mjDYN_NONE
-        if motor and not _limited(a.forcelimited, a.forcerange) and _limited(a.ctrllimited, a.ctrlrange):
-            a.forcelimited, a.forcerange = mujoco.mjtLimited.mjLIMITED_TRUE, a.gainprm[0] * a.ctrlrange
-        a.forcerange = np.sort(a.gear[0] * a.forcerange)
-        a.set_to_position(kp=1.0)  # dynamics none: no activation (an <intvelocity>'s integrated target) remains
-        off = mujoco.mjtLimited.mjLIMITED_FALSE
-        a.gear, a.ctrllimited, a.actlimited = [1.0, 0, 0, 0, 0, 0], off, off
-    a.gainprm[0] = kp
-    a.biasprm[:3] = [0.0, -kp, -kd]
-
-
 def build_scene(robot_cfg: RobotCfg, sim_cfg, add_ground: Optional[Callable[[mujoco.MjSpec], object]] = None):
     """Compile robot + ground; returns (model, RobotInfo). Raises ConfigError on bad names."""
     path = resolve_mjcf(robot_cfg.mjcf)
@@ -259,7 +238,7 @@ def build_scene(robot_cfg: RobotCfg, sim_cfg, add_ground: Optional[Callable[[muj
         why = f"; only joint actuators map to PD targets, not {', '.join(trn)}" if trn else ""
         raise ConfigError("robot.joint_names", f"joint(s) {', '.join(missing)} have no actuator in {path.name}{why}")
     for j, p, d in zip(jn, kp, kd, strict=True):
-        _make_position_actuator(actuated[j], p, d)
+        make_position_actuator(actuated[j], p, d)
 
     model = spec.compile()
 

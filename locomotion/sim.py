@@ -130,22 +130,6 @@ class BatchSim:
             faults[name] = rose_t[:, i]
         return faults
 
-    def step_with_latency(
-        self, nstep: int, latency: torch.Tensor, *, old_ctrl: torch.Tensor, new_ctrl: torch.Tensor
-    ) -> Dict[str, torch.Tensor]:
-        """Envs with latency L (substeps) run L substeps on old_ctrl, then nstep - L on new_ctrl."""
-        faults = None
-        self.ctrl[:] = old_ctrl
-        for lat in sorted(set(latency.tolist())):
-            ids = torch.nonzero(latency == lat).flatten()
-            if lat > 0:
-                faults = merge_faults(faults, self.step(int(lat), ids.numpy()))
-            self.ctrl[ids] = new_ctrl[ids]
-            if nstep - lat > 0:
-                faults = merge_faults(faults, self.step(int(nstep - lat), ids.numpy()))
-        assert faults is not None  # num_envs >= 1 and nstep >= 1: some substep ran
-        return faults
-
     def reset(self, ids: np.ndarray, qpos: torch.Tensor, qvel: torch.Tensor) -> None:
         """Reset envs ids to the model defaults, then write their qpos/qvel and run forward."""
         if len(ids) == 0:

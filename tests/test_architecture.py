@@ -100,4 +100,4 @@ def test_the_env_step_reads_top_to_bottom_in_40_lines():
     step = next(n for n in env.body if isinstance(n, ast.FunctionDef) and n.name == "step")
     assert step.end_lineno - step.lineno + 1 <= MAX_STEP_LINES
     calls = {n.func.attr for n in ast.walk(step) if isinstance(n, ast.Call) and isinstance(n.func, ast.Attribute)}
-    assert {"actuate", "compute"} <= calls  # the action term steps the physics; the managers do the rest
+    assert {"actuate", "compute"} <= calls  # the actuator steps the physics; the managers do the rest

@@ -163,7 +163,7 @@ def test_the_runners_physics_is_the_envs_for_the_same_targets():
     for _ in range(25):
         a = 0.3 * torch.randn(1, 12, generator=g)
         env.action_term.process(a)
-        env.action_term.actuate(env.sim, env.decimation)
+        env.actuator.actuate(env.sim, env.decimation)
         d.ctrl[sim.index.actuator_ids] = sim.index.homing_rad + 0.25 * a[0].numpy()
         mujoco.mj_step(sim.model, d, nstep=sim.decimation)  # the env's physics, from the metadata
     np.testing.assert_allclose(d.qpos, env.sim.qpos[0].numpy(), atol=1e-6)

@@ -12,10 +12,10 @@ commands:
   standing_fraction: 0.0
   small_command_threshold: 0.0
 actions:
-  kind: task_space              # x [-0.2, 0.2], y [-0.05, 0.05], z [-0.33, -0.15] m per leg (robot.foot_box_m)
-  cartesian_kp: 500.0
-  cartesian_kd: 10.0
-  cartesian_gravity_compensation: false
+  kind: task_space              # x [-0.2, 0.2], y [-0.05, 0.05], z [-0.33, -0.15] m per leg (robot.foot_box_m);
+                                #   Kp 500 N/m, Kd 10 N s/m, no gravity compensation: task_space's defaults
+                                #   (seed 001's), not repeated here, so the joint-space baselines
+                                #   (experiment/seed001_*) can change the kind without dropping them
 reset:
   yaw_rad: [0.0, 0.0]           # facing +x: r_orientation penalizes any yaw
 observations:
