@@ -3,8 +3,10 @@
     .venv/bin/python benchmarks/bench_actions.py [--robot a1] [--num-envs 1024] [--threads 2]
 
 Repeats alternate the action spaces and the median is reported, with each space's ratio to joint_position.
-task_space recomputes Jacobians and Cartesian PD torques before every physics substep (physics rate), so its
-physics call is split into `decimation` calls; task_space_ik and cpg solve IK once per policy step.
+Every kind goes through the same actuator (locomotion/actuator.py): joint_position, joint_range, torque,
+task_space_ik and cpg write their targets once and step `decimation` substeps in one physics call; task_space
+recomputes Jacobians and Cartesian PD torques before every substep (physics rate), so its physics call is
+split into `decimation` calls; task_space_ik and cpg solve IK once per policy step.
 Not a test: timings go in docs/benchmarks.md.
 """
 import argparse
@@ -16,7 +18,7 @@ import torch
 from locomotion.env import LocomotionEnv
 from locomotion.envcfg import make_env_cfg
 
-KINDS = ("joint_position", "torque", "task_space", "task_space_ik", "cpg")
+KINDS = ("joint_position", "joint_range", "torque", "task_space", "task_space_ik", "cpg")
 
 
 def steps_per_s(env, steps, actions) -> float:
