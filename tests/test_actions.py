@@ -348,3 +348,15 @@ def test_the_cross_part_rules_read_a_users_kind(user_actions):
     with pytest.raises(ConfigError) as e:
         load_env_cfg(make_env_cfg(num_envs=1, randomization="teacher", **{"task.actions.kind": "my_actions.Overdrive"}))
     assert str(e.value).startswith("randomization.kp_scale: task.actions.kind=my_actions.Overdrive drives the motors")
+
+
+def test_a_validated_config_saves_its_kinds_fields_and_loads_back_as_them(tmp_path):
+    from locomotion.envcfg import EnvCfg, validate_env
+    cfg = make_env_cfg(num_envs=1, **{"task.actions.kind": "task_space", "task.actions.cartesian_kp": 600.0})
+    validate_env(cfg)
+    OmegaConf.save(cfg, tmp_path / "config.yaml")
+    saved = OmegaConf.load(tmp_path / "config.yaml")
+    assert dict(saved.task.actions) == {"kind": "task_space", "cartesian_kp": 600.0, "cartesian_kd": 10.0,
+                                        "cartesian_gravity_compensation": False}
+    back = load_env_cfg(OmegaConf.merge(OmegaConf.structured(EnvCfg), saved))
+    assert back.task.actions == TaskSpaceCfg(cartesian_kp=600.0)
