@@ -13,11 +13,11 @@ observations:
   adaptation:   # x_{t-k:t-1}, a_{t-k:t-1}: what a robot measures, 25 steps (0.5 s at 50 Hz), newest first
     enable_noise: true
     terms:
-      joint_pos_rel_history: {params: {length: 25}, noise: 0.01}
-      joint_vel_history: {params: {length: 25}, scale: 0.05, noise: 1.5}
-      base_ang_vel_history: {params: {length: 25}, scale: 0.25, noise: 0.2}
-      projected_gravity_history: {params: {length: 25}, noise: 0.05}
-      action_history: {params: {length: 25}}
+      joint_pos_rel_history: {func: joint_pos_rel, history_length: 25, noise: 0.01}
+      joint_vel_history: {func: joint_vel, history_length: 25, scale: 0.05, noise: 1.5}
+      base_ang_vel_history: {func: base_ang_vel, history_length: 25, scale: 0.25, noise: 0.2}
+      projected_gravity_history: {func: projected_gravity, history_length: 25, noise: 0.05}
+      action_history: {func: last_action, history_length: 25}
 
 hydra:
   run:

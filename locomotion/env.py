@@ -22,10 +22,11 @@ from locomotion.memory import check_fits
 from locomotion.sim import BatchSim, resolve_skip_static
 from locomotion.state import EnvState
 from locomotion.terms import actions, events
+from locomotion.terms.events import EventManager
 from locomotion.terms.commands import VelocityCommand
-from locomotion.terms.curriculum import TerrainCurriculum
+from locomotion.terms.curriculum import CurriculumManager, TerrainCurriculum
 from locomotion.terms.goals import GoalCommand
-from locomotion.terms.observations import ObservationManager
+from locomotion.terms.observation_manager import ObservationManager
 from locomotion.terms.randomization import DomainRandomization, is_active
 from locomotion.terms.rewards import RewardManager
 from locomotion.terms.terminations import TerminationManager
@@ -97,6 +98,7 @@ class LocomotionEnv(VecEnv):
         self.command = VelocityCommand(t.commands, self.num_envs, self.gen)
         self.goal = GoalCommand(t.goal, self.num_envs, self.gen) if t.goal is not None else None
         self.air_time = FootAirTime(self.num_envs, self.info.num_legs)  # the feet's contact sensor state
+        self.height_noise_scale = 1.0  # the noisy height scans' noise, as trained (set_height_noise_scale)
         self.obs_manager = ObservationManager(t.observations, self.gen)
         dr, rz = self.randomization, cfg.randomization
         if dr is not None and rz.imu_gyro_bias_rad_s is not None:
@@ -105,6 +107,8 @@ class LocomotionEnv(VecEnv):
             self.obs_manager.sensor_bias["projected_gravity"] = lambda: dr.imu_bias[:, 3:]
         self.reward_manager = RewardManager(t.rewards, self, t.clip_reward_at_zero)
         self.termination_manager = TerminationManager(t.terminations, self)
+        self.event_manager = EventManager(t.events, self)
+        self.curriculum_manager = CurriculumManager(cfg.curriculum.terms, self)
         self.spawn_origins_w = events.spawn_grid(self.num_envs, t.reset.spawn_spacing_m)
         self.terminated = torch.zeros(self.num_envs, dtype=torch.bool)
         self.faulted = torch.zeros(self.num_envs, dtype=torch.bool)
@@ -121,7 +125,7 @@ class LocomotionEnv(VecEnv):
         ids = torch.arange(self.num_envs)
         self._reset_envs(ids)
         self.state = EnvState.read(self.sim, self.info, prev_joint_vel=None, dt_policy=self.step_dt)
-        self.obs_manager.update(self, ids)
+        self.obs_manager.update(self)
         self._obs = self.obs_manager.compute(self)
 
     def place(self, ids: torch.Tensor, pos_xy_w: torch.Tensor, yaw_rad: torch.Tensor) -> None:
@@ -137,7 +141,7 @@ class LocomotionEnv(VecEnv):
         qpos[:, self.info.qpos_adr] = torch.as_tensor(self.info.default_joint_pos).double()
         self.sim.reset(ids.numpy(), qpos, qvel)
         self.state = EnvState.read(self.sim, self.info, prev_joint_vel=None, dt_policy=self.step_dt)
-        self.obs_manager.update(self, ids)
+        self.obs_manager.update(self)
         self._obs = self.obs_manager.compute(self)
 
     def restart(self, ids: torch.Tensor) -> None:
@@ -145,7 +149,6 @@ class LocomotionEnv(VecEnv):
         the other envs' observations unchanged (the gymnasium face's next-step autoreset and reset_mask)."""
         self._reset_envs(ids, faulted=torch.ones(len(ids), dtype=torch.bool))  # "faulted": no curriculum step
         self.state = EnvState.read(self.sim, self.info, prev_joint_vel=None, dt_policy=self.step_dt)
-        self.obs_manager.fill(self, ids)
         fresh, mask = self.obs_manager.compute(self), torch.zeros(self.num_envs, 1, dtype=torch.bool)
         mask[ids] = True  # new tensors, not writes into the old: observations already handed out stay as they were
         self._obs = {group: torch.where(mask, fresh[group], x) for group, x in self._obs.items()}
@@ -167,6 +170,8 @@ class LocomotionEnv(VecEnv):
         self.episode_length_buf += 1
         self.state = EnvState.read(self.sim, self.info, prev_joint_vel=self.state.joint_vel, dt_policy=self.step_dt)
         fault = self._detect_faults(faults)
+        self.event_manager.step(self)
+        self.curriculum_manager.update(self)
         self.air_time.update(self.state.foot_contact, self.step_dt)
         self.command.update(self.step_dt, self.state.base_quat_w)
         if self.goal is not None:  # the goal steers the velocity command
@@ -186,11 +191,9 @@ class LocomotionEnv(VecEnv):
         log.update(self.termination_manager.log(ids))
         log.update(self.command.metrics(self.state.base_lin_vel_b, self.state.base_ang_vel_b))
         log.update({f"Faults/{cause}": float(n) for cause, n in self.fault_counts.items()})
-        if len(ids):
-            self.state = EnvState.read(
-                self.sim, self.info, prev_joint_vel=None, dt_policy=self.step_dt
-            )  # joint_acc 0: no previous step
-        self.obs_manager.update(self, ids)
+        if len(ids):  # the restarted envs' state; their joint_acc 0: no previous step
+            self.state = EnvState.read(self.sim, self.info, prev_joint_vel=None, dt_policy=self.step_dt)
+        self.obs_manager.update(self)
         self._obs = self.obs_manager.compute(self)
         for hook in list(self.post_step_hooks):
             hook(self)
@@ -233,11 +236,15 @@ class LocomotionEnv(VecEnv):
             self.spawn_origins_w[ids] = self.curriculum.origin(ids)
             for t, lvl in self.curriculum.mean_level_by_type().items():
                 log[f"Curriculum/level_{t}"] = lvl
+        if self._started:  # the curriculum terms read the episodes that ended
+            self.curriculum_manager.reset(ids)
+            log.update(self.curriculum_manager.log(self))
         if self.randomization is not None:
             self.randomization.reset(ids)
         qpos, qvel = events.reset_robot(self, ids)
         self.sim.reset(ids.numpy(), qpos, qvel)
         self.action_term.reset(ids, self.sim.ctrl)
+        self.event_manager.reset(ids)  # after the robot is placed
         self.air_time.reset(ids)
         self.obs_manager.reset(ids)
         self.termination_manager.reset(ids)
@@ -266,7 +273,7 @@ class LocomotionEnv(VecEnv):
 
     def set_height_noise_scale(self, scale: float) -> None:
         """A student's noisy height scan at this scale (1: as trained, 0: clean); a no-op without one."""
-        self.obs_manager.set_height_noise_scale(scale)
+        self.height_noise_scale = float(scale)
 
     def close(self) -> None:
         pass

@@ -23,7 +23,7 @@ from locomotion.terms import goals, terminations
 from locomotion.terms.actions import ActionCfg
 from locomotion.terms.commands import CommandCfg
 from locomotion.terms.curriculum import CurriculumCfg
-from locomotion.terms.events import ResetCfg
+from locomotion.terms.events import EventTermCfg, ResetCfg
 from locomotion.terms.goals import GoalCfg
 from locomotion.terms.observations import ObsGroupCfg
 from locomotion.terms.randomization import RandomizationCfg
@@ -36,7 +36,9 @@ log = logging.getLogger(__name__)
 CONF_DIR = Path(__file__).resolve().parent.parent / "conf"
 
 # A key into a term table (dict[str, <term dataclass>]): groups (table, term name, field, deeper keys)
-TERM_KEY = re.compile(r"((?:task\.)?(?:rewards|terminations|observations\.\w+\.terms))\.(\w+)(\.\w+)?(\..+)?")
+TERM_KEY = re.compile(
+    r"((?:task\.)?(?:rewards|terminations|events|observations\.\w+\.terms)|curriculum\.terms)\.(\w+)(\.\w+)?(\..+)?"
+)
 
 
 @dataclass
@@ -49,6 +51,7 @@ class TaskCfg:
     observations: dict[str, ObsGroupCfg] = field(default_factory=dict)
     rewards: dict[str, RewardTermCfg] = field(default_factory=dict)
     terminations: dict[str, TerminationTermCfg] = field(default_factory=dict)
+    events: dict[str, EventTermCfg] = field(default_factory=dict)  # a config's own event terms (terms/events.py)
     reset: ResetCfg = field(default_factory=ResetCfg)
     clip_reward_at_zero: bool = False  # seed 004 / legged_gym's only_positive_rewards
     max_joint_vel_rad_s: float = 100.0  # faster than this is a simulation fault, not motion
@@ -109,6 +112,7 @@ def validate_env(cfg) -> None:
     commands.validate(t.commands)
     goals.validate(t.goal)
     events.validate(t.reset)
+    events.validate_terms(t.events)
     actions.validate(t.actions)
     observations.validate(t.observations)
     rewards.validate(t.rewards)

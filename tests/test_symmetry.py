@@ -137,7 +137,8 @@ def test_a_mirrored_state_evolves_into_the_mirror_image(robot, task, monkeypatch
     mq, mv = _mirrored_state(env, qpos, qvel, m=m)
     env.sim.reset(np.arange(2), torch.cat([qpos, mq]), torch.cat([qvel, mv]))
     env.state = EnvState.read(env.sim, env.info, prev_joint_vel=None, dt_policy=env.step_dt)
-    env.obs_manager.update(env, torch.arange(2))  # histories start from this state
+    env.obs_manager.restart_histories(torch.arange(2))  # histories start from this state
+    env.obs_manager.update(env)
     env.command.set(torch.tensor([[0.6, 0.3, 0.5], [0.6, -0.3, -0.5]]))
     env.command.heading_rad[:] = torch.tensor([0.4, -0.4])  # the teacher steers to a heading
     for _ in range(6):

@@ -15,9 +15,9 @@ observations:
       joint_pos_rel: {noise: 0.01}
       joint_vel: {scale: 0.05, noise: 1.5}
       last_action: {}
-      joint_pos_rel_history: {params: {length: 3}, noise: 0.01}
-      joint_vel_history: {params: {length: 2}, scale: 0.05, noise: 1.5}
-      action_history: {params: {length: 2}}
+      joint_pos_rel_history: {func: joint_pos_rel, history_length: 3, noise: 0.01}
+      joint_vel_history: {func: joint_vel, history_length: 2, scale: 0.05, noise: 1.5}
+      action_history: {func: last_action, history_length: 2}
   teacher:   # conf/task/velocity.yaml's policy group, noise-free
     enable_noise: false
     terms:

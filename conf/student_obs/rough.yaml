@@ -12,9 +12,9 @@ observations:
       joint_pos_rel: {noise: 0.01}
       joint_vel: {scale: 0.05, noise: 1.5}
       last_action: {}
-      joint_pos_rel_history: {params: {length: 3}, noise: 0.01}
-      joint_vel_history: {params: {length: 2}, scale: 0.05, noise: 1.5}
-      action_history: {params: {length: 2}}
+      joint_pos_rel_history: {func: joint_pos_rel, history_length: 3, noise: 0.01}
+      joint_vel_history: {func: joint_vel, history_length: 2, scale: 0.05, noise: 1.5}
+      action_history: {func: last_action, history_length: 2}
       height_scan_feet_noisy:
         clip: 1.0
         params: {gaussian_std_m: 0.02, foot_offset_std_m: 0.03, outlier_prob: 0.02, outlier_m: 0.3,
@@ -29,9 +29,9 @@ observations:
       joint_pos_rel: {}
       joint_vel: {scale: 0.05}
       last_action: {}
-      joint_pos_rel_history: {params: {length: 3}}
-      joint_vel_history: {params: {length: 2}, scale: 0.05}
-      action_history: {params: {length: 2}}
+      joint_pos_rel_history: {func: joint_pos_rel, history_length: 3}
+      joint_vel_history: {func: joint_vel, history_length: 2, scale: 0.05}
+      action_history: {func: last_action, history_length: 2}
       height_scan_feet: {clip: 1.0}
   reconstruction:   # the decoder's targets: seed 004 Table 4.3 + the randomized physics, and the clean heights
     enable_noise: false

@@ -31,9 +31,9 @@ observations:
       yaw_in_episode_frame: {}
       direction_bits: {}
       last_action: {}
-      joint_pos_rel_history: {params: {length: 5}}
-      joint_vel_history: {params: {length: 5}, scale: 0.05}
-      action_history: {params: {length: 5}}
+      joint_pos_rel_history: {func: joint_pos_rel, history_length: 5}
+      joint_vel_history: {func: joint_vel, history_length: 5, scale: 0.05}
+      action_history: {func: last_action, history_length: 5}
   critic:
     enable_noise: false
     terms:
@@ -43,9 +43,9 @@ observations:
       yaw_in_episode_frame: {}
       direction_bits: {}
       last_action: {}
-      joint_pos_rel_history: {params: {length: 5}}
-      joint_vel_history: {params: {length: 5}, scale: 0.05}
-      action_history: {params: {length: 5}}
+      joint_pos_rel_history: {func: joint_pos_rel, history_length: 5}
+      joint_vel_history: {func: joint_vel, history_length: 5, scale: 0.05}
+      action_history: {func: last_action, history_length: 5}
       base_lin_vel: {scale: 2.0}
       base_ang_vel: {scale: 0.25}
 rewards:   # weight x dt x rate = the thesis's w x (per-step quantity): R0, R1 in m, R2 in rad, R3 in J

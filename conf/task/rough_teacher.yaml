@@ -18,16 +18,16 @@ observations:
   policy:
     enable_noise: true
     terms:
-      joint_pos_rel_history: {params: {length: 3}, noise: 0.01}
-      joint_vel_history: {params: {length: 2}, scale: 0.05, noise: 1.5}
-      action_history: {params: {length: 2}}
+      joint_pos_rel_history: {func: joint_pos_rel, history_length: 3, noise: 0.01}
+      joint_vel_history: {func: joint_vel, history_length: 2, scale: 0.05, noise: 1.5}
+      action_history: {func: last_action, history_length: 2}
       height_scan_feet: {noise: 0.02, clip: 1.0}
   critic:
     enable_noise: false
     terms:
-      joint_pos_rel_history: {params: {length: 3}}
-      joint_vel_history: {params: {length: 2}, scale: 0.05}
-      action_history: {params: {length: 2}}
+      joint_pos_rel_history: {func: joint_pos_rel, history_length: 3}
+      joint_vel_history: {func: joint_vel, history_length: 2, scale: 0.05}
+      action_history: {func: last_action, history_length: 2}
       height_scan_feet: {clip: 1.0}
       foot_contact_forces: {scale: 0.01, clip: 500.0}
       foot_normals: {}

@@ -15,7 +15,16 @@ import numpy as np
 
 from locomotion.errors import ConfigError
 
-HISTORY_MAX = 50  # terms/observations.py's _History.MAX_LEN
+HISTORY_MAX = 50  # terms/observations.py's HISTORY bound on history_length
+# a term with history_length > 0 (the training env's field) as the history this runner keeps; exports from
+# before that field name these history terms directly, with params.length
+HISTORY_TERMS = {
+    "joint_pos_rel": "joint_pos_rel_history",
+    "joint_vel": "joint_vel_history",
+    "last_action": "action_history",
+    "base_ang_vel": "base_ang_vel_history",
+    "projected_gravity": "projected_gravity_history",
+}
 RAY_START_M = 5.0  # rays start this far above the foot
 
 
@@ -111,7 +120,7 @@ class ObservationBuilder:
     ).split()
 
     def __init__(self, meta: dict, num_robots: int, heights: RayHeights, *, key: str = "policy"):
-        self.terms = meta["observation"]["terms"]
+        self.terms = [_runner_term(t) for t in meta["observation"]["terms"]]
         bad = [t["func"] for t in self.terms if t["func"] not in self.SUPPORTED]
         if bad:
             raise ConfigError(
@@ -209,3 +218,12 @@ class ObservationBuilder:
         x = np.concatenate(cols, axis=1)
         x = np.clip(x, self.lo, self.hi) * self.scale
         return np.nan_to_num(x, nan=0.0, posinf=0.0, neginf=0.0).astype(np.float32)
+
+
+def _runner_term(t: dict) -> dict:
+    """An exported term as this runner names it: a history_length is its history term with params.length."""
+    n = int(t.get("history_length") or 0)
+    if n == 0:
+        return t
+    func = HISTORY_TERMS.get(t["func"], f"{t['func']} with history_length")
+    return {**t, "func": func, "params": {**(t.get("params") or {}), "length": n}}

@@ -164,16 +164,14 @@ def policy_metadata(env, run_config: dict, *, model=None) -> dict:
         env.get_observations()
     t = cfg.task
     terms = []
-    for group, name, func, dim in (
-        (g, name, func, dim)
+    for group, name, dim in (
+        (g, name, dim)
         for g in (policy_groups(model) if model is not None else ["policy"])
-        for name, func, _, dim in om.groups[g][0]
+        for name, _, _, dim in om.groups[g][0]
     ):
         tc = env.cfg.task.observations[group].terms[name]
         params = OmegaConf.to_container(OmegaConf.create(dict(tc.params)), resolve=True)
         assert isinstance(params, dict)
-        if hasattr(func, "length"):  # a history: its length even where the config left the default
-            params["length"] = int(func.length)
         terms.append(
             {
                 "name": name,
@@ -183,6 +181,7 @@ def policy_metadata(env, run_config: dict, *, model=None) -> dict:
                 "scale": float(tc.scale),
                 "clip": None if tc.clip is None else float(tc.clip),
                 "params": params,
+                "history_length": int(tc.history_length),  # > 0: that many frames of the term, newest first
             }
         )
     info, model, a = env.info, env.model, env.action_term

@@ -32,6 +32,7 @@ from tensordict import TensorDict
 from locomotion.errors import NON_NEGATIVE, ConfigError, bounded
 from locomotion.robot import build_scene
 from locomotion.terms import observations as obs
+from locomotion.terms.observation_manager import History
 from locomotion.terms import registry
 from locomotion.terms.randomization import PARAM_NAMES
 
@@ -253,9 +254,6 @@ MIRROR_RULES = {
     obs.joint_pos_rel: _joints,  # the homing pose is symmetric (RobotMirror.build checks)
     obs.joint_vel: _joints,
     obs.last_action: _joints,  # per-joint actions only (MIRRORED_ACTIONS)
-    obs.joint_pos_rel_history: _joints,
-    obs.joint_vel_history: _joints,
-    obs.action_history: _joints,
     obs.cpg_phase: _bodies("foot_perm"),  # sin of each leg, then cos
     obs.foot_contact: _bodies("foot_perm"),
     obs.foot_air_time: _bodies("foot_perm"),
@@ -288,7 +286,10 @@ class Mirror:
             perms, signs, start = [], [], 0
             for tname, func, _, k in terms:
                 key = f"task.observations.{gname}.terms.{tname}"
-                perm, sign = _rule(func if inspect.isroutine(func) else type(func), key)(robot, func, k)
+                term, frames = (func.term, func.length) if isinstance(func, History) else (func, 1)
+                perm, sign = _rule(term if inspect.isroutine(term) else type(term), key)(robot, term, k // frames)
+                if frames > 1:  # a history: the term's rule on each of its frames
+                    perm, sign = _frames(perm, sign, k)
                 if perm.shape != (k,) or sign.shape != (k,):
                     raise ConfigError(key, f"its mirror rule gives {tuple(perm.shape)} columns, the term has {k}")
                 perms.append(perm + start)

@@ -7,16 +7,33 @@ in the mix. On the tile types in demote_on_fall_only (gaps: a robot that stops a
 cross is safe, and demoting it moves it away from the pits it must learn) only an episode that ended
 in a termination moves an env down. With random_tile_at_reset, every reset draws a fresh random tile instead
 (seed 001 section 4.4).
+
+Curriculum terms (`curriculum.terms`) are a config's own schedules, with every term's protocol (registry.py):
+a class built once with (env, **params) whose `reset(env_ids)` runs when episodes end, before the envs
+restart (it reads how the episode went: env.state, env.terminated), with an optional per-step `update(env)`;
+`__call__(env)` (or a function `f(env, **params)`) is its level, logged as `Curriculum/<name>` (the mean)
+whenever episodes end.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import torch
 
 from locomotion.errors import check_choice, check_fraction, check_positive
+from locomotion.terms import registry
+from locomotion.terms.manager import TermManager
 from terrains.types import TERRAIN_TYPES
+
+TERMS: dict = {}  # the package's own curriculum is the terrain's (TerrainCurriculum); a config names its own
+
+
+@dataclass
+class CurriculumTermCfg:
+    func: str = ""  # empty: the term's name; a TERMS name or a dotted path (terms/registry.py)
+    params: dict[str, Any] = field(default_factory=dict)
 
 
 @dataclass
@@ -30,6 +47,7 @@ class CurriculumCfg:
     spawn_jitter_m: float = 0.3  # uniform xy offset around the tile origin, inside its flat patch
     out_of_terrain_margin_m: float = 1.0  # the out_of_terrain termination fires this close to the edge
     demote_on_fall_only: list[str] = field(default_factory=list)  # tile types: halting short is no demotion
+    terms: dict[str, CurriculumTermCfg] = field(default_factory=dict)  # a config's own curriculum terms
 
 
 def validate(cu: CurriculumCfg, key: str = "curriculum") -> None:
@@ -41,6 +59,18 @@ def validate(cu: CurriculumCfg, key: str = "curriculum") -> None:
     check_positive(f"{key}.out_of_terrain_margin_m", cu.out_of_terrain_margin_m, allow_zero=True)
     for name in cu.demote_on_fall_only:
         check_choice(f"{key}.demote_on_fall_only", name, sorted(TERRAIN_TYPES), what="terrain type")
+    registry.check_terms(f"{key}.terms", cu.terms, TERMS)
+
+
+class CurriculumManager(TermManager):
+    """Resets the curriculum terms for the episodes that end and logs each term's mean level."""
+
+    def __init__(self, terms_cfg: dict[str, CurriculumTermCfg], env):
+        super().__init__(TERMS, "curriculum.terms")
+        self.terms = [(name, *self.build_term(env, name, c)) for name, c in terms_cfg.items()]
+
+    def log(self, env) -> dict:
+        return {f"Curriculum/{name}": float(func(env, **params).float().mean()) for name, func, params in self.terms}
 
 
 class TerrainCurriculum:

@@ -1,15 +1,52 @@
-"""Event terms: where and how an env restarts (randomization and pushes: randomization.py)."""
+"""Events: where and how an env restarts (randomization and pushes: randomization.py), and the event terms
+a config adds (`task.events`): terms that act on the simulation rather than report on it.
+
+An event term follows every term's protocol (registry.py): a function `f(env, **params)` the manager calls
+once per step, after the physics; or a class built once with (env, **params) whose `reset(env_ids)` runs when
+episodes start (after the robot is placed: a reset-time randomization), whose optional `update(env)` and
+`__call__(env)` run once per step (a push). What a term returns, (N,) bool the envs it acted on, is kept
+in `EventManager.last_step`.
+"""
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Any
 
 import torch
 
 from locomotion import math as lm
 from locomotion.errors import check_positive, check_range
 from locomotion.math import uniform as _uniform
+from locomotion.terms import registry
+from locomotion.terms.manager import TermManager
+
+TERMS: dict = {}  # the package's own events are the reset below and randomization.py; a config names its own
+
+
+@dataclass
+class EventTermCfg:
+    func: str = ""  # empty: the term's name; a TERMS name or a dotted path (terms/registry.py)
+    params: dict[str, Any] = field(default_factory=dict)
+
+
+def validate_terms(terms: dict[str, EventTermCfg], key: str = "task.events") -> None:
+    registry.check_terms(key, terms, TERMS)
+
+
+class EventManager(TermManager):
+    """Calls every event term once per step (after the physics) and resets the class terms' per-episode state."""
+
+    def __init__(self, terms_cfg: dict[str, EventTermCfg], env):
+        super().__init__(TERMS, "task.events")
+        self.terms = [(name, *self.build_term(env, name, c)) for name, c in terms_cfg.items()]
+        self.last_step: dict[str, Any] = {}  # name -> what the term returned this step
+
+    def step(self, env) -> None:
+        self.update(env)
+        for name, func, params in self.terms:
+            self.last_step[name] = func(env, **params)
 
 
 @dataclass

@@ -1,33 +1,42 @@
-"""Observation terms: f(env, **params) -> (N, k) float32, or classes for the stateful ones (histories,
-height scans). Groups concatenate them (see ObservationManager).
-
-Long: every observation term and the manager that assembles the groups, as rewards.py and
-terminations.py hold theirs: a term's name in a YAML file is a name in this one file.
+"""Observation terms of the robot's own state and its command (f(env, **params) -> (N, k) float32, a class
+where a term keeps state), their config, and the one TERMS table a YAML file names them from (with the
+height scans and privileged terms of exteroception.py). Any term's config may ask for its history:
+`history_length: 3` is its last 3 values, newest first (observation_manager.py keeps the ring buffer).
 """
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
 import torch
 
 from locomotion import math as lm
-from locomotion.ground import ground_normal_w
-from locomotion.errors import ConfigError, check_positive
-from locomotion.sensors.height_noise import HeightNoise
-from locomotion.sensors.height_scan import DEFAULT_RINGS, GridScanner, StarScanner
+from locomotion.errors import Bound, ConfigError, check_positive
 from locomotion.terms import registry
-from locomotion.terms.randomization import PARAM_NAMES
+from locomotion.terms.exteroception import (
+    foot_normals,
+    height_scan_base,
+    height_scan_feet,
+    height_scan_feet_noisy,
+    leg_contact,
+    payload_estimate,
+    payload_params,
+    randomized_params,
+)
+
+HISTORY = Bound(0, 50, integer=True)  # RMA's adaptation module reads 0.5-1 s of history (learn/rma.py)
 
 
 @dataclass
 class ObsTermCfg:
-    func: str = ""  # empty: the term's name; a TERMS name or module.path:name (terms/registry.py)
+    func: str = ""  # empty: the term's name; a TERMS name or a dotted path (terms/registry.py)
     scale: float = 1.0
     noise: float = 0.0  # uniform noise amplitude, in the term's unit, applied before scaling
     clip: float | None = None
     params: dict[str, Any] = field(default_factory=dict)
+    history_length: int = 0  # > 0: the term's last history_length values, newest first (seed 004: 3 x 12)
 
 
 @dataclass
@@ -35,16 +44,56 @@ class ObsGroupCfg:
     enable_noise: bool = True
     terms: dict[str, ObsTermCfg] = field(default_factory=dict)
 
+    def __post_init__(self):  # a typed config built from a stored one (a checkpoint's) names the new form
+        upgrade_history_terms(self.terms)
+
+
+# The history classes that preceded `history_length` (configs and checkpoints before #68): their term and
+# their default length. Loading a config translates them (deploy/observations.py reads them in old exports).
+LEGACY_HISTORY = {
+    "joint_pos_rel_history": ("joint_pos_rel", 3),
+    "joint_vel_history": ("joint_vel", 2),
+    "action_history": ("last_action", 2),
+    "base_ang_vel_history": ("base_ang_vel", 3),
+    "projected_gravity_history": ("projected_gravity", 3),
+}
+
+
+def upgrade_history_terms(terms: Mapping[str, Any]) -> None:
+    """In place: each term naming an old history class becomes its term with history_length (its `length`
+    param, else the class's default). terms: name -> a dict, a DictConfig or an ObsTermCfg."""
+    for name, t in terms.items():
+        get = t.get if isinstance(t, Mapping) else lambda k, d=None, t=t: getattr(t, k, d)
+        func = get("func") or name
+        if func not in LEGACY_HISTORY:
+            continue
+        new, default = LEGACY_HISTORY[func]
+        params = dict(get("params") or {})
+        length = params.pop("length", default)
+        for k, v in (("func", new), ("params", params), ("history_length", length)):
+            if isinstance(t, Mapping):
+                t[k] = v  # type: ignore[index]  # a dict or DictConfig entry
+            else:
+                setattr(t, k, v)
+
 
 def group_layout(group) -> list:
-    """What fixes a group's columns: term names, functions, params, scales and clips (not noise)."""
+    """What fixes a group's columns: term names, functions, params, scales, clips and histories (not noise)."""
     from omegaconf import OmegaConf
 
     g = OmegaConf.to_container(group, resolve=True) if OmegaConf.is_config(group) else group
     g = vars(g) if not isinstance(g, dict) else g
-    terms = {n: (t if isinstance(t, dict) else vars(t)) for n, t in g["terms"].items()}
+    terms = {n: dict(t) if isinstance(t, dict) else dict(vars(t)) for n, t in g["terms"].items()}
+    upgrade_history_terms(terms)
     return [
-        (name, t.get("func") or name, t.get("params") or {}, float(t.get("scale", 1.0)), t.get("clip"))
+        (
+            name,
+            t.get("func") or name,
+            t.get("params") or {},
+            float(t.get("scale", 1.0)),
+            t.get("clip"),
+            int(t.get("history_length") or 0),
+        )
         for name, t in terms.items()
     ]
 
@@ -61,7 +110,7 @@ def check_same_layout(key: str, mine, theirs, *, whose: str, allow_added: bool =
         if a != b:
             raise ConfigError(
                 f"{key}.terms.{a[0]}",
-                f"term {i} differs from {whose} observation {b[0]!r} (func, params, scale, clip {b[1:]} vs {a[1:]})",
+                f"term {i} differs from {whose} observation {b[0]!r} (func, params, scale, clip, history {b[1:]} vs {a[1:]})",
             )
     longer, n = ("config", len(a_all)) if len(a_all) > len(b_all) else (whose.removeprefix("the "), len(b_all))
     raise ConfigError(
@@ -78,9 +127,11 @@ def validate(groups: dict[str, ObsGroupCfg], key: str = "task.observations", req
     for group, g in groups.items():
         if not g.terms:
             raise ConfigError(f"{key}.{group}.terms", "is empty")
+        upgrade_history_terms(g.terms)
         registry.check_terms(f"{key}.{group}.terms", g.terms, TERMS)
         for name, term in g.terms.items():
             check_positive(f"{key}.{group}.terms.{name}.noise", term.noise, allow_zero=True)
+            HISTORY.check(f"{key}.{group}.terms.{name}.history_length", term.history_length)
 
 
 def base_lin_vel(env) -> torch.Tensor:
@@ -204,185 +255,9 @@ def foot_air_time(env) -> torch.Tensor:
     return env.air_time.air_time_s
 
 
-class height_scan_feet:  # noqa: N801  (a term's name is its config key)
-    """Star pattern around each foot (4 x 52 for a quadruped), ground minus foot height (m). One instance
-    serves every group that names it with the same params, and scans once per step."""
-
-    def __init__(self, env, rings=None):
-        self.scanner = StarScanner(rings or DEFAULT_RINGS)
-        self._last: tuple[object, torch.Tensor | None] = (None, None)  # (the EnvState scanned, its heights)
-
-    def __call__(self, env) -> torch.Tensor:
-        state, heights = self._last
-        if state is not env.state or heights is None:
-            heights = self.scanner.scan(env.terrain, env.state.foot_pos_w, env.state.base_quat_w)
-            self._last = (env.state, heights)
-        return heights
-
-
-class height_scan_feet_noisy:  # noqa: N801
-    """The star scan through a real elevation map's noise (sensors/height_noise.py): what the student sees.
-    Its per-foot offsets are redrawn when an episode starts."""
-
-    def __init__(
-        self,
-        env,
-        *,
-        rings=None,
-        gaussian_std_m: float = 0.02,
-        foot_offset_std_m: float = 0.03,
-        outlier_prob: float = 0.02,
-        outlier_m: float = 0.3,
-        missing_prob: float = 0.05,
-        fill_m: float = 0.0,
-    ):
-        self.clean = env.obs_manager.instance(height_scan_feet, {} if rings is None else {"rings": rings})
-        self.noise = HeightNoise(
-            env.num_envs,
-            env.info.num_legs,
-            env.gen,
-            gaussian_std_m=gaussian_std_m,
-            foot_offset_std_m=foot_offset_std_m,
-            outlier_prob=outlier_prob,
-            outlier_m=outlier_m,
-            missing_prob=missing_prob,
-            fill_m=fill_m,
-        )
-
-    def __call__(self, env) -> torch.Tensor:
-        return self.noise.apply(self.clean(env))
-
-    def reset(self, ids: torch.Tensor) -> None:
-        self.noise.reset(ids)
-
-
-class height_scan_base:  # noqa: N801
-    """Grid under the base (legged_gym's 17 x 11 over 1.6 x 1.0 m), ground minus base height (m)."""
-
-    def __init__(self, env, *, size_x_m: float = 1.6, size_y_m: float = 1.0, nx: int = 17, ny: int = 11):
-        self.scanner = GridScanner(size_x_m=size_x_m, size_y_m=size_y_m, nx=nx, ny=ny)
-
-    def __call__(self, env) -> torch.Tensor:
-        return self.scanner.scan(env.terrain, env.state.base_pos_w, env.state.base_quat_w)
-
-
-def foot_normals(env) -> torch.Tensor:
-    """Terrain normals under each foot (privileged), (N, 3 L)."""
-    return ground_normal_w(env.terrain, env.state.foot_pos_w[..., :2]).flatten(1)
-
-
-def leg_contact(env) -> torch.Tensor:
-    """Contacts of the robot's penalized bodies, thighs then shanks for Go1 (privileged)."""
-    return env.state.penalized_contact.float()
-
-
-class _History:
-    """The last `length` values of one per-step quantity, newest first (seed 004 Table 4.1: 3 x 12 joint
-    positions, 2 x 12 velocities and actions). An env that starts an episode has a history of its first
-    state; `update` runs once per step, after the resets."""
-
-    MAX_LEN = 50  # RMA's adaptation module reads 0.5-1 s of history (learn/rma.py)
-
-    def __init__(self, env, length: int = 3):
-        if not 1 <= length <= self.MAX_LEN:
-            raise ValueError(f"history length must be in [1, {self.MAX_LEN}], got {length}")
-        self.length = length
-        self.buffer = self.current(env).unsqueeze(1).repeat(1, length, 1)
-
-    def current(self, env) -> torch.Tensor:
-        raise NotImplementedError
-
-    def update(self, env, reset_ids: torch.Tensor) -> None:
-        cur = self.current(env)
-        self.buffer[:] = torch.cat([cur.unsqueeze(1), self.buffer[:, :-1]], dim=1)
-        if len(reset_ids):
-            self.buffer[reset_ids] = cur[reset_ids].unsqueeze(1)
-
-    def fill(self, env, ids: torch.Tensor) -> None:
-        """Envs ids start over: their whole history is their current value; the others' stay as they are."""
-        self.buffer[ids] = self.current(env)[ids].unsqueeze(1)
-
-    def __call__(self, env) -> torch.Tensor:
-        """(N, length * D): steps t, t-1, ..., newest first."""
-        return self.buffer.flatten(1)
-
-
-class joint_pos_rel_history(_History):  # noqa: N801
-    """The last `length` joint-position residuals (seed 004: 3 x 12), newest first."""
-
-    def current(self, env) -> torch.Tensor:
-        return env.state.joint_pos - env.action_term.default
-
-
-class joint_vel_history(_History):  # noqa: N801
-    def __init__(self, env, length: int = 2):
-        super().__init__(env, length)
-
-    def current(self, env) -> torch.Tensor:
-        return env.state.joint_vel
-
-
-class action_history(_History):  # noqa: N801
-    def __init__(self, env, length: int = 2):
-        super().__init__(env, length)
-
-    def current(self, env) -> torch.Tensor:
-        return env.action_term.action
-
-
-class base_ang_vel_history(_History):  # noqa: N801
-    def current(self, env) -> torch.Tensor:
-        return env.state.base_ang_vel_b
-
-
-class projected_gravity_history(_History):  # noqa: N801
-    def current(self, env) -> torch.Tensor:
-        return env.state.projected_gravity_b
-
-
-def randomized_params(env) -> torch.Tensor:
-    """The physical parameters domain randomization drew for each env (privileged), nominal when off."""
-    if env.randomization is None:
-        out = torch.zeros(env.num_envs, len(PARAM_NAMES))
-        out[:, [1, 6, 7]] = 1.0
-        out[:, 0] = float(env.model.geom_friction[:, 0].max())
-        return out
-    return env.randomization.params
-
-
-def payload_params(env) -> torch.Tensor:
-    """The payload on the base (privileged): mass (kg), diagonal inertia (kg m^2), position in the base frame (m)."""
-    if env.randomization is None or env.cfg.randomization.payload_mass_kg is None:
-        return torch.zeros(env.num_envs, 7)
-    return env.randomization.payload
-
-
-class payload_estimate:  # noqa: N801  (a term's name is its config key)
-    """The payload's mass and diagonal inertia as a robot would estimate them (seed 004 section 6.2): each value
-    times (1 + noise_fraction U(-1, 1)), the error drawn once per episode (an estimate is biased, not jittery)."""
-
-    def __init__(self, env, noise_fraction: float = 0.1):
-        if not 0 <= noise_fraction < 1:
-            raise ValueError(f"noise_fraction must be in [0, 1), got {noise_fraction}")
-        self.noise_fraction, self.gen = float(noise_fraction), env.gen
-        self.error = torch.ones(env.num_envs, 4)
-        self.reset(torch.arange(env.num_envs))  # built at the first observation, after the first episodes began
-
-    def __call__(self, env) -> torch.Tensor:
-        return payload_params(env)[:, :4] * self.error
-
-    def reset(self, ids: torch.Tensor) -> None:
-        self.error[ids] = 1 + self.noise_fraction * (2 * torch.rand(len(ids), 4, generator=self.gen) - 1)
-
-
 TERMS = {
     f.__name__: f
     for f in (
-        joint_pos_rel_history,
-        joint_vel_history,
-        action_history,
-        base_ang_vel_history,
-        projected_gravity_history,
         randomized_params,
         payload_params,
         payload_estimate,
@@ -415,109 +290,3 @@ TERMS = {
         foot_air_time,
     )
 }
-
-
-class ObservationManager:
-    """Builds each group as clip(concat_k(term_k) + noise) * scale, float32 and finite.
-
-    Noise amplitudes, clip bounds and scales are per-column vectors, so a group costs one random draw
-    however many terms it has. Class terms are built on the first compute (their shapes need a state),
-    one instance per (term, params) shared by every group that names it, and reset by the manager."""
-
-    def __init__(self, groups_cfg: dict[str, ObsGroupCfg], gen: torch.Generator):
-        self.gen = gen
-        self.groups_cfg = groups_cfg
-        self.groups = {}  # name -> (terms, noise, lo, hi, scale); the vectors are built on first compute
-        self._bias: dict = {}  # name -> [(columns, bias function)]
-        self.instances = {}  # (term, params) -> the class term's one instance
-        self._updating, self._resetting = [], []  # the instances with update / reset, found once at build
-        self.noise_enabled = True
-        # term function name -> () -> (N, k) per-episode sensor bias (the IMU's: DomainRandomization.imu_bias),
-        # added with the noise to the groups that enable noise; set by the env before the first compute
-        self.sensor_bias: dict = {}
-        self._env = None
-
-    def instance(self, func, params: dict):
-        """The shared instance of class term func with params (built on first request)."""
-        key = (func, repr(sorted(params.items())))
-        if key not in self.instances:
-            self.instances[key] = func(self._env, **params)
-        return self.instances[key]
-
-    def _build(self, env) -> None:
-        self._env = env
-        for gname, g in self.groups_cfg.items():
-            terms, noise, lo, hi, scale = [], [], [], [], []
-            for tname, t in g.terms.items():
-                func = registry.resolve(TERMS, t.func or tname, f"task.observations.{gname}.terms.{tname}")
-                params = dict(t.params)
-                if isinstance(func, type):
-                    func, params = self.instance(func, params), {}
-                k = func(env, **params).shape[-1]
-                terms.append((tname, func, params, k))
-                noise += [t.noise if g.enable_noise else 0.0] * k
-                c = float("inf") if t.clip is None else t.clip
-                lo += [-c] * k
-                hi += [c] * k
-                scale += [t.scale] * k
-            vec = lambda x: torch.tensor(x, dtype=torch.float32)
-            self.groups[gname] = (terms, vec(noise), vec(lo), vec(hi), vec(scale))
-            self._bias[gname] = self._bias_slices(g, terms)
-        self._updating = [t for t in self.instances.values() if hasattr(t, "update")]
-        self._resetting = [t for t in self.instances.values() if hasattr(t, "reset")]
-
-    def _bias_slices(self, g, terms) -> list:
-        """(columns, bias function) of the group's terms that carry a sensor bias."""
-        out, i = [], 0
-        for _, func, _, k in terms:
-            name = getattr(func, "__name__", type(func).__name__)
-            if g.enable_noise and name in self.sensor_bias:
-                out.append((slice(i, i + k), self.sensor_bias[name]))
-            i += k
-        return out
-
-    def update(self, env, reset_ids: torch.Tensor) -> None:
-        """Once per step, after the resets and before compute: class terms with state advance (histories)."""
-        if not self.groups:
-            self._build(env)
-        for term in self._updating:
-            term.update(env, reset_ids)
-
-    def fill(self, env, ids: torch.Tensor) -> None:
-        """Envs ids restarted outside a step: their histories start from their current state, nothing else moves."""
-        for term in self._updating:
-            term.fill(env, ids)
-
-    def reset(self, ids: torch.Tensor) -> None:
-        """Per-episode state of the class terms (the height noise's offsets) for envs ids."""
-        for term in self._resetting:
-            term.reset(ids)
-
-    def compute(self, env) -> dict:
-        if not self.groups:
-            self._build(env)
-        out = {}
-        for gname, (terms, noise, lo, hi, scale) in self.groups.items():
-            x = torch.cat([func(env, **params).float() for _, func, params, _ in terms], dim=-1)
-            if self.noise_enabled and bool(noise.any()):
-                x = x + noise * (2 * torch.rand(x.shape, generator=self.gen) - 1)
-            if self.noise_enabled:
-                for cols, bias in self._bias[gname]:
-                    x[:, cols] += bias()
-            x = torch.minimum(torch.maximum(x, lo), hi) * scale
-            out[gname] = torch.nan_to_num(x, nan=0.0, posinf=0.0, neginf=0.0)
-        return out
-
-    def term_slices(self, group: str) -> dict:
-        """name -> slice of the group's columns (for tests, export and replay)."""
-        out, i = {}, 0
-        for name, _, _, k in self.groups[group][0]:
-            out[name] = slice(i, i + k)
-            i += k
-        return out
-
-    def set_height_noise_scale(self, scale: float) -> None:
-        """Every noisy height scan at this scale (the student's noise curriculum; 0: clean heights)."""
-        for term in self.instances.values():
-            if isinstance(term, height_scan_feet_noisy):
-                term.noise.scale = float(scale)

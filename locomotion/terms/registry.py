@@ -1,10 +1,11 @@
-"""How a config names a term: by its registry name (the module's TERMS table) or by a dotted path.
+"""How a config names a term: by its registry name (the kind's TERMS table) or by a dotted path.
 
-    task.rewards.foot_slip: {func: "my_pkg.rewards:foot_slip", weight: -0.1, params: {...}}
+    task.rewards.foot_slip: {func: my_pkg.rewards.foot_slip, weight: -0.1, params: {...}}
 
-A term is a function `f(env, **params) -> Tensor`, or a class `C(env, **params)` whose instances are
-called as `c(env) -> Tensor` and may have `reset(ids)` (per-episode state) and `update(env, reset_ids)`
-(once per step, before the observations are computed). The managers build class terms once and reset them.
+(`my_pkg.rewards:foot_slip` says the same.) A term is a function `f(env, **params) -> Tensor`, or a class
+`C(env, **params)`, built once, whose instance is called as `c(env) -> Tensor` and may have `reset(env_ids)`
+(per-episode state) and `update(env)` (once per step, before the manager computes its terms). Every manager
+(manager.TermManager) resolves, builds, resets and updates terms through this module.
 """
 
 from __future__ import annotations
@@ -19,12 +20,14 @@ from terrains.types import TERRAIN_TYPES
 
 
 def resolve(table: Mapping[str, Callable], func: str, key: str) -> Callable:
-    """The term `func` names: a key of table, or `module.path:attribute` importable from sys.path."""
-    if ":" not in func:
+    """The term `func` names: a key of table, or `module.path.attribute` (or `module.path:attribute`)
+    importable from sys.path."""
+    if ":" not in func and "." not in func:
         if func not in table:
-            raise ConfigError(key, f"unknown term {func!r}; known: {', '.join(sorted(table))} (or module.path:name)")
+            known = ", ".join(sorted(table)) or "none of its own"
+            raise ConfigError(key, f"unknown term {func!r}; known: {known} (or module.path.name)")
         return table[func]
-    module_name, _, attr = func.partition(":")
+    module_name, _, attr = func.partition(":") if ":" in func else func.rpartition(".")
     try:
         module = importlib.import_module(module_name)
     except ImportError as e:
@@ -94,10 +97,3 @@ def check_param(key: str, value: Any, default: Any) -> None:
             PROBABILITY.check(key, value)
         elif name.startswith("sigma"):
             POSITIVE.check(key, value)
-
-
-def build(env, func: Callable, params: Mapping[str, Any]) -> tuple[Callable, dict]:
-    """(callable, params) for one configured term: a class term is instantiated with its params."""
-    if isinstance(func, type):  # inspect.isclass, in a form the type checker narrows
-        return func(env, **params), {}
-    return func, dict(params)

@@ -21,11 +21,12 @@ from locomotion.errors import ConfigError
 from locomotion.ground import ground_height_m
 from locomotion.sensors.odometry import StepDisplacement
 from locomotion.terms import registry
+from locomotion.terms.manager import TermManager
 
 
 @dataclass
 class RewardTermCfg:
-    func: str = ""  # empty: the term's name; a TERMS name or module.path:name (terms/registry.py)
+    func: str = ""  # empty: the term's name; a TERMS name or a dotted path (terms/registry.py)
     weight: float = 0.0
     params: dict[str, Any] = field(default_factory=dict)
 
@@ -321,30 +322,31 @@ TERMS = {
 }
 
 
-class RewardManager:
+class RewardManager(TermManager):
     """sum_k weight_k * term_k * dt, with per-term episode sums for the log."""
 
     def __init__(self, rewards_cfg: dict[str, RewardTermCfg], env, clip_at_zero: bool):
+        super().__init__(TERMS, "task.rewards")
         self.dt = env.step_dt
         self.clip_at_zero = clip_at_zero
         self.terms = []
         for name, t in rewards_cfg.items():
             if t.weight != 0.0:
-                func = registry.resolve(TERMS, t.func or name, f"task.rewards.{name}")
-                call, params = registry.build(env, func, t.params)
-                self.terms.append((name, call, float(t.weight), params, func is termination))
+                call, params = self.build_term(env, name, t)
+                # legged_gym adds the termination penalty after the clip: clipped, a fall would cost nothing
+                # on a step whose other terms are negative anyway
+                self.terms.append((name, call, float(t.weight), params, call is termination))
         self.episode_sums = {name: torch.zeros(env.num_envs) for name, *_ in self.terms}
         self.last_step = {}  # name -> (N,) weighted contribution this step (for logging/replay)
 
     def compute(self, env) -> torch.Tensor:
+        self.update(env)
         total = torch.zeros(env.num_envs)
         after_clip = torch.zeros(env.num_envs)
-        for name, func, weight, params, is_termination in self.terms:
+        for name, func, weight, params, after in self.terms:
             r = torch.nan_to_num(func(env, **params).float()) * weight * self.dt
             self.last_step[name] = r
-            # legged_gym adds the termination penalty after the clip: clipped, a fall would cost nothing
-            # on a step whose other terms are negative anyway
-            if is_termination:
+            if after:
                 after_clip += r
             else:
                 total += r
@@ -355,14 +357,13 @@ class RewardManager:
             self.episode_sums[name] += self.last_step[name]
         return total
 
-    def reset(self, ids: torch.Tensor, episode_length_s: float) -> dict:
-        """Mean episode sum per second of each term over the envs being reset, then zero them."""
+    def reset(self, ids: torch.Tensor, episode_length_s: float | None = None) -> dict:
+        """Mean episode sum per second of each term over the envs being reset (with episode_length_s), then
+        zero them; class terms reset their per-episode state."""
         log = {}
         for name, s in self.episode_sums.items():
-            if len(ids):
+            if len(ids) and episode_length_s is not None:
                 log[f"Episode_Reward/{name}"] = (s[ids].mean() / episode_length_s).item()
             s[ids] = 0.0
-        for _, func, *_ in self.terms:
-            if hasattr(func, "reset"):
-                func.reset(ids)
+        super().reset(ids)
         return log

@@ -12,11 +12,12 @@ import torch
 from locomotion import math as lm
 from locomotion.sensors.odometry import StepDisplacement
 from locomotion.terms import registry
+from locomotion.terms.manager import TermManager
 
 
 @dataclass
 class TerminationTermCfg:
-    func: str = ""  # empty: the term's name; a TERMS name or module.path:name (terms/registry.py)
+    func: str = ""  # empty: the term's name; a TERMS name or a dotted path (terms/registry.py)
     time_out: bool = False  # a time-out: PPO bootstraps instead of treating it as terminal
     params: dict[str, Any] = field(default_factory=dict)
 
@@ -95,20 +96,21 @@ TERMS = {
 }
 
 
-class TerminationManager:
+class TerminationManager(TermManager):
     """Evaluates every termination term once per step; a faulted env ends as a time-out (nothing the
     policy did, nothing to learn from). Keeps this step's hits for the per-term log."""
 
     def __init__(self, terminations_cfg: dict[str, TerminationTermCfg], env):
+        super().__init__(TERMS, "task.terminations")
         self.terms = []
         for name, c in terminations_cfg.items():
-            func = registry.resolve(TERMS, c.func or name, f"task.terminations.{name}")
-            call, params = registry.build(env, func, c.params)
+            call, params = self.build_term(env, name, c)
             self.terms.append((name, call, c.time_out, params))
         self.hits = torch.zeros(len(self.terms), env.num_envs, dtype=torch.bool)
 
     def compute(self, env, fault: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """(terminated, time_outs), each (N,) bool."""
+        self.update(env)
         terminated = torch.zeros(env.num_envs, dtype=torch.bool)
         time_outs = torch.zeros(env.num_envs, dtype=torch.bool)
         hits = []
@@ -121,12 +123,6 @@ class TerminationManager:
                 terminated |= hit
         self.hits = torch.stack(hits) if hits else self.hits
         return terminated & ~fault, time_outs | fault
-
-    def reset(self, ids: torch.Tensor) -> None:
-        """Per-episode state of the class terms (the death wall's gap) for envs ids."""
-        for _, func, *_ in self.terms:
-            if hasattr(func, "reset"):
-                func.reset(ids)
 
     def log(self, ids: torch.Tensor) -> dict:
         """Fraction of the ending episodes (ids) that each term ended."""
