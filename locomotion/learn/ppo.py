@@ -88,7 +88,7 @@ _PPO_NOT_SETTABLE = {"self", "actor", "critic", "storage", "device", "multi_gpu_
 PPO_BOUNDS = {
     "num_learning_epochs": COUNT,
     "num_mini_batches": COUNT,
-    "clip_param": POSITIVE,
+    "clip_param": Bound(0.0, 1.0, lo_open=True),  # a ratio epsilon: past 1 the clip never binds
     "gamma": PROBABILITY,
     "lam": PROBABILITY,
     "value_loss_coef": NON_NEGATIVE,
