@@ -15,8 +15,8 @@ import torch
 
 from locomotion.env import LocomotionEnv
 from locomotion.schemas import make_train_cfg
-from locomotion.learn.ppo import rsl_rl_cfg
-from locomotion.learn.runner import Runner
+from locomotion.learn.ppo.ppo import rsl_rl_cfg
+from locomotion.learn.ppo.runner import Runner
 
 LEVERS = [
     ("default", []),

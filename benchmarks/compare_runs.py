@@ -12,7 +12,7 @@ import math
 import sys
 from pathlib import Path
 
-from locomotion.learn.plots import compare_runs_main, read_metrics
+from locomotion.learn.io.plots import compare_runs_main, read_metrics
 
 
 def row(label: str, run: Path) -> str:

@@ -12,7 +12,7 @@ import json
 import sys
 from pathlib import Path
 
-from locomotion.learn.plots import compare_runs_main, read_metrics
+from locomotion.learn.io.plots import compare_runs_main, read_metrics
 
 PANELS = [
     ("Metrics/lin_vel_error_m_s", "error to the bit's velocity (m/s)"),

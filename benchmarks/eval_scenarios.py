@@ -14,7 +14,7 @@ from pathlib import Path
 import torch
 
 from locomotion.eval import scenarios
-from locomotion.learn.policy import load_checkpoint
+from locomotion.learn.io.policy import load_checkpoint
 from locomotion.eval.config import EvaluateCfg
 from omegaconf import OmegaConf
 

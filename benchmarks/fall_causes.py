@@ -18,7 +18,7 @@ import torch
 from locomotion import math as lm
 from locomotion.eval import scenarios
 from locomotion.eval.rollout import FALL
-from locomotion.learn.policy import load_checkpoint
+from locomotion.learn.io.policy import load_checkpoint
 
 
 def main():

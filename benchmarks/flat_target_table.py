@@ -13,7 +13,7 @@ import math
 import sys
 from pathlib import Path
 
-from locomotion.learn.plots import read_metrics
+from locomotion.learn.io.plots import read_metrics
 
 LIN_MAX_M_S, YAW_MAX_RAD_S, FALLS_MAX, AIR_RANGE = 0.10, 0.15, 0.01, (0.2, 0.8)
 

@@ -10,7 +10,7 @@ import math
 import sys
 from pathlib import Path
 
-from locomotion.learn.plots import compare_runs_main, read_metrics
+from locomotion.learn.io.plots import compare_runs_main, read_metrics
 
 PANELS = [
     ("mean_return", "mean return"),

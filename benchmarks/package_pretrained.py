@@ -19,7 +19,7 @@ from pathlib import Path
 import torch
 
 from locomotion.eval import evaluate_checkpoint
-from locomotion.learn import checkpoints
+from locomotion.learn.io import checkpoints
 from locomotion.apps.export_policy import export_checkpoint
 from locomotion.pretrained import PRETRAINED_DIR
 

@@ -5,7 +5,7 @@ heights RMSE (m), and the student's episode length.
 """
 import sys
 
-from locomotion.learn.plots import plot_runs
+from locomotion.learn.io.plots import plot_runs
 
 PANELS = [("behavior", "action loss (MSE to the teacher)"), ("privileged", "privileged reconstruction (MSE)"),
           ("heights_rmse_m", "heights reconstruction RMSE (m)"), ("mean_episode_length", "episode length")]

@@ -8,7 +8,7 @@ Each stage counts up to the iteration whose checkpoint the next stage started fr
 import sys
 from pathlib import Path
 
-from locomotion.learn.plots import read_metrics
+from locomotion.learn.io.plots import read_metrics
 
 
 def main(argv):

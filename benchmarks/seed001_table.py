@@ -12,7 +12,7 @@ import json
 import sys
 from pathlib import Path
 
-from locomotion.learn.plots import read_metrics
+from locomotion.learn.io.plots import read_metrics
 
 COLUMNS = [  # (key in the JSON, header, format, scale)
     ("fall_rate", "falls %", "{:.0f}", 100.0),

@@ -8,9 +8,9 @@ import sys
 import torch
 
 from locomotion.env import LocomotionEnv
-from locomotion.learn import symmetry
-from locomotion.learn.policy import load_checkpoint
-from locomotion.learn.runs import resolve_checkpoint
+from locomotion.learn.ppo import symmetry
+from locomotion.learn.io.policy import load_checkpoint
+from locomotion.learn.io.runs import resolve_checkpoint
 
 
 def equivariance_error(checkpoint: str, num_envs: int = 256, steps: int = 50) -> float:

@@ -16,13 +16,13 @@ from pathlib import Path
 
 from omegaconf import DictConfig
 
-from locomotion.learn.runs import expand_checkpoint_overrides, new_run_dir, resolve_checkpoint
+from locomotion.learn.io.runs import expand_checkpoint_overrides, new_run_dir, resolve_checkpoint
 from locomotion.schemas import compose as _compose
 
 _VALIDATORS = {
-    "train": "locomotion.learn.ppo:validate_train",
-    "distill": "locomotion.learn.distill:validate_distill",
-    "adapt": "locomotion.learn.adapt:validate_adapt",
+    "train": "locomotion.learn.ppo.ppo:validate_train",
+    "distill": "locomotion.learn.distill.distill:validate_distill",
+    "adapt": "locomotion.learn.distill.adapt:validate_adapt",
     "evaluate": "locomotion.eval.config:validate_evaluate",
     "replay": "locomotion.eval.replay:validate_replay",
     "terrain_export": "locomotion.terrain_export:validate",
@@ -43,7 +43,7 @@ def compose(app: str = "train", overrides: list[str] | tuple[str, ...] = ()) -> 
 
 def train(overrides: list[str] | tuple[str, ...] | DictConfig = (), *, run_dir: str | Path | None = None) -> Path:
     """A PPO training run (`train <overrides>`, or a config from `compose`); returns its run dir."""
-    from locomotion.learn.ppo import train as train_ppo
+    from locomotion.learn.ppo.ppo import train as train_ppo
 
     cfg = overrides if isinstance(overrides, DictConfig) else compose("train", overrides)
     return train_ppo(cfg, Path(run_dir) if run_dir else new_run_dir("train"))
@@ -51,7 +51,7 @@ def train(overrides: list[str] | tuple[str, ...] | DictConfig = (), *, run_dir: 
 
 def distill(overrides: list[str] | tuple[str, ...] | DictConfig = (), *, run_dir: str | Path | None = None) -> Path:
     """A DAgger student (`distill teacher=... <overrides>`); returns its run dir."""
-    from locomotion.learn.distill import distill as distill_student
+    from locomotion.learn.distill.distill import distill as distill_student
 
     cfg = overrides if isinstance(overrides, DictConfig) else compose("distill", overrides)
     path = Path(run_dir) if run_dir else new_run_dir("distill")
@@ -61,7 +61,7 @@ def distill(overrides: list[str] | tuple[str, ...] | DictConfig = (), *, run_dir
 
 def adapt(overrides: list[str] | tuple[str, ...] | DictConfig = (), *, run_dir: str | Path | None = None) -> Path:
     """RMA's phase 2 (`adapt teacher=<phase-1 checkpoint> <overrides>`); returns its run dir."""
-    from locomotion.learn.adapt import adapt as adapt_module
+    from locomotion.learn.distill.adapt import adapt as adapt_module
 
     cfg = overrides if isinstance(overrides, DictConfig) else compose("adapt", overrides)
     path = Path(run_dir) if run_dir else new_run_dir("adapt")
@@ -85,6 +85,6 @@ def evaluate(checkpoint: str | Path, **settings) -> dict:
 
 def load_policy(checkpoint: str | Path):
     """(policy, training config) of a checkpoint, run dir, run name or "latest"; policy(obs) -> actions."""
-    from locomotion.learn.policy import load_checkpoint
+    from locomotion.learn.io.policy import load_checkpoint
 
     return load_checkpoint(resolve_checkpoint(str(checkpoint)))

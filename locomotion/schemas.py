@@ -15,9 +15,9 @@ from omegaconf import OmegaConf
 
 from locomotion.envcfg import CONF_DIR, TERM_KEY
 from locomotion.eval.config import EvaluateCfg
-from locomotion.learn.adapt import AdaptCfg
-from locomotion.learn.distill import DistillCfg
-from locomotion.learn.ppo import TrainCfg
+from locomotion.learn.distill.adapt import AdaptCfg
+from locomotion.learn.distill.distill import DistillCfg
+from locomotion.learn.ppo.ppo import TrainCfg
 from locomotion.eval.replay import ReplayCfg
 from locomotion.terrain_export import TerrainExportCfg
 

@@ -44,7 +44,7 @@ def needs_rendering():
 def tiny_run(tmp_path_factory):
     """One tiny default training (flat Go1, 1 iteration of 8 envs x 4 steps, exported) shared by every test that
     needs a checkpoint of the default task: <run>/model_0.pt and <run>/exported/policy.{pt,onnx}."""
-    from locomotion.learn.ppo import train
+    from locomotion.learn.ppo.ppo import train
     from locomotion.schemas import make_train_cfg
     run = tmp_path_factory.mktemp("tiny") / "run"
     cfg = make_train_cfg(["num_envs=8", "algo.num_steps_per_env=4", "max_iterations=1", "max_time_min=null",

@@ -22,7 +22,7 @@ def _write_run(run, n=5):
 
 
 def test_read_metrics_returns_columns_with_gaps_as_nan(tmp_path):
-    from locomotion.learn.plots import read_metrics
+    from locomotion.learn.io.plots import read_metrics
     _write_run(tmp_path / "run")
     cols = read_metrics(tmp_path / "run")
     assert cols["mean_return"] == [0.0, 1.5, 3.0, 4.5, 6.0]
@@ -30,7 +30,7 @@ def test_read_metrics_returns_columns_with_gaps_as_nan(tmp_path):
 
 
 def test_plot_run_writes_both_figures_and_refuses_a_dir_without_metrics(tmp_path, capsys):
-    from locomotion.learn.plots import main
+    from locomotion.learn.io.plots import main
     _write_run(tmp_path / "run")
     assert main([str(tmp_path / "run")]) == 0
     for name in ("curves.png", "reward_terms.png"):
@@ -56,7 +56,7 @@ def test_every_app_logs_to_its_run_dir_and_verbose_0_keeps_only_warnings(tmp_pat
         assert p.returncode == 0, p.stderr[-2000:]
         out[v] = p.stdout
     log = (runs[1] / "train.log").read_text()
-    assert "it 2/2 |" in log and "[INFO][locomotion.learn.runner]" in log  # Hydra's job log, time and level
+    assert "it 2/2 |" in log and "[INFO][locomotion.learn.ppo.runner]" in log  # Hydra's job log, time and level
     assert "it 2/2 |" in out[1] and "it 1/2 |" not in out[0] and "training wall time" not in out[0]
     assert (runs[0] / "model_1.pt").is_file()  # quiet, not idle
     # the run ends with one line saying whether the policy walks, and its JSON

@@ -56,7 +56,7 @@ BAD_OVERRIDES = [
 def _prechecked(overrides, tmp_path):
     """The CLI's own precheck, in-process: (exit code, stderr lines)."""
     from locomotion.apps._cli import precheck
-    from locomotion.learn.ppo import validate_train
+    from locomotion.learn.ppo.ppo import validate_train
     from locomotion.schemas import expand_term_overrides, register_schemas
     register_schemas()
     with pytest.raises(SystemExit) as e:

@@ -10,8 +10,8 @@ import pytest
 import torch
 
 from locomotion.errors import ConfigError, RunError
-from locomotion.learn import checkpoints
-from locomotion.learn.ppo import train, validate_train
+from locomotion.learn.io import checkpoints
+from locomotion.learn.ppo.ppo import train, validate_train
 from locomotion.schemas import make_train_cfg
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -97,7 +97,7 @@ def test_a_full_disk_stops_the_run_with_the_last_checkpoint_intact_and_resumable
 
 
 def _hold_lock(run: Path) -> subprocess.Popen:
-    code = ("import sys, time; from pathlib import Path; from locomotion.learn.checkpoints import run_dir_lock\n"
+    code = ("import sys, time; from pathlib import Path; from locomotion.learn.io.checkpoints import run_dir_lock\n"
             "with run_dir_lock(Path(sys.argv[1])):\n    print('held', flush=True); time.sleep(120)")
     p = subprocess.Popen([sys.executable, "-c", code, str(run)], cwd=ROOT, stdout=subprocess.PIPE, text=True)
     assert p.stdout is not None and p.stdout.readline().strip() == "held"

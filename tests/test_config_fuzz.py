@@ -39,8 +39,8 @@ from locomotion.envcfg import to_plain_dict, to_typed
 from locomotion.errors import ConfigError
 from locomotion.eval.config import validate_evaluate
 from locomotion.eval.replay import validate_replay
-from locomotion.learn.distill import validate_distill
-from locomotion.learn.ppo import validate_train
+from locomotion.learn.distill.distill import validate_distill
+from locomotion.learn.ppo.ppo import validate_train
 from locomotion.schemas import compose, expand_term_overrides, register_schemas
 from locomotion.terrain_export import validate as validate_terrain_export
 

@@ -42,7 +42,7 @@ def test_the_export_metadata_describes_the_policy_and_onnx_agrees_with_torch(tin
     assert meta["policy"] == {"kind": "mlp", "inputs": ["obs"], "outputs": ["actions"], "state": []}
     assert len(meta["config_sha256"]) == 64
 
-    from locomotion.learn.policy import load_checkpoint
+    from locomotion.learn.io.policy import load_checkpoint
 
     policy, _ = load_checkpoint(tiny_run / "model_0.pt")
     obs = torch.randn(5, 48)  # a dynamic batch
@@ -58,7 +58,7 @@ def test_a_gru_policy_exports_its_state_as_inputs_and_outputs(tmp_path):
     from rsl_rl.models import RNNModel
     from tensordict import TensorDict
 
-    from locomotion.learn.export import export_policy
+    from locomotion.learn.io.export import export_policy
 
     obs = TensorDict({"policy": torch.zeros(3, 7)}, batch_size=[3])
     model = RNNModel(obs, {"actor": ["policy"]}, "actor", 4, hidden_dims=[16], rnn_type="gru", rnn_hidden_dim=8)
@@ -119,7 +119,7 @@ def test_the_runner_builds_goal_and_direction_observations_as_the_env(task):
     import mujoco
 
     from locomotion.deploy.runner import Sim2Sim
-    from locomotion.learn.export import policy_metadata
+    from locomotion.learn.io.export import policy_metadata
 
     env = _flat_env(2, task)
     g = torch.Generator().manual_seed(3)
@@ -146,7 +146,7 @@ def test_the_runner_builds_goal_and_direction_observations_as_the_env(task):
 def test_the_runners_physics_is_the_envs_for_the_same_targets():
     """Plain MjData with the runner's actuators and the env's batch, same start and joint targets: same motion."""
     from locomotion.deploy.runner import Sim2Sim
-    from locomotion.learn.export import policy_metadata
+    from locomotion.learn.io.export import policy_metadata
 
     env = _flat_env(1)
     meta = policy_metadata(env, {})
@@ -361,10 +361,10 @@ def test_a_shipped_policy_is_found_by_name_for_every_command(tiny_run, tmp_path,
     import shutil
 
     from locomotion import pretrained
-    from locomotion.learn import checkpoints
+    from locomotion.learn.io import checkpoints
     from locomotion.apps.export_policy import export_checkpoint
-    from locomotion.learn.policy import load_checkpoint
-    from locomotion.learn.runs import expand_checkpoint_overrides
+    from locomotion.learn.io.policy import load_checkpoint
+    from locomotion.learn.io.runs import expand_checkpoint_overrides
 
     monkeypatch.setattr(pretrained, "PRETRAINED_DIR", tmp_path)
     d = tmp_path / "tiny_flat"
@@ -418,7 +418,7 @@ def test_play_draws_a_goal_policys_goal_where_g_puts_it_and_streams_it_to_rerun(
     from locomotion.deploy.live import _draw_goal
     from locomotion.deploy.play import PlayCfg, Player
     from locomotion.deploy.rerun_geoms import RobotStream
-    from locomotion.learn.export import policy_metadata
+    from locomotion.learn.io.export import policy_metadata
 
     import mujoco
 

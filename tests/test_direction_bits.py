@@ -163,8 +163,8 @@ def test_the_death_wall_is_drawn_behind_the_robot_across_its_direction_and_close
     from rerun.chunk import RrdReader
 
     from locomotion.env import LocomotionEnv
-    from locomotion.learn.markers import task_boxes
-    from locomotion.learn.replay import RerunRecorder
+    from locomotion.learn.io.markers import task_boxes
+    from locomotion.learn.io.replay import RerunRecorder
     from locomotion.schemas import make_train_cfg
 
     env = LocomotionEnv(make_train_cfg(["+experiment=hexapod_seed003", "num_envs=2", "sim.num_threads=1"]))

@@ -60,7 +60,7 @@ def test_outliers_and_missing_samples_occur_at_their_rates():
 
 @pytest.mark.parametrize("native", [True, False])
 def test_the_student_update_is_bf16_where_the_cpu_runs_it_natively_unless_set(monkeypatch, native):
-    from locomotion.learn import distill
+    from locomotion.learn.distill import distill
     monkeypatch.setattr(distill, "native_bf16", lambda device: native)
     assert distill.bf16_update(distill.DistillAlgoCfg()) is native  # the default: null
     assert distill.bf16_update(distill.DistillAlgoCfg(use_mixed_precision=False)) is False
@@ -87,7 +87,7 @@ def _distill(run_dir, teacher, *extra, timeout=300):
 
 def test_a_teacher_group_that_differs_from_the_teachers_inputs_is_refused(teacher, tmp_path):
     from locomotion.errors import ConfigError
-    from locomotion.learn.distill import validate_distill
+    from locomotion.learn.distill.distill import validate_distill
     from locomotion.schemas import make_train_cfg
     cfg = make_train_cfg([f"teacher={teacher}"], config_name="distill")
     validate_distill(cfg)  # the shipped config matches the shipped teacher
@@ -152,7 +152,7 @@ def test_distill_trains_resumes_evaluates_and_exports_a_recurrent_student(teache
     assert row["success_rate"] in (0.0, 0.5, 1.0) and row["success_rate"] + row["fall_rate"] <= 1.0
     assert math.isnan(row["time_to_goal_s"]) or row["time_to_goal_s"] <= 1.0  # within the limit or not at all
 
-    from locomotion.learn.policy import load_policy, run_config
+    from locomotion.learn.io.policy import load_policy, run_config
 
     # evaluation keeps the student's height noise on unless height_noise_scale says otherwise
     from locomotion.eval import scenarios

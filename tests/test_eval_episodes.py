@@ -43,7 +43,7 @@ def test_a_termination_ends_the_episode_as_a_fall_at_its_step():
 
 
 def test_a_stochastic_policy_samples_its_actions_and_a_deterministic_one_does_not(tiny_run):
-    from locomotion.learn.policy import load_checkpoint, probe_env
+    from locomotion.learn.io.policy import load_checkpoint, probe_env
 
     _, env = probe_env(tiny_run / "model_0.pt")
     obs = env.get_observations()

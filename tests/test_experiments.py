@@ -6,7 +6,7 @@ from omegaconf import OmegaConf
 
 from locomotion.envcfg import CONF_DIR, to_typed
 from locomotion.errors import ConfigError
-from locomotion.learn.ppo import validate_train
+from locomotion.learn.ppo.ppo import validate_train
 from locomotion.schemas import make_train_cfg
 
 EXPERIMENTS = sorted(p.stem for p in (CONF_DIR / "experiment").glob("*.yaml"))

@@ -9,8 +9,8 @@ from locomotion.envcfg import make_env_cfg
 def test_rsl_rl_runner_runs_2_iterations(tmp_path):
     from locomotion.env import LocomotionEnv
     from locomotion.schemas import make_train_cfg
-    from locomotion.learn.ppo import rsl_rl_cfg
-    from locomotion.learn.runner import Runner
+    from locomotion.learn.ppo.ppo import rsl_rl_cfg
+    from locomotion.learn.ppo.runner import Runner
     cfg = make_train_cfg(["num_envs=16", "sim.num_threads=1", "algo.num_steps_per_env=8"])
     env = LocomotionEnv(cfg)
     runner = Runner(env, rsl_rl_cfg(cfg), log_dir=str(tmp_path))

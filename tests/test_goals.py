@@ -108,7 +108,7 @@ def test_the_goal_scenario_reports_success_path_pitch_and_air_time_and_refuses_a
     from locomotion.errors import ConfigError
     from locomotion.eval import evaluate_checkpoint
     from locomotion.eval.config import EvaluateCfg, validate_evaluate
-    from locomotion.learn.ppo import train
+    from locomotion.learn.ppo.ppo import train
     from locomotion.schemas import make_train_cfg
     from omegaconf import OmegaConf
 
@@ -129,7 +129,7 @@ def test_the_goal_scenario_reports_success_path_pitch_and_air_time_and_refuses_a
 def test_the_goal_is_drawn_as_a_red_box_in_replays_and_videos(tmp_path, needs_rendering):
     from rerun.chunk import RrdReader
 
-    from locomotion.learn.replay import RerunRecorder, VideoRecorder
+    from locomotion.learn.io.replay import RerunRecorder, VideoRecorder
 
     env, goal = _env(n=1)
     env.step(torch.zeros(1, 12))

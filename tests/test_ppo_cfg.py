@@ -3,7 +3,7 @@
 import pytest
 
 from locomotion.errors import ConfigError
-from locomotion.learn.ppo import mixed_precision, rsl_rl_cfg, validate_train
+from locomotion.learn.ppo.ppo import mixed_precision, rsl_rl_cfg, validate_train
 from locomotion.schemas import make_train_cfg
 
 
@@ -13,7 +13,7 @@ def test_use_mixed_precision_true_false_or_auto(value, device, want):
 
 
 def test_auto_follows_the_cpus_native_bf16(monkeypatch):
-    import locomotion.learn.ppo as ppo
+    import locomotion.learn.ppo.ppo as ppo
     for native in (True, False):
         monkeypatch.setattr(ppo, "native_bf16", lambda device, native=native: native)
         from locomotion.envcfg import to_typed
@@ -33,7 +33,7 @@ def test_ppo_settings_are_rsl_rls_own_keywords():
 
     from rsl_rl.algorithms import PPO
 
-    from locomotion.learn.ppo import ppo_keys
+    from locomotion.learn.ppo.ppo import ppo_keys
     signature = set(inspect.signature(PPO.__init__).parameters)
     assert {"gamma", "rnd_cfg", "symmetry_cfg"} <= set(ppo_keys()) <= signature
     assert not {"actor", "critic", "storage", "device"} & set(ppo_keys())

@@ -28,7 +28,7 @@ class _Recording:
 
 @pytest.fixture
 def train_cfg(tiny_run):
-    from locomotion.learn.policy import run_config
+    from locomotion.learn.io.policy import run_config
     cfg = run_config(tiny_run / "model_0.pt")
     cfg.num_envs, cfg.sim.num_threads = 2, 1
     return cfg
@@ -39,7 +39,7 @@ def student_and_cfg(train_cfg):
     """A tiny GRU belief student (the class a distilled checkpoint's inference policy is), untrained, and the
     training config of the env it acts in."""
     from locomotion.env import LocomotionEnv
-    from locomotion.learn.student import BeliefStudent
+    from locomotion.learn.distill.student import BeliefStudent
     torch.manual_seed(0)
     env = LocomotionEnv(train_cfg)
     return BeliefStudent(env.get_observations(), {"student": ["policy"]}, "student", env.num_actions,
@@ -54,7 +54,7 @@ def _end_env0_at_step_k(env):
 
 def _replay_rollout(train_cfg, policy, monkeypatch):
     from locomotion.env import LocomotionEnv
-    from locomotion.learn.replay import rollout
+    from locomotion.learn.io.replay import rollout
     env = _end_env0_at_step_k(LocomotionEnv(train_cfg))
     rollout(env, policy, STEPS * env.step_dt, recorders=[])
     return env
@@ -99,5 +99,5 @@ def test_an_env_that_ended_starts_with_a_zero_hidden_state_and_the_others_keep_t
 
 
 def test_a_policy_without_memory_is_left_alone():
-    from locomotion.learn.replay import reset_done_envs
+    from locomotion.learn.io.replay import reset_done_envs
     reset_done_envs(lambda obs: obs, torch.tensor([True, False]))  # no reset(): nothing to clear, no error

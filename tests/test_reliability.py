@@ -13,8 +13,8 @@ from locomotion.schemas import make_train_cfg
 
 
 def _tiny_train(tmp_path, name, overrides, inject=None, iterations=3):
-    from locomotion.learn.ppo import rsl_rl_cfg
-    from locomotion.learn.runner import Runner
+    from locomotion.learn.ppo.ppo import rsl_rl_cfg
+    from locomotion.learn.ppo.runner import Runner
     cfg = make_train_cfg(["num_envs=16", "algo.num_steps_per_env=8", "torch_threads=1", *overrides])
     torch.manual_seed(cfg.seed)
     env = LocomotionEnv(cfg)

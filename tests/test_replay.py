@@ -17,7 +17,7 @@ def checkpoint(tiny_run):
 
 
 def _env_and_policy(checkpoint, k):
-    from locomotion.learn.policy import load_policy, run_config
+    from locomotion.learn.io.policy import load_policy, run_config
     from locomotion.env import LocomotionEnv
     cfg = run_config(checkpoint)
     cfg.num_envs, cfg.sim.num_threads = k, 1
@@ -27,7 +27,7 @@ def _env_and_policy(checkpoint, k):
 
 def test_rrd_has_the_scene_and_the_simulators_base_position(checkpoint, tmp_path):
     from rerun.chunk import RrdReader
-    from locomotion.learn.replay import RerunRecorder, rollout
+    from locomotion.learn.io.replay import RerunRecorder, rollout
     env, policy = _env_and_policy(checkpoint, 2)
     rec = RerunRecorder(env, tmp_path / "replay.rrd", num_envs=2)
     steps = rollout(env, policy, 0.5, recorders=[rec])
@@ -83,7 +83,7 @@ def _scalar_series(path):
 
 
 def test_scalars_sent_as_columns_hold_one_value_per_step_equal_to_the_envs(checkpoint, tmp_path, monkeypatch):
-    from locomotion.learn import replay
+    from locomotion.learn.io import replay
     monkeypatch.setattr(replay, "SCALAR_CHUNK_STEPS", 10)  # 25 steps: two full chunks and the rest at close
     env, policy = _env_and_policy(checkpoint, 2)
     probe = _Probe(env)
@@ -107,7 +107,7 @@ def test_scalars_sent_as_columns_hold_one_value_per_step_equal_to_the_envs(check
 
 def test_the_recording_carries_the_blueprint_of_its_views(checkpoint, tmp_path):
     from rerun.chunk import RrdReader
-    from locomotion.learn.replay import RerunRecorder, rollout
+    from locomotion.learn.io.replay import RerunRecorder, rollout
     env, policy = _env_and_policy(checkpoint, 2)
     rollout(env, policy, 0.1, recorders=[RerunRecorder(env, tmp_path / "r.rrd", num_envs=2)])
     reader = RrdReader(tmp_path / "r.rrd")
@@ -133,7 +133,7 @@ def test_the_recording_carries_the_blueprint_of_its_views(checkpoint, tmp_path):
 
 def test_headless_mp4_has_the_expected_frames_and_size(checkpoint, tmp_path, needs_rendering):
     import imageio.v3 as iio
-    from locomotion.learn.replay import VideoRecorder, rollout
+    from locomotion.learn.io.replay import VideoRecorder, rollout
     env, policy = _env_and_policy(checkpoint, 1)
     video = VideoRecorder(env, tmp_path / "r.mp4", width=320, height=240)
     rollout(env, policy, 0.4, recorders=[video])

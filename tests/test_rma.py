@@ -14,7 +14,7 @@ TINY = ["num_envs=8", "max_time_min=null", "torch_threads=1"]
 
 @pytest.fixture(scope="module")
 def phase1(tmp_path_factory):
-    from locomotion.learn.ppo import train
+    from locomotion.learn.ppo.ppo import train
     from locomotion.schemas import make_train_cfg
 
     run = tmp_path_factory.mktemp("rma") / "phase1"
@@ -35,7 +35,7 @@ def _adapt_cfg(teacher, *extra):
 
 @pytest.fixture(scope="module")
 def phase2(phase1, tmp_path_factory):
-    from locomotion.learn.adapt import adapt, validate_adapt
+    from locomotion.learn.distill.adapt import adapt, validate_adapt
 
     cfg = _adapt_cfg(phase1, "adaptation.every_k_steps=3", "save_interval=3")
     validate_adapt(cfg)
@@ -46,7 +46,7 @@ def phase2(phase1, tmp_path_factory):
 
 
 def test_the_phase1_actor_acts_on_the_encoding_of_the_env_parameters(phase1):
-    from locomotion.learn.policy import load_checkpoint
+    from locomotion.learn.io.policy import load_checkpoint
 
     policy, _ = load_checkpoint(phase1)
     obs = TensorDict({"policy": torch.randn(4, policy.obs_dim), "env_params": torch.rand(4, 8) * 2}, batch_size=[4])
@@ -71,7 +71,7 @@ def test_phase2_fits_phi_to_z_and_leaves_the_policy_as_phase1_trained_it(phase1,
 
 
 def test_phi_runs_every_k_steps_and_at_the_first_step_of_an_episode():
-    from locomotion.learn.rma import AdaptedActor
+    from locomotion.learn.distill.rma import AdaptedActor
 
     obs = TensorDict({"policy": torch.randn(3, 5), "adaptation": torch.randn(3, 7)}, batch_size=[3])
     groups = {"student": ["policy", "adaptation"]}
@@ -90,7 +90,7 @@ def test_phi_runs_every_k_steps_and_at_the_first_step_of_an_episode():
 
 def test_the_rma_export_and_the_deploy_runner_act_as_the_checkpoint_over_steps(phase2):
     from locomotion.deploy.policy import OnnxPolicy
-    from locomotion.learn.policy import load_checkpoint
+    from locomotion.learn.io.policy import load_checkpoint
 
     policy, _ = load_checkpoint(phase2 / "model_5.pt")
     policy.reset()
@@ -116,8 +116,8 @@ def test_the_rma_export_and_the_deploy_runner_act_as_the_checkpoint_over_steps(p
 
 def test_rma_settings_are_refused_in_one_line(phase1, tiny_run):
     from locomotion.errors import ConfigError
-    from locomotion.learn.adapt import validate_adapt
-    from locomotion.learn.ppo import validate_train
+    from locomotion.learn.distill.adapt import validate_adapt
+    from locomotion.learn.ppo.ppo import validate_train
     from locomotion.schemas import make_train_cfg
 
     with pytest.raises(ConfigError, match=r"^teacher: .* without algo\.env_encoder"):
@@ -136,7 +136,7 @@ def test_the_dynamics_scenario_holds_one_parameter_per_row_and_refuses_bad_rows(
     from locomotion.eval.config import parse_dynamics_row as parse_row
     from locomotion.eval.dynamics import row_randomization
     from locomotion.eval.envs import eval_env
-    from locomotion.learn.policy import run_config
+    from locomotion.learn.io.policy import run_config
     from locomotion.terms.observations import randomized_params
 
     env = eval_env(
@@ -159,9 +159,9 @@ def test_the_dynamics_scenario_holds_one_parameter_per_row_and_refuses_bad_rows(
 
 
 def test_a_blind_dagger_student_learns_from_the_phase1_teacher_through_its_encoder(phase1, tmp_path):
-    from locomotion.learn.distill import build, distill, validate_distill
-    from locomotion.learn.policy import load_checkpoint
-    from locomotion.learn.ppo import checkpoint_train_cfg
+    from locomotion.learn.distill.distill import build, distill, validate_distill
+    from locomotion.learn.io.policy import load_checkpoint
+    from locomotion.learn.ppo.ppo import checkpoint_train_cfg
     from locomotion.envcfg import to_typed
     from locomotion.errors import ConfigError
     from locomotion.schemas import compose

@@ -5,7 +5,7 @@ import pytest
 
 from locomotion.apps.runs import main as runs_main
 from locomotion.errors import ConfigError
-from locomotion.learn.runs import expand_checkpoint_overrides, resolve_checkpoint
+from locomotion.learn.io.runs import expand_checkpoint_overrides, resolve_checkpoint
 
 
 def _run(root, rel, iterations, mtime, teacher=None, task="velocity"):

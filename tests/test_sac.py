@@ -7,10 +7,10 @@ import pytest
 import torch
 
 from locomotion.errors import ConfigError
-from locomotion.learn import sac
-from locomotion.learn.sac_checkpoints import BUFFER_FILE
-from locomotion.learn.ppo import validate_train
-from locomotion.learn.sac_policy import ActionMap
+from locomotion.learn.sac import sac
+from locomotion.learn.sac.sac_checkpoints import BUFFER_FILE
+from locomotion.learn.ppo.ppo import validate_train
+from locomotion.learn.sac.sac_policy import ActionMap
 from locomotion.schemas import make_train_cfg
 
 TINY = ["quick_check=false", "algo=sac", "num_envs=8", "algo.num_steps_per_env=4", "max_time_min=null", "sim.num_threads=1",
@@ -53,7 +53,7 @@ def test_sac_preset_penalizes_falls_and_maps_tanh_onto_the_default_pose():
 def test_adapter_hands_sb3_the_true_last_observation_and_time_out_flags():
     from locomotion.env import LocomotionEnv
     from locomotion.envcfg import to_typed
-    from locomotion.learn.sb3_vec_env import Sb3VecEnv
+    from locomotion.learn.sac.sb3_vec_env import Sb3VecEnv
 
     env = LocomotionEnv(to_typed(make_train_cfg([*TINY, "task.episode_length_s=0.5"])))
     venv = Sb3VecEnv(env, sac.make_policy(env, env.cfg.algo).action_map)
@@ -98,7 +98,7 @@ def test_a_sac_run_writes_checkpoints_buffer_metrics_and_export(sac_run):
 
 def test_the_checkpoint_policy_is_the_sac_actor_at_its_mean(sac_run):
     """evaluate/export's plain-torch policy gives what SB3's own deterministic predict gives."""
-    from locomotion.learn.policy import load_policy, run_config
+    from locomotion.learn.io.policy import load_policy, run_config
 
     cfg = make_train_cfg([*TINY, "max_iterations=3", f"resume={sac_run / 'model_2.pt'}"])
     progress = sac.build(cfg, sac_run.parent / "probe")
@@ -141,7 +141,7 @@ def test_export_policy_and_evaluate_take_a_sac_checkpoint(sac_run, tmp_path):
     import onnxruntime as ort
 
     from locomotion.apps.export_policy import export_checkpoint
-    from locomotion.learn.policy import load_checkpoint
+    from locomotion.learn.io.policy import load_checkpoint
 
     paths = export_checkpoint(sac_run / "model_2.pt", tmp_path)
     meta = json.loads(open(paths["json"]).read())

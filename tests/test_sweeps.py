@@ -55,7 +55,7 @@ def test_a_reward_term_the_preset_leaves_out_is_switched_on_and_swept_from_the_c
     from omegaconf import OmegaConf
 
     from locomotion.env import LocomotionEnv
-    from locomotion.learn.ppo import TrainCfg
+    from locomotion.learn.ppo.ppo import TrainCfg
     jobs = _job_dirs(sweep)
     for job, weight in ((0, -0.5), (1, -2.0)):
         cfg = OmegaConf.merge(OmegaConf.structured(TrainCfg), OmegaConf.load(jobs[job] / "config.yaml"))

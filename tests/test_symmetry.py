@@ -5,7 +5,7 @@ import pytest
 import torch
 
 from locomotion.errors import ConfigError
-from locomotion.learn import symmetry as sym
+from locomotion.learn.ppo import symmetry as sym
 
 ROBOTS = ["go1", "a1", "aliengo", "anymal_c", "spot", "hexapod"]
 SMALL = ["num_envs=2", "sim.num_threads=1"]
@@ -195,7 +195,7 @@ def test_a_term_without_a_rule_is_refused_in_one_line():
 
 def test_switched_on_it_reaches_rsl_rl_and_off_it_does_not():
     from locomotion.envcfg import to_typed
-    from locomotion.learn.ppo import rsl_rl_cfg
+    from locomotion.learn.ppo.ppo import rsl_rl_cfg
     from locomotion.schemas import make_train_cfg
 
     assert "symmetry_cfg" not in rsl_rl_cfg(to_typed(make_train_cfg(["algo.symmetry.enabled=false"])))["algorithm"]
@@ -212,7 +212,7 @@ def test_auto_is_on_where_everything_mirrors_and_off_with_the_reason_elsewhere()
     """The default recipe (conf/algo/ppo_fast.yaml) mirrors Go1; another action space, a user term or SAC
     turns it off instead of stopping the run, and says why; true still refuses them."""
     from locomotion.envcfg import to_typed
-    from locomotion.learn.ppo import rsl_rl_cfg, validate_train
+    from locomotion.learn.ppo.ppo import rsl_rl_cfg, validate_train
     from locomotion.schemas import make_train_cfg
 
     default = to_typed(make_train_cfg([]))
@@ -236,7 +236,7 @@ def test_auto_is_on_where_everything_mirrors_and_off_with_the_reason_elsewhere()
 
 
 def test_a_tiny_training_with_symmetry_doubles_each_mini_batch(tmp_path, monkeypatch):
-    from locomotion.learn.ppo import train
+    from locomotion.learn.ppo.ppo import train
     from locomotion.schemas import make_train_cfg
 
     sizes = []
@@ -273,7 +273,7 @@ def test_a_tiny_training_with_symmetry_doubles_each_mini_batch(tmp_path, monkeyp
 
 def _equivariance_error(run_dir) -> float:
     """mean |pi(M o) - M pi(o)| over observations of the policy's own env, relative to mean |pi(o)|."""
-    from locomotion.learn.policy import load_checkpoint
+    from locomotion.learn.io.policy import load_checkpoint
     from locomotion.env import LocomotionEnv
 
     policy, cfg = load_checkpoint(run_dir / "model_9.pt")
@@ -292,7 +292,7 @@ def _equivariance_error(run_dir) -> float:
 
 def test_after_training_with_the_mirror_loss_a_mirrored_state_gets_the_mirrored_action(tmp_path):
     """Same seed and data, with and without the mirror loss: the trained policy is (nearly) equivariant only with."""
-    from locomotion.learn.ppo import train
+    from locomotion.learn.ppo.ppo import train
     from locomotion.schemas import make_train_cfg
 
     base = [

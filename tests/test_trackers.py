@@ -21,7 +21,7 @@ VIDEO = ["video_every=1", "video_length_s=0.08"]  # 4 policy steps: recorded dur
 
 
 def _train(run: Path, overrides: list[str]) -> Path:
-    from locomotion.learn.ppo import train, validate_train
+    from locomotion.learn.ppo.ppo import train, validate_train
     from locomotion.schemas import make_train_cfg
     cfg = make_train_cfg(TINY + overrides)
     validate_train(cfg)
@@ -126,7 +126,7 @@ def test_a_neptune_run_works_offline(tmp_path, monkeypatch):
 
 
 def test_an_unknown_logger_is_one_line_naming_the_key():
-    from locomotion.learn.ppo import validate_train
+    from locomotion.learn.ppo.ppo import validate_train
     from locomotion.schemas import make_train_cfg
     with pytest.raises(ConfigError) as e:
         validate_train(make_train_cfg(["num_envs=2", "logger=mlflow"]))
@@ -134,7 +134,7 @@ def test_an_unknown_logger_is_one_line_naming_the_key():
 
 
 def test_wandb_without_the_package_is_one_line_saying_how_to_install_it(monkeypatch):
-    from locomotion.learn.ppo import validate_train
+    from locomotion.learn.ppo.ppo import validate_train
     from locomotion.schemas import make_train_cfg
     monkeypatch.setitem(sys.modules, "wandb", None)  # `import wandb` fails, find_spec says not installed
     with pytest.raises(ConfigError) as e:

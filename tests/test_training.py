@@ -48,7 +48,7 @@ def test_smoke_train_evaluate_export(tmp_path):
 
 def test_onnx_and_torchscript_agree_with_the_trained_policy(tiny_run):
     import onnxruntime as ort
-    from locomotion.learn.policy import load_policy, run_config
+    from locomotion.learn.io.policy import load_policy, run_config
     from locomotion.env import LocomotionEnv
     run = tiny_run
     cfg = run_config(run / "model_0.pt")

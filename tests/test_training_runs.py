@@ -6,7 +6,7 @@ import csv
 import pytest
 import torch
 
-from locomotion.learn.ppo import train
+from locomotion.learn.ppo.ppo import train
 from locomotion.schemas import make_train_cfg
 
 TINY = ["num_envs=16", "algo.num_steps_per_env=8", "sim.num_threads=1", "torch_threads=1", "export=false"]
@@ -68,6 +68,6 @@ def test_a_resumed_run_continues_the_count_optimizer_and_curriculum_not_the_epis
 @pytest.mark.parametrize("start,n,it,want", [(0.0, 100, 0, 0.0), (0.0, 100, 50, 0.5), (0.2, 100, 50, 0.6),
                                              (0.0, 100, 500, 1.0), (0.3, 0, 0, 1.0)])
 def test_the_height_noise_curriculum_ramps_linearly_to_full(start, n, it, want):
-    from locomotion.learn.distill import DistillCfg, noise_scale
+    from locomotion.learn.distill.distill import DistillCfg, noise_scale
     cfg = DistillCfg(teacher="x", noise_scale_start=start, noise_curriculum_iterations=n)
     assert noise_scale(cfg, it) == pytest.approx(want)

@@ -48,7 +48,7 @@ def user_module(tmp_path, monkeypatch):
 
 
 def test_a_reward_term_from_a_users_module_trains_one_iteration(user_module, tmp_path):
-    from locomotion.learn.ppo import train
+    from locomotion.learn.ppo.ppo import train
     from locomotion.schemas import make_train_cfg
     cfg = make_train_cfg(["num_envs=16", "sim.num_threads=1", "algo.num_steps_per_env=8", "max_iterations=1",
                           "export=false", "max_time_min=null",
@@ -59,7 +59,7 @@ def test_a_reward_term_from_a_users_module_trains_one_iteration(user_module, tmp
     assert len(calls) >= 8 and set(calls) == {16}  # every rollout step called the user's term
     rows = list(csv.DictReader(open(run / "metrics.csv")))
     assert len(rows) == 1
-    from locomotion.learn.checkpoints import stored_config
+    from locomotion.learn.io.checkpoints import stored_config
     ckpt = max(run.glob("model_*.pt"))
     assert stored_config(ckpt)["task"]["rewards"]["foot_slip"]["func"] == f"{user_module}:foot_slip"
 

@@ -5,7 +5,7 @@ import pytest
 import torch
 
 from locomotion.errors import ConfigError
-from locomotion.learn.widen import widen_inputs
+from locomotion.learn.ppo.widen import widen_inputs
 
 
 def _mlp_state(dim_in, gen):
@@ -52,7 +52,7 @@ def test_a_term_the_checkpoint_has_and_this_run_lacks_is_refused():
 
 
 def test_init_from_with_an_added_term_starts_from_the_checkpoints_policy(tmp_path):
-    from locomotion.learn.ppo import train, validate_train
+    from locomotion.learn.ppo.ppo import train, validate_train
     from locomotion.schemas import make_train_cfg
 
     tiny = ["num_envs=16", "algo.num_steps_per_env=8", "sim.num_threads=1", "torch_threads=1", "export=false",
@@ -75,7 +75,7 @@ def test_init_from_with_an_added_term_starts_from_the_checkpoints_policy(tmp_pat
 
 @pytest.mark.parametrize("extra", [[], ["~task.observations.policy.terms.payload_estimate"]])
 def test_the_payload_preset_starts_from_the_shipped_teacher(extra):
-    from locomotion.learn.ppo import validate_train
+    from locomotion.learn.ppo.ppo import validate_train
     from locomotion.schemas import make_train_cfg
 
     cfg = make_train_cfg(["+experiment=teacher_rough_payload", *extra])

@@ -21,7 +21,7 @@ from omegaconf import DictConfig
 
 from locomotion.envcfg import CONF_DIR
 from locomotion.errors import ConfigError, RunError
-from locomotion.learn.runs import expand_checkpoint_overrides, new_run_dir
+from locomotion.learn.io.runs import expand_checkpoint_overrides, new_run_dir
 from locomotion.schemas import expand_term_overrides, register_schemas
 
 USAGE_EXIT = 2  # a bad config, found before any work

@@ -9,8 +9,8 @@ from __future__ import annotations
 from omegaconf import DictConfig
 
 from locomotion.apps._cli import run, run_dir
-from locomotion.learn.adapt import adapt as adapt_module
-from locomotion.learn.adapt import validate_adapt
+from locomotion.learn.distill.adapt import adapt as adapt_module
+from locomotion.learn.distill.adapt import validate_adapt
 
 
 def adapt(cfg: DictConfig):

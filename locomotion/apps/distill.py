@@ -9,8 +9,8 @@ from __future__ import annotations
 from omegaconf import DictConfig
 
 from locomotion.apps._cli import run, run_dir
-from locomotion.learn.distill import distill as distill_student
-from locomotion.learn.distill import validate_distill
+from locomotion.learn.distill.distill import distill as distill_student
+from locomotion.learn.distill.distill import validate_distill
 
 
 def distill(cfg: DictConfig):

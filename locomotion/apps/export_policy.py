@@ -14,10 +14,10 @@ from omegaconf import OmegaConf
 
 from locomotion.deploy.cli import run_cli
 from locomotion.errors import ConfigError
-from locomotion.learn import checkpoints
-from locomotion.learn.export import export_policy, policy_metadata
-from locomotion.learn.policy import load_policy, probe_env
-from locomotion.learn.runs import resolve_checkpoint
+from locomotion.learn.io import checkpoints
+from locomotion.learn.io.export import export_policy, policy_metadata
+from locomotion.learn.io.policy import load_policy, probe_env
+from locomotion.learn.io.runs import resolve_checkpoint
 
 
 def export_checkpoint(checkpoint: str | Path, out_dir: str | Path | None = None) -> dict:

@@ -7,7 +7,7 @@ from __future__ import annotations
 import math
 import sys
 
-from locomotion.learn.runs import RUN_ROOTS, find_runs, summary
+from locomotion.learn.io.runs import RUN_ROOTS, find_runs, summary
 
 
 def main(argv=None) -> int:

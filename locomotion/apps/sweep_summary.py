@@ -112,7 +112,7 @@ def main(argv=None) -> int:
         w = csv.DictWriter(f, ["job", "overrides", *[k for k, _ in KEYS], "failed", "dir"], extrasaction="ignore")
         w.writeheader()
         w.writerows(jobs)
-    from locomotion.learn.plots import plot_runs
+    from locomotion.learn.io.plots import plot_runs
 
     done = [j for j in jobs if "failed" not in j]
     plot_runs([j["dir"] for j in done], sweep / "curves.png", labels=[j["overrides"] for j in done])

@@ -14,8 +14,8 @@ from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, OmegaConf
 
 from locomotion.apps._cli import run, run_dir
-from locomotion.learn.ppo import train as train_ppo
-from locomotion.learn.ppo import validate_train
+from locomotion.learn.ppo.ppo import train as train_ppo
+from locomotion.learn.ppo.ppo import validate_train
 from locomotion.robot import resolve_robot
 
 log = logging.getLogger(__name__)
@@ -25,7 +25,7 @@ def train(cfg: DictConfig):
     """The run dir; with evaluate_at_end, the final checkpoint's sweep metric (what a sweeper minimizes)."""
     _threads_for_this_job(cfg)
     if cfg.algo.name == "sac":
-        from locomotion.learn.sac import train as train_sac
+        from locomotion.learn.sac.sac import train as train_sac
 
         out = train_sac(cfg, run_dir(cfg, "train"))
     else:
@@ -44,7 +44,7 @@ def train(cfg: DictConfig):
         ckpt, envs_per_command=8, num_threads=int(cfg.sim.num_threads), output_json=str(out / "eval_velocity_grid.json")
     )
     from locomotion.eval.velocity_grid import format_table
-    from locomotion.learn.trackers import log_evaluation
+    from locomotion.learn.io.trackers import log_evaluation
 
     log_evaluation(out, result["summary"], format_table(result), step=int(ckpt.stem.split("_")[1]))
     value = float(result["summary"][cfg.sweep_metric])
@@ -62,7 +62,7 @@ def quick_check(ckpt, *, num_threads: int = 0, envs_per_command: int = 4, episod
     import json
 
     from locomotion.eval import velocity_grid as vg
-    from locomotion.learn.policy import load_checkpoint
+    from locomotion.learn.io.policy import load_checkpoint
     from locomotion.terms.randomization import RandomizationCfg
 
     policy, train_cfg = load_checkpoint(ckpt)

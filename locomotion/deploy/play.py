@@ -82,7 +82,7 @@ def resolve_policy(cfg: PlayCfg) -> Path:
         return exported_policy(cfg.pretrained)
     if cfg.checkpoint:
         from locomotion.apps.export_policy import export_checkpoint
-        from locomotion.learn.runs import resolve_checkpoint
+        from locomotion.learn.io.runs import resolve_checkpoint
 
         ckpt = resolve_checkpoint(cfg.checkpoint, "checkpoint")
         return Path(export_checkpoint(ckpt)["onnx"])

@@ -11,7 +11,7 @@ from pathlib import Path
 from locomotion.eval import goal, scenarios
 from locomotion.eval import velocity_grid as vg
 from locomotion.eval.config import EvaluateCfg
-from locomotion.learn.policy import load_checkpoint
+from locomotion.learn.io.policy import load_checkpoint
 from locomotion.terms.randomization import RandomizationCfg
 
 log = logging.getLogger(__name__)

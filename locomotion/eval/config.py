@@ -17,7 +17,7 @@ from locomotion.errors import (
     check_bounds,
     check_choice,
 )
-from locomotion.learn import checkpoints
+from locomotion.learn.io import checkpoints
 
 
 @dataclass

@@ -18,8 +18,8 @@ from tensordict import TensorDict
 from locomotion import math as lm
 from locomotion.eval.envs import eval_env
 from locomotion.eval.velocity_grid import tripod_steps
-from locomotion.learn.policy import reset_policy
-from locomotion.learn.replay import reset_done_envs
+from locomotion.learn.io.policy import reset_policy
+from locomotion.learn.io.replay import reset_done_envs
 from locomotion.terms.commands import DIRECTIONS
 
 

@@ -6,7 +6,7 @@ import copy
 
 from locomotion.env import LocomotionEnv
 from locomotion.envcfg import TerrainSchema
-from locomotion.learn.ppo import TrainCfg
+from locomotion.learn.ppo.ppo import TrainCfg
 from locomotion.terms.randomization import RandomizationCfg
 
 

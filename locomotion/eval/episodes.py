@@ -16,8 +16,8 @@ import torch
 
 from locomotion import math as lm
 from locomotion.env import LocomotionEnv
-from locomotion.learn.policy import reset_policy
-from locomotion.learn.replay import reset_done_envs
+from locomotion.learn.io.policy import reset_policy
+from locomotion.learn.io.replay import reset_done_envs
 
 
 def _mean(x: torch.Tensor, n: torch.Tensor) -> float:

@@ -14,8 +14,8 @@ import torch
 
 from locomotion import math as lm
 from locomotion.eval.tiles import tile_cfg
-from locomotion.learn.policy import reset_policy
-from locomotion.learn.replay import reset_done_envs
+from locomotion.learn.io.policy import reset_policy
+from locomotion.learn.io.replay import reset_done_envs
 
 GOAL_TILE_DIFFICULTY = 0.5
 

@@ -10,7 +10,7 @@ from omegaconf import MISSING
 
 from locomotion.envcfg import TerrainSchema, validate_terrain
 from locomotion.errors import COUNT, COUNT_OR_ZERO, POSITIVE, Bound, ConfigError, bounded, check_bounds
-from locomotion.learn.checkpoints import run_config_node
+from locomotion.learn.io.checkpoints import run_config_node
 
 
 @dataclass
@@ -44,8 +44,8 @@ def validate_replay(cfg) -> None:
 def replay(cfg: ReplayCfg) -> dict:
     """Run cfg.checkpoint's policy and write replay.rrd and/or replay.mp4; returns {kind: path}."""
     from locomotion.env import LocomotionEnv
-    from locomotion.learn.policy import load_policy, run_config
-    from locomotion.learn.replay import RerunRecorder, VideoRecorder, rollout
+    from locomotion.learn.io.policy import load_policy, run_config
+    from locomotion.learn.io.replay import RerunRecorder, VideoRecorder, rollout
 
     train_cfg = run_config(cfg.checkpoint)
     train_cfg.num_envs, train_cfg.seed, train_cfg.sim.num_threads = cfg.num_envs, cfg.seed, cfg.num_threads

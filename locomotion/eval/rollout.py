@@ -14,8 +14,8 @@ from dataclasses import dataclass
 import torch
 
 from locomotion import math as lm
-from locomotion.learn.policy import reset_policy
-from locomotion.learn.replay import reset_done_envs
+from locomotion.learn.io.policy import reset_policy
+from locomotion.learn.io.replay import reset_done_envs
 
 HEADING_GAIN = 1.0  # commanded yaw rate (rad/s) per rad of heading error
 RUNNING, FALL, TIME_OUT, FAULT = 0, 1, 2, 3

@@ -40,7 +40,7 @@ from locomotion.eval.tiles import tile_cfg as _tile_cfg
 from locomotion.envcfg import TerrainSchema
 from locomotion.eval.config import STAIRS_UP_TIME_LIMIT_S, EvaluateCfg
 from locomotion.ground import ground_height_m
-from locomotion.learn.ppo import TrainCfg
+from locomotion.learn.ppo.ppo import TrainCfg
 from locomotion.terms.randomization import RandomizationCfg
 
 TERRAIN_SCENARIOS = ("stairs_up", "stairs_down", "fractal", "blocks", "push", "friction", "gaps", "stepping_stones")

@@ -11,7 +11,7 @@ from omegaconf import OmegaConf
 
 from locomotion.envcfg import CONF_DIR, TerrainSchema, to_typed
 from locomotion.ground import ground_height_m
-from locomotion.learn.ppo import TrainCfg
+from locomotion.learn.ppo.ppo import TrainCfg
 
 
 def terrain_preset(name: str) -> TerrainSchema:

@@ -10,9 +10,9 @@ import torch
 
 from locomotion.deploy.commands import VELOCITY_GRID, scaled_grid
 from locomotion.eval.envs import eval_env
-from locomotion.learn.policy import reset_policy
-from locomotion.learn.ppo import TrainCfg
-from locomotion.learn.replay import reset_done_envs
+from locomotion.learn.io.policy import reset_policy
+from locomotion.learn.ppo.ppo import TrainCfg
+from locomotion.learn.io.replay import reset_done_envs
 
 
 TRIPODS = ((0, 2, 4), (1, 3, 5))  # a hexapod's legs L1 L2 L3 R1 R2 R3: {L1, L3, R2} and {L2, R1, R3}

@@ -18,7 +18,7 @@ from locomotion.errors import ConfigError, check_choice
 
 LOGGERS = ("tensorboard", "wandb", "neptune")
 _PACKAGE = {"wandb": "wandb", "neptune": "neptune"}  # the import each tracker needs (pip installs the same name)
-_WRITER = {"wandb": "rsl_rl.utils:WandbLogWriter", "neptune": "locomotion.learn.neptune_writer:NeptuneWriter"}
+_WRITER = {"wandb": "rsl_rl.utils:WandbLogWriter", "neptune": "locomotion.learn.io.neptune_writer:NeptuneWriter"}
 _TB_VIDEO_FPS = 25  # at most: GIF frame delays below 20 ms are slowed down by viewers
 
 

@@ -14,9 +14,9 @@ import numpy as np
 from stable_baselines3.common.callbacks import BaseCallback
 
 from locomotion.errors import ConfigError, RunError
-from locomotion.learn import checkpoints
-from locomotion.learn import sac_checkpoints as sac
-from locomotion.learn.trackers import append_csv_row
+from locomotion.learn.io import checkpoints
+from locomotion.learn.sac import sac_checkpoints as sac
+from locomotion.learn.io.trackers import append_csv_row
 
 log = logging.getLogger(__name__)
 

@@ -30,9 +30,9 @@ from locomotion.errors import (
     check_bounds,
     check_choice,
 )
-from locomotion.learn import checkpoints
+from locomotion.learn.io import checkpoints
 from locomotion.errors import check_layer_sizes
-from locomotion.learn.ppo import ACTIVATIONS, TrainCfg, checkpoint_train_cfg, native_bf16, rsl_rl_cfg
+from locomotion.learn.ppo.ppo import ACTIVATIONS, TrainCfg, checkpoint_train_cfg, native_bf16, rsl_rl_cfg
 from locomotion.terms import observations
 from locomotion.terms.observations import ObsGroupCfg
 
@@ -151,7 +151,7 @@ def rsl_rl_distill_cfg(dcfg: DistillCfg, teacher_cfg: TrainCfg, env) -> dict:
     encoder = teacher_cfg.algo.env_encoder
     teacher_groups = ["teacher"] + ([encoder.group] if encoder is not None else [])
     student = {
-        "class_name": "locomotion.learn.student:" + ("BeliefStudent" if st.recurrent else "BeliefStudentMLP"),
+        "class_name": "locomotion.learn.distill.student:" + ("BeliefStudent" if st.recurrent else "BeliefStudentMLP"),
         "hidden_dims": list(st.hidden_dims),
         "activation": st.activation,
         "obs_normalization": st.obs_normalization,
@@ -166,7 +166,7 @@ def rsl_rl_distill_cfg(dcfg: DistillCfg, teacher_cfg: TrainCfg, env) -> dict:
         "save_interval": dcfg.save_interval,
         "obs_groups": {"student": ["policy"], "teacher": teacher_groups},
         "algorithm": {
-            "class_name": "locomotion.learn.student:BeliefDistillation",
+            "class_name": "locomotion.learn.distill.student:BeliefDistillation",
             "num_learning_epochs": a.num_learning_epochs,
             "gradient_length": a.gradient_length,
             "learning_rate": a.learning_rate,
@@ -202,7 +202,7 @@ def noise_scale(dcfg: DistillCfg, iteration: int) -> float:
 def build(dcfg: DistillCfg, teacher_cfg: TrainCfg, log_dir=None):
     """(env, runner) for a distillation config; the teacher's weights are not loaded here."""
     from locomotion.env import LocomotionEnv
-    from locomotion.learn.runner import Runner
+    from locomotion.learn.ppo.runner import Runner
 
     env_cfg = student_env_cfg(dcfg, teacher_cfg)
     env = LocomotionEnv(env_cfg)
@@ -261,7 +261,7 @@ def _distill(cfg: DictConfig, run_dir: Path, t_start: float) -> Path:
         timing_file=run_dir / "timing.txt",
     )
     if dcfg.export:
-        from locomotion.learn.export import export_policy, policy_metadata
+        from locomotion.learn.io.export import export_policy, policy_metadata
 
         paths = export_policy(
             runner.alg.get_policy(),

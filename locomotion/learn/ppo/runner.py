@@ -18,7 +18,7 @@ import numpy as np
 from rsl_rl.runners import OnPolicyRunner
 
 from locomotion.errors import ConfigError, RunError
-from locomotion.learn import checkpoints, trackers
+from locomotion.learn.io import checkpoints, trackers
 
 log = logging.getLogger(__name__)
 
@@ -153,7 +153,7 @@ class Runner(OnPolicyRunner):
         steps = int(round(self.video_length_s / self.env.step_dt))
         if steps > steps_left:
             return
-        from locomotion.learn.replay import VideoRecorder
+        from locomotion.learn.io.replay import VideoRecorder
 
         path = Path(self.logger.log_dir) / "videos" / f"it_{iteration:05d}.mp4"
         partial = Path(tempfile.mkdtemp(prefix="locomotion-video-")) / path.name
@@ -239,7 +239,7 @@ class Runner(OnPolicyRunner):
     def init_weights(self, path: str) -> list[str]:
         """init_from: the checkpoint's actor, critic and normalizers, not its optimizer or iteration; observation
         terms this run adds start at zero weight (learn/widen.py). Returns those, as `group.term`."""
-        from locomotion.learn import widen
+        from locomotion.learn.ppo import widen
 
         self.checkpoint_key = "init_from"
         loaded = checkpoints.read_checkpoint(path, self.checkpoint_key)

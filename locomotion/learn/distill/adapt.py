@@ -29,8 +29,8 @@ from locomotion.errors import (
     check_bounds,
     check_layer_sizes,
 )
-from locomotion.learn import checkpoints
-from locomotion.learn.ppo import TrainCfg, checkpoint_train_cfg, rsl_rl_cfg
+from locomotion.learn.io import checkpoints
+from locomotion.learn.ppo.ppo import TrainCfg, checkpoint_train_cfg, rsl_rl_cfg
 from locomotion.terms import observations
 from locomotion.terms.observations import ObsGroupCfg
 
@@ -108,7 +108,7 @@ def rsl_rl_adapt_cfg(acfg: AdaptCfg, teacher_cfg: TrainCfg) -> dict:
     assert encoder is not None  # validate_adapt
     student = {
         **teacher,
-        "class_name": "locomotion.learn.rma:AdaptedActor",
+        "class_name": "locomotion.learn.distill.rma:AdaptedActor",
         "latent_group": GROUP,
         "latent_hidden_dims": list(acfg.adaptation.hidden_dims),
         "every_k_steps": int(acfg.adaptation.every_k_steps),
@@ -119,7 +119,7 @@ def rsl_rl_adapt_cfg(acfg: AdaptCfg, teacher_cfg: TrainCfg) -> dict:
         "save_interval": acfg.save_interval,
         "obs_groups": {"student": ["policy", GROUP], "teacher": ["policy", encoder.group]},
         "algorithm": {
-            "class_name": "locomotion.learn.rma:AdaptationDistillation",
+            "class_name": "locomotion.learn.distill.rma:AdaptationDistillation",
             "num_learning_epochs": a.num_learning_epochs,
             "gradient_length": a.gradient_length,
             "learning_rate": a.learning_rate,
@@ -137,7 +137,7 @@ def rsl_rl_adapt_cfg(acfg: AdaptCfg, teacher_cfg: TrainCfg) -> dict:
 def build(acfg: AdaptCfg, teacher_cfg: TrainCfg, log_dir=None):
     """(env, runner) for an adaptation config; the teacher's weights are not loaded here."""
     from locomotion.env import LocomotionEnv
-    from locomotion.learn.runner import Runner
+    from locomotion.learn.ppo.runner import Runner
 
     env_cfg = adapt_env_cfg(acfg, teacher_cfg)
     env = LocomotionEnv(env_cfg)
@@ -156,7 +156,7 @@ def build(acfg: AdaptCfg, teacher_cfg: TrainCfg, log_dir=None):
 
 def load_teacher(runner, path: str) -> None:
     """The phase-1 actor into the teacher, and its policy weights into the adapted actor (phi stays new)."""
-    from locomotion.learn.rma import copy_policy
+    from locomotion.learn.distill.rma import copy_policy
 
     runner.checkpoint_key = "teacher"
     runner.load(path, load_cfg={"teacher": True, "iteration": False})
@@ -193,7 +193,7 @@ def _adapt(cfg: DictConfig, run_dir: Path, t_start: float) -> Path:
         timing_file=run_dir / "timing.txt",
     )
     if acfg.export:
-        from locomotion.learn.export import export_policy, policy_metadata
+        from locomotion.learn.io.export import export_policy, policy_metadata
 
         policy = runner.alg.get_policy()
         paths = export_policy(

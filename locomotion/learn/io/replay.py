@@ -24,7 +24,7 @@ import torch
 
 from locomotion.deploy.rerun_geoms import geom_archetype as _geom_archetype
 from locomotion.deploy.rerun_geoms import wxyz_to_xyzw as _wxyz_to_xyzw
-from locomotion.learn import markers
+from locomotion.learn.io import markers
 
 FORCE_ARROW_M_PER_N = 0.002
 SCALAR_CHUNK_STEPS = 250  # policy steps of scalars buffered per send_columns (5 s at 50 Hz)

@@ -9,9 +9,9 @@ from omegaconf import OmegaConf
 
 from locomotion.envcfg import to_typed
 from locomotion.errors import ConfigError
-from locomotion.learn import checkpoints
-from locomotion.learn.distill import DistillCfg, rsl_rl_distill_cfg
-from locomotion.learn.ppo import TrainCfg, checkpoint_train_cfg, rsl_rl_cfg
+from locomotion.learn.io import checkpoints
+from locomotion.learn.distill.distill import DistillCfg, rsl_rl_distill_cfg
+from locomotion.learn.ppo.ppo import TrainCfg, checkpoint_train_cfg, rsl_rl_cfg
 
 
 def run_config(checkpoint: str | Path) -> TrainCfg:
@@ -23,7 +23,7 @@ def load_policy(checkpoint: str | Path, env, train_cfg: TrainCfg, *, stochastic:
     """The deterministic policy of a checkpoint, on env. A recurrent student keeps its hidden state
     between calls; `policy.reset()` clears it. stochastic: a PPO policy's actions sampled from its Gaussian,
     as in training (the policy behind a training curve)."""
-    from locomotion.learn.runner import Runner
+    from locomotion.learn.ppo.runner import Runner
 
     ckpt = checkpoints.read_checkpoint(checkpoint)
     if stochastic and (
@@ -31,13 +31,13 @@ def load_policy(checkpoint: str | Path, env, train_cfg: TrainCfg, *, stochastic:
     ):
         raise ConfigError("stochastic", f"{checkpoint}: only a `train` PPO policy samples its actions here")
     if train_cfg.algo.name == "sac":  # plain torch: no stable-baselines3 needed to use it
-        from locomotion.learn.sac import make_policy
+        from locomotion.learn.sac.sac import make_policy
 
         policy = make_policy(env, train_cfg.algo)
         policy.load_state_dict(ckpt["actor_state_dict"])
         return policy.eval()
     if "adapt" in (ckpt.get("infos") or {}):  # RMA phase 2: phi and the frozen phase-1 policy
-        from locomotion.learn.adapt import AdaptCfg, rsl_rl_adapt_cfg
+        from locomotion.learn.distill.adapt import AdaptCfg, rsl_rl_adapt_cfg
 
         infos = ckpt["infos"]
         acfg = to_typed(OmegaConf.merge(OmegaConf.structured(AdaptCfg), infos["adapt"]))

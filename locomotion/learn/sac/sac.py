@@ -24,8 +24,8 @@ from omegaconf import DictConfig, OmegaConf
 
 from locomotion.envcfg import to_plain_dict, to_typed
 from locomotion.errors import COUNT, POSITIVE, PROBABILITY, ConfigError, check_choice, check_layer_sizes
-from locomotion.learn import checkpoints
-from locomotion.learn.sac_policy import SAC_ACTIVATIONS, ActionMap, SacPolicy
+from locomotion.learn.io import checkpoints
+from locomotion.learn.sac.sac_policy import SAC_ACTIVATIONS, ActionMap, SacPolicy
 
 log = logging.getLogger(__name__)
 
@@ -132,7 +132,7 @@ def _train(cfg: DictConfig, run_dir: Path, t_start: float) -> Path:
     log.info(f"training wall time {wall:.1f} s (start-up {startup:.1f} s excluded)")
     (run_dir / "timing.txt").write_text(f"startup_s {startup:.2f}\ntrain_wall_s {wall:.2f}\n")
     if typed.export:
-        from locomotion.learn.export import export_policy, policy_metadata
+        from locomotion.learn.io.export import export_policy, policy_metadata
 
         meta = policy_metadata(env, progress.resolved_cfg)
         paths = export_policy(progress.deterministic_policy(), run_dir / "exported", meta)
@@ -146,8 +146,8 @@ def build(cfg: DictConfig, run_dir: Path):
     from stable_baselines3.common.vec_env import VecNormalize
 
     from locomotion.env import LocomotionEnv
-    from locomotion.learn.sac_progress import Progress
-    from locomotion.learn.sb3_vec_env import Sb3VecEnv
+    from locomotion.learn.sac.sac_progress import Progress
+    from locomotion.learn.sac.sb3_vec_env import Sb3VecEnv
 
     run_dir.mkdir(parents=True, exist_ok=True)
     torch.manual_seed(cfg.seed)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from rsl_rl.utils import NeptuneLogWriter
 
-from locomotion.learn.trackers import PlainCfg
+from locomotion.learn.io.trackers import PlainCfg
 
 
 class NeptuneWriter(NeptuneLogWriter):

@@ -10,8 +10,8 @@ import numpy as np
 import torch
 
 from locomotion.errors import ConfigError
-from locomotion.learn import checkpoints
-from locomotion.learn.sac_policy import SacPolicy
+from locomotion.learn.io import checkpoints
+from locomotion.learn.sac.sac_policy import SacPolicy
 
 BUFFER_FILE = "replay_buffer.pt"
 _BUFFER_ARRAYS = ("observations", "next_observations", "actions", "rewards", "dones", "timeouts")

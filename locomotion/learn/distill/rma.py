@@ -54,7 +54,7 @@ def check_env_encoder(cfg) -> None:
 def encoder_actor_cfg(e: EnvEncoderCfg) -> dict:
     """What rsl-rl's actor config gets for phase 1 (beside hidden_dims, activation, normalization)."""
     return {
-        "class_name": "locomotion.learn.rma:EnvEncoderActor",
+        "class_name": "locomotion.learn.distill.rma:EnvEncoderActor",
         "latent_group": e.group,
         "latent_dim": int(e.latent_dim),
         "latent_hidden_dims": list(e.hidden_dims),
@@ -121,7 +121,7 @@ class _LatentActor(MLPModel):
             self.latent_normalizer.update(obs[self.latent_group])  # type: ignore[operator]
 
     def as_jit(self) -> nn.Module:
-        raise NotImplementedError("export an RMA policy with locomotion.learn.export.export_policy")
+        raise NotImplementedError("export an RMA policy with locomotion.learn.io.export.export_policy")
 
     as_onnx = as_jit  # type: ignore[assignment]
 

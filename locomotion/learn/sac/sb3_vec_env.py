@@ -15,7 +15,7 @@ import numpy as np
 import torch
 from stable_baselines3.common.vec_env import VecEnv
 
-from locomotion.learn.sac_policy import ActionMap
+from locomotion.learn.sac.sac_policy import ActionMap
 
 LAST_EPISODES = 100  # the return and length in the progress line average this many ended episodes
 

@@ -35,7 +35,7 @@ from locomotion.terms import observations as obs
 from locomotion.terms import registry
 from locomotion.terms.randomization import PARAM_NAMES
 
-AUGMENT_FUNC = "locomotion.learn.symmetry:augment"  # what rsl-rl resolves and calls
+AUGMENT_FUNC = "locomotion.learn.ppo.symmetry:augment"  # what rsl-rl resolves and calls
 TOLERANCE_M = 0.01  # a partner's anchor or foot may sit this far from the mirror image (mesh rounding)
 MIRRORED_ACTIONS = ("joint_position", "torque")  # per-joint actions; foot boxes need not be symmetric
 FLIP_Y = np.array([1.0, -1.0, 1.0])

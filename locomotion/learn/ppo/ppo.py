@@ -31,10 +31,11 @@ from locomotion.errors import (
     check_choice,
     check_layer_sizes,
 )
-from locomotion.learn import checkpoints, trackers
-from locomotion.learn import rma, symmetry
-from locomotion.learn.rma import EnvEncoderCfg
-from locomotion.learn.symmetry import SymmetryCfg, rsl_rl_symmetry_cfg
+from locomotion.learn.io import checkpoints, trackers
+from locomotion.learn.distill import rma
+from locomotion.learn.ppo import symmetry
+from locomotion.learn.distill.rma import EnvEncoderCfg
+from locomotion.learn.ppo.symmetry import SymmetryCfg, rsl_rl_symmetry_cfg
 
 log = logging.getLogger(__name__)
 
@@ -160,7 +161,7 @@ def validate_train(cfg) -> None:
     validate_env(cfg)
     check_choice("algo.name", cfg.algo.name, list(ALGOS))
     if cfg.algo.name == "sac":
-        from locomotion.learn.sac import validate_sac
+        from locomotion.learn.sac.sac import validate_sac
 
         validate_sac(cfg)
     else:
@@ -241,7 +242,7 @@ def train(cfg: DictConfig, run_dir: Path) -> Path:
 
 def _train(cfg: DictConfig, run_dir: Path, rank: int, world: int, t_start: float) -> Path:  # noqa: PLR0917
     from locomotion.env import LocomotionEnv
-    from locomotion.learn.runner import Runner
+    from locomotion.learn.ppo.runner import Runner
 
     if world > 1:  # torchrun: one env batch per process, each with its own seed
         cfg.seed = int(cfg.seed) + rank
@@ -287,7 +288,7 @@ def _train(cfg: DictConfig, run_dir: Path, rank: int, world: int, t_start: float
     if rank != 0:
         return run_dir
     if typed.export:
-        from locomotion.learn.export import export_policy, policy_metadata
+        from locomotion.learn.io.export import export_policy, policy_metadata
 
         paths = export_policy(
             runner.alg.get_policy(),
