@@ -58,13 +58,13 @@ def measure(overrides, iterations):
     env = LocomotionEnv(cfg)
     runner = Runner(env, rsl_rl_cfg(cfg), log_dir=None)
     times = []
-    orig = runner.logger.log
+    progress = runner.logger.after_log
 
-    def log(**kw):
+    def after_log(kw, extras):
         times.append((kw["collect_time"], kw["learn_time"]))
-        return orig(**kw)
+        progress(kw, extras)
 
-    runner.logger.log = log
+    runner.logger.after_log = after_log
     runner.learn(iterations + 1)
     times = times[1:]
     c = statistics.median(t[0] for t in times)

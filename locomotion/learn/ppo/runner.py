@@ -1,7 +1,8 @@
 """rsl-rl's OnPolicyRunner with what long CPU runs need: atomic checkpoints that carry the RNG
 state, the env's curriculum and the resolved config; a resumed run continues the iteration count,
 optimizer, normalizers, RNG streams and curriculum (not the simulator's state: its envs restart);
-one progress line per iteration, and a metrics.csv beside the TensorBoard logs."""
+one progress line per iteration, and a metrics.csv beside the TensorBoard logs. It runs rsl-rl's learn() one
+iteration per call, so that a wall-clock budget ends a run after any iteration."""
 
 from __future__ import annotations
 
@@ -19,6 +20,7 @@ from rsl_rl.runners import OnPolicyRunner
 
 from locomotion.errors import ConfigError, RunError
 from locomotion.learn.io import checkpoints, trackers
+from locomotion.learn.ppo.run_logger import RunLogger
 
 log = logging.getLogger(__name__)
 
@@ -26,12 +28,9 @@ if TYPE_CHECKING:
     from locomotion.env import LocomotionEnv
 
 
-class _TimeUp(Exception):
-    """Raised from the per-iteration log when the wall-clock budget is spent."""
-
-
 class Runner(OnPolicyRunner):
     env: LocomotionEnv  # what it steps (OnPolicyRunner types it as any VecEnv)
+    logger: RunLogger
 
     def __init__(
         self,
@@ -46,6 +45,17 @@ class Runner(OnPolicyRunner):
         out = io.StringIO()
         with contextlib.redirect_stdout(out) if quiet_build else contextlib.nullcontext():
             super().__init__(env, train_cfg, log_dir=log_dir, device=device)
+        self.logger = RunLogger(  # rsl-rl's, built as OnPolicyRunner builds it, with our progress line after each log
+            self._progress,
+            log_dir=log_dir,
+            cfg=self.cfg,
+            env_cfg=self.env.cfg,
+            num_envs=self.env.num_envs,
+            is_distributed=self.is_distributed,
+            gpu_world_size=self.gpu_world_size,
+            gpu_global_rank=self.gpu_global_rank,
+            device=self.device,
+        )
         self.resolved_cfg = resolved_cfg
         trackers.attach(self.logger, resolved_cfg)  # the config a tracker stores, this project's git state
         self.extra_infos = {}  # more for every checkpoint's infos (distill: its settings, the teacher's config)
@@ -59,17 +69,7 @@ class Runner(OnPolicyRunner):
         self.last_checkpoint: str | None = None  # the newest checkpoint this runner wrote
         self._t0 = None
         self._rows = []
-        self._rsl_log = self.logger.log
-        # our one-line progress; rsl-rl still writes TensorBoard. _log takes rsl-rl's keywords (**kw), which is
-        # how rsl-rl calls Logger.log, not its positional signature
-        self.logger.log = self._log  # pyright: ignore[reportAttributeAccessIssue]
-        init_writer = self.logger.init_logging_writer
-
-        def quiet_init():
-            with contextlib.redirect_stdout(io.StringIO()):
-                init_writer()
-
-        self.logger.init_logging_writer = quiet_init
+        self._saving = True  # False while rsl-rl's learn() runs: learn() below saves
 
     # ------------------------------------------------------------------ multi-process
     def _configure_multi_gpu(self) -> None:
@@ -94,11 +94,8 @@ class Runner(OnPolicyRunner):
             dist.init_process_group(backend="gloo", rank=self.gpu_global_rank, world_size=world)
 
     # ------------------------------------------------------------------ logging
-    def _log(self, **kw):
-        extras = self._mean_extras()
-        with contextlib.redirect_stdout(io.StringIO()) as rsl_rl_table:
-            self._rsl_log(**kw)
-        log.debug(rsl_rl_table.getvalue())  # verbose=2: rsl-rl's own per-iteration table
+    def _progress(self, kw: dict, extras: dict) -> None:
+        """After rsl-rl's log of iteration kw["it"]: one progress line, a metrics.csv row, the curricula, a video."""
         if getattr(self, "gpu_global_rank", 0) != 0:
             return
         lg = self.logger
@@ -140,8 +137,6 @@ class Runner(OnPolicyRunner):
         if self.on_iteration is not None:
             self.on_iteration(it + 1)
         self._maybe_start_video(it + 1, steps_left=(total - 1 - it) * self.cfg["num_steps_per_env"])
-        if self.deadline is not None and now >= self.deadline and it + 1 < total:
-            raise _TimeUp()
 
     def _maybe_start_video(self, iteration: int, steps_left: int) -> None:
         """Every video_every iterations, record env 0 during the next rollout(s) (env.step feeds the recorder),
@@ -174,16 +169,10 @@ class Runner(OnPolicyRunner):
                 recorder.close()
                 env.post_step_hooks.remove(record)
                 self._recording = False
-                trackers.log_video(self.logger.writer, partial, path, it=self.current_learning_iteration + 1)
+                # the iteration whose rollout is running (learn() sets it before each one)
+                trackers.log_video(self.logger.writer, partial, path, it=self.current_learning_iteration)
 
         self.env.post_step_hooks.append(record)
-
-    def _mean_extras(self) -> dict:
-        acc = {}
-        for ep in self.logger.ep_extras:
-            for k, v in ep.items():
-                acc.setdefault(k, []).append(float(v))
-        return {k: float(np.mean(v)) for k, v in acc.items()}
 
     def _write_row(self, row: dict) -> None:
         if self.logger.log_dir is None:
@@ -202,6 +191,8 @@ class Runner(OnPolicyRunner):
 
     # ------------------------------------------------------------------ checkpoints
     def save(self, path: str, infos: dict | None = None) -> None:
+        if not self._saving:  # rsl-rl's learn() saving at its end: of one iteration here, not of the run
+            return
         saved = self.alg.save()
         saved["iter"] = self.current_learning_iteration
         saved["infos"] = {
@@ -278,15 +269,28 @@ class Runner(OnPolicyRunner):
     def learn_until(self, total_iterations: int, max_time_s: float | None = None) -> None:
         """Run until total_iterations are done (counting those a resumed checkpoint already did),
         or until max_time_s of wall-clock time has passed; either way the last iteration is saved."""
-        self.total_iterations = total_iterations
         self.deadline = None if max_time_s is None else time.time() + max_time_s
         remaining = total_iterations - self.current_learning_iteration
-        if remaining <= 0:
-            return
-        try:
+        if remaining > 0:
             self.learn(remaining, init_at_random_ep_len=self.current_learning_iteration == 0)
-        except _TimeUp:
-            if self.logger.writer is not None and self.logger.log_dir is not None:  # a writer implies a log dir
-                self.save(os.path.join(self.logger.log_dir, f"model_{self.current_learning_iteration}.pt"))
-                self.logger.stop_logging_writer()
-            log.info(f"time budget reached after iteration {self.current_learning_iteration + 1}")
+
+    def learn(self, num_learning_iterations: int, init_at_random_ep_len: bool = False) -> None:
+        """rsl-rl's learn() for num_learning_iterations, one iteration per call; it stops early after the
+        iteration that reaches self.deadline. Checkpoints every save_interval iterations and at the end."""
+        first = self.current_learning_iteration
+        self.total_iterations = first + num_learning_iterations
+        for it in range(first, self.total_iterations):
+            self.current_learning_iteration = it
+            self._saving = False
+            try:
+                super().learn(1, init_at_random_ep_len=init_at_random_ep_len and it == first)
+            finally:
+                self._saving = True
+            last = it + 1 == self.total_iterations
+            time_up = self.deadline is not None and time.time() >= self.deadline and not last
+            if self.logger.writer is not None and (it % self.cfg["save_interval"] == 0 or last or time_up):
+                self.save(os.path.join(str(self.logger.log_dir), f"model_{it}.pt"))
+            if time_up:
+                log.info(f"time budget reached after iteration {it + 1}")
+                break
+        self.logger.close()
