@@ -1,5 +1,5 @@
 """How mirror-equivariant trained policies are: mean |pi(M o) - M pi(o)| / mean |pi(o)| over 50 steps of 256 envs
-of each checkpoint's own training env (M: learn/symmetry.py's mirror of its robot and task).
+of each checkpoint's own training env (M: learn/ppo/symmetry.py's mirror of its robot and task).
 
     .venv/bin/python benchmarks/symmetry_equivariance.py outputs/symmetry/off_s0 outputs/symmetry/on_s0 ...
 """

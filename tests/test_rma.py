@@ -1,4 +1,4 @@
-"""RMA (learn/rma.py, learn/adapt.py): the phase-1 actor reads the env parameters through its encoder, phase 2
+"""RMA (learn/distill/rma.py, learn/distill/adapt.py): the phase-1 actor reads the env parameters through its encoder, phase 2
 fits phi to the frozen encoder's z without touching the policy, phi runs every k steps while acting, and the
 exports (TorchScript, ONNX, the deploy runner's state) act as the checkpoint does."""
 

@@ -1,4 +1,4 @@
-"""algo.symmetry: the left-right mirror of observations and actions (locomotion/learn/symmetry.py)."""
+"""algo.symmetry: the left-right mirror of observations and actions (locomotion/learn/ppo/symmetry.py)."""
 
 import numpy as np
 import pytest

@@ -1,4 +1,4 @@
-"""init_from a checkpoint whose observation groups lack terms this run adds (learn/widen.py): the new run's
+"""init_from a checkpoint whose observation groups lack terms this run adds (learn/ppo/widen.py): the new run's
 first policy is the checkpoint's, whatever the added terms read."""
 
 import pytest

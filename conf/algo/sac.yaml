@@ -1,5 +1,5 @@
 # @package _global_
-# stable-baselines3 SAC (locomotion/learn/sac.py; the library pick and these settings: docs/algorithms.md).
+# stable-baselines3 SAC (locomotion/learn/sac/sac.py; the library pick and these settings: docs/algorithms.md).
 #   train algo=sac max_time_min=30
 num_envs: 256   # the update is the bottleneck: 256 envs, 1 update per batched step (docs/algorithms.md)
 task:

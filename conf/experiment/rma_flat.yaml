@@ -1,5 +1,5 @@
 # @package _global_
-# RMA's phase 1 (seed 000 section 5.2.1-5.2.2; learn/rma.py): PPO on flat ground under widened dynamics
+# RMA's phase 1 (seed 000 section 5.2.1-5.2.2; learn/distill/rma.py): PPO on flat ground under widened dynamics
 # randomization, the actor reading z = e(mu) (mu: the randomized parameters, 8 values) beside its
 # proprioception; then phase 2 fits phi to z from the state/action history.
 #   train +experiment=rma_flat                             # phase 1

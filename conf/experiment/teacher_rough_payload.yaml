@@ -3,7 +3,7 @@
 # teacher of 2026-12-15, [512, 256, 128] nets; not the current preset's teacher_rough_mirror, whose networks differ:
 # docs/benchmarks.md section 28 measured the fine-tune from this one) fine-tuned with 0-5 kg
 # at a random point of its base (terms/randomization.py) and the payload's mass and inertia, each off by up to
-# 10 % per episode, among its inputs (payload_estimate, added at zero weight: learn/widen.py); the critic reads
+# 10 % per episode, among its inputs (payload_estimate, added at zero weight: learn/ppo/widen.py); the critic reads
 # the true payload. 51 iterations (~8 min on 2 cores). Without the estimate, the same fine-tune:
 #   train +experiment=teacher_rough_payload '~task.observations.policy.terms.payload_estimate'
 defaults:

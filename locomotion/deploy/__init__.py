@@ -1,4 +1,4 @@
-"""Policies outside the training env: an exported ONNX policy and its metadata (learn/export.py) run with
+"""Policies outside the training env: an exported ONNX policy and its metadata (learn/io/export.py) run with
 onnxruntime in plain MuJoCo (`sim2sim`), or live in a viewer with keyboard teleop (`play`).
 
 Nothing here imports the training env, torch or rsl-rl (tests/test_deploy.py checks): the observations

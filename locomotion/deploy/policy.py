@@ -9,7 +9,7 @@ import numpy as np
 
 from locomotion.errors import ConfigError
 
-METADATA_KEY = "locomotion_policy"  # learn/export.py writes it (this module must not import that one)
+METADATA_KEY = "locomotion_policy"  # learn/io/export.py writes it (this module must not import that one)
 FORMAT = "locomotion-policy/1"
 REQUIRED = ("observation", "action", "robot", "physics", "policy")
 JOINT_SPACE_ACTIONS = ("joint_position", "joint_range", "torque")  # one action per joint
@@ -39,7 +39,7 @@ def _read_metadata(path: Path, session, key: str) -> dict:
 
 
 def _state_specs(meta: dict) -> list[dict]:
-    """The policy's state inputs (learn/export.py); exports from before `policy.state` name a recurrent one."""
+    """The policy's state inputs (learn/io/export.py); exports from before `policy.state` name a recurrent one."""
     if "state" in meta["policy"]:
         return list(meta["policy"]["state"])
     rec = meta.get("recurrent")

@@ -1,5 +1,5 @@
 """`replay`'s schema and job: a checkpoint's policy run for a while on a few envs, written as a rerun
-recording and/or an MP4 (the recorders: learn/replay.py)."""
+recording and/or an MP4 (the recorders: learn/io/replay.py)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""`adapt`'s schema and loop: RMA's phase 2 (learn/rma.py) on a phase-1 policy (`train` with algo.env_encoder).
+"""`adapt`'s schema and loop: RMA's phase 2 (learn/distill/rma.py) on a phase-1 policy (`train` with algo.env_encoder).
 
 The env is the phase-1 run's (robot, terrain, task, randomization) with one more observation group,
 `adaptation` (conf/adapt.yaml: the recent states and actions phi reads). The phase-1 policy is the teacher: its

@@ -1,5 +1,5 @@
 """`distill`'s schema and loop: a DAgger student from a trained teacher (rsl-rl Distillation with the
-belief student of learn/student.py).
+belief student of learn/distill/student.py).
 
 The env is the teacher's (robot, terrain, task, randomization from its checkpoint) with the observation
 groups of conf/distill.yaml; the `teacher` group is checked against the teacher's own inputs before
@@ -41,7 +41,7 @@ log = logging.getLogger(__name__)
 
 @dataclass
 class StudentCfg:
-    """The student network (locomotion/learn/student.py)."""
+    """The student network (locomotion/learn/distill/student.py)."""
 
     recurrent: bool = True  # GRU/LSTM belief encoder; false: the MLP ablation
     rnn_type: str = "gru"

@@ -4,7 +4,7 @@ Phase 1 (`train +experiment=rma_flat`): PPO whose actor reads z = e(mu), an MLP 
 physics (the `env_params` observation group), beside its proprioception: pi(a | o, z). The encoder e and the
 policy train together from the reward (EnvEncoderActor).
 
-Phase 2 (`adapt policy=<phase-1 checkpoint>`, learn/adapt.py): the adaptation module phi estimates z from the
+Phase 2 (`adapt policy=<phase-1 checkpoint>`, learn/distill/adapt.py): the adaptation module phi estimates z from the
 recent states and actions (the `adaptation` group), z_hat = phi(x_{t-k:t-1}, a_{t-k:t-1}), trained by MSE
 against the frozen encoder's z on rollouts of the policy acting with z_hat (AdaptationDistillation, rsl-rl's
 Distillation with that loss). The policy's weights are the phase-1 policy's, frozen. phi runs every

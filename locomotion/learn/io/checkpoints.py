@@ -127,7 +127,7 @@ def run_dir_lock(run_dir: Path) -> Iterator[None]:
 def check_checkpoint_fits(key: str, path: str, cfg) -> None:
     """A checkpoint to resume or start from was trained on this robot, with this action term and the same
     observation columns for the actor and the critic (else its weights would not fit, or mean other things);
-    init_from may add terms (learn/widen.py)."""
+    init_from may add terms (learn/ppo/widen.py)."""
     from locomotion.terms import observations
 
     other = stored_config(path, key)

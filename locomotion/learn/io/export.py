@@ -5,7 +5,7 @@ metadata a runner outside this env needs (docs/deploy.md). One path for every po
   gru      obs, h_in [layers, batch, H] -> actions, h_out        (the recurrent DAgger student)
   lstm     obs, h_in, c_in -> actions, h_out, c_out
   rma      obs, z_in [batch, Z], age_in [batch, 1] -> actions, z_out, age_out   (RMA phase 2: phi every k steps;
-           a robot starts with z 0 and age k, so phi runs at its first step; learn/rma.py)
+           a robot starts with z 0 and age k, so phi runs at its first step; learn/distill/rma.py)
 
 An RMA phase-1 policy (it reads the true env parameters) exports as `mlp` with those parameters' terms after
 its proprioception, a phase-2 policy its adaptation history's.

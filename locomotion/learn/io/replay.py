@@ -6,7 +6,7 @@ The recorder runs a policy on a LocomotionEnv and, per policy step, logs for K e
   world/env{i}/{body}/geom{j}         static primitives/meshes in the body frame
   world/env{i}/contact_forces         foot ground-reaction forces as arrows
   world/env{i}/height_scan            the star-pattern samples around each foot, coloured by height
-  world/env{i}/goal, death_wall       a task's markers (learn/markers.py)
+  world/env{i}/goal, death_wall       a task's markers (learn/io/markers.py)
   plots/velocity/env{i}/...           commanded vs measured base velocity (vx, vy m/s, yaw rate rad/s, base frame)
   plots/...                           env 0: reward terms, joint positions and targets, torques, foot heights
                                       and contacts

@@ -43,7 +43,7 @@ log = logging.getLogger(__name__)
 @dataclass
 class AlgoCfg:
     """The learning algorithm: rsl-rl PPO (conf/algo/ppo.yaml) or stable-baselines3 SAC (conf/algo/sac.yaml,
-    learn/sac.py). Keys under `ppo` go to rsl_rl.algorithms.PPO verbatim: any keyword of its constructor
+    learn/sac/sac.py). Keys under `ppo` go to rsl_rl.algorithms.PPO verbatim: any keyword of its constructor
     (checked against its signature), numbers inside PPO_BOUNDS; keys under `sac` to stable_baselines3.SAC."""
 
     name: str = "ppo"  # ppo or sac
@@ -54,7 +54,7 @@ class AlgoCfg:
     obs_normalization: bool = True
     init_noise_std: float = bounded(1.0, POSITIVE)
     ppo: dict[str, Any] = field(default_factory=dict)
-    symmetry: SymmetryCfg = field(default_factory=SymmetryCfg)  # left-right mirror augmentation (learn/symmetry.py)
+    symmetry: SymmetryCfg = field(default_factory=SymmetryCfg)  # left-right mirror augmentation (learn/ppo/symmetry.py)
     sac: dict[str, Any] = field(default_factory=dict)
     action_bound: float = bounded(3.0, POSITIVE)  # sac: tanh's +-1 is +-this many action units from the default pose
     env_encoder: EnvEncoderCfg | None = None  # RMA phase 1: the actor reads an encoding of the env parameters

@@ -229,7 +229,7 @@ class Runner(OnPolicyRunner):
 
     def init_weights(self, path: str) -> list[str]:
         """init_from: the checkpoint's actor, critic and normalizers, not its optimizer or iteration; observation
-        terms this run adds start at zero weight (learn/widen.py). Returns those, as `group.term`."""
+        terms this run adds start at zero weight (learn/ppo/widen.py). Returns those, as `group.term`."""
         from locomotion.learn.ppo import widen
 
         self.checkpoint_key = "init_from"

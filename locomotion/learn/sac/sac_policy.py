@@ -58,7 +58,7 @@ class ObsStandardizer(nn.Module):
 
 class SacPolicy(nn.Module):
     """obs (the 'policy' group, a tensor or the env's TensorDict) -> env actions. `obs_normalizer` and `mlp`
-    are the two parts learn/export.py writes out (no `distribution`: the output is already deterministic)."""
+    are the two parts learn/io/export.py writes out (no `distribution`: the output is already deterministic)."""
 
     def __init__(  # noqa: PLR0917
         self,
