@@ -215,7 +215,7 @@ def test_a_field_of_another_kind_is_a_one_line_error_naming_the_kinds_fields(kin
 
 
 def test_a_kinds_field_is_set_on_the_command_line_without_a_plus():
-    from locomotion.learn.ppo import validate_train
+    from locomotion.learn.ppo.ppo import validate_train
     from locomotion.schemas import make_train_cfg
     cfg = make_train_cfg(["task.actions.kind=cpg", "task.actions.swing_height_m=0.03"])
     validate_train(cfg)
@@ -233,8 +233,8 @@ def test_a_pretrained_cards_flat_action_config_loads_as_its_kinds_config(card, c
     every kind; each loads as its kind's own config, the other kinds' fields dropped (they were ignored)."""
     from locomotion import pretrained
     from locomotion.envcfg import validate_env
-    from locomotion.learn.policy import run_config
-    from locomotion.learn.ppo import TrainCfg
+    from locomotion.learn.io.policy import run_config
+    from locomotion.learn.ppo.ppo import TrainCfg
     saved = OmegaConf.load(pretrained.directory(card) / "config.yaml")
     assert sorted(saved.task.actions) == sorted(FLAT_FIELDS)
     from_yaml = OmegaConf.merge(OmegaConf.structured(TrainCfg), saved)

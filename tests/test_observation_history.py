@@ -60,8 +60,8 @@ def test_a_shipped_cards_stored_config_loads_as_the_new_form_with_the_same_colum
     """student_rough's checkpoint names joint_pos_rel_history (length 3) and friends; loaded, it is the new form,
     and the conf/ preset that now writes history_length lays out exactly the checkpoint's columns."""
     from locomotion import pretrained
-    from locomotion.learn.checkpoints import stored_config
-    from locomotion.learn.policy import run_config
+    from locomotion.learn.io.checkpoints import stored_config
+    from locomotion.learn.io.policy import run_config
     from locomotion.terms.observations import check_same_layout
     ckpt = pretrained.checkpoint("teacher_rough")
     stored = stored_config(ckpt)["task"]["observations"]["policy"]

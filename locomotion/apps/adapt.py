@@ -1,4 +1,4 @@
-"""`adapt`: RMA's phase 2, the adaptation module of a phase-1 policy (locomotion/learn/adapt.py, learn/rma.py).
+"""`adapt`: RMA's phase 2, the adaptation module of a phase-1 policy (locomotion/learn/distill/adapt.py, learn/distill/rma.py).
 
 adapt teacher=outputs/<phase-1 run>/model_<it>.pt [max_time_min=15]
 adapt teacher=... resume=outputs/<adapt run>/model_<it>.pt
@@ -9,8 +9,8 @@ from __future__ import annotations
 from omegaconf import DictConfig
 
 from locomotion.apps._cli import run, run_dir
-from locomotion.learn.adapt import adapt as adapt_module
-from locomotion.learn.adapt import validate_adapt
+from locomotion.learn.distill.adapt import adapt as adapt_module
+from locomotion.learn.distill.adapt import validate_adapt
 
 
 def adapt(cfg: DictConfig):

@@ -1,4 +1,4 @@
-"""`distill`: a DAgger student from a trained teacher (locomotion/learn/distill.py).
+"""`distill`: a DAgger student from a trained teacher (locomotion/learn/distill/distill.py).
 
 distill teacher=outputs/<teacher run>/model_<it>.pt [max_time_min=45]
 distill teacher=... resume=outputs/<distill run>/model_<it>.pt
@@ -9,8 +9,8 @@ from __future__ import annotations
 from omegaconf import DictConfig
 
 from locomotion.apps._cli import run, run_dir
-from locomotion.learn.distill import distill as distill_student
-from locomotion.learn.distill import validate_distill
+from locomotion.learn.distill.distill import distill as distill_student
+from locomotion.learn.distill.distill import validate_distill
 
 
 def distill(cfg: DictConfig):

@@ -1,4 +1,4 @@
-"""`export-policy`: (re-)export a checkpoint with its metadata (learn/export.py), e.g. a run from before the
+"""`export-policy`: (re-)export a checkpoint with its metadata (learn/io/export.py), e.g. a run from before the
 metadata existed, or a shipped one.
 
     export-policy checkpoint=latest                       # into <run dir>/exported/
@@ -14,10 +14,10 @@ from omegaconf import OmegaConf
 
 from locomotion.deploy.cli import run_cli
 from locomotion.errors import ConfigError
-from locomotion.learn import checkpoints
-from locomotion.learn.export import export_policy, policy_metadata
-from locomotion.learn.policy import load_policy, probe_env
-from locomotion.learn.runs import resolve_checkpoint
+from locomotion.learn.io import checkpoints
+from locomotion.learn.io.export import export_policy, policy_metadata
+from locomotion.learn.io.policy import load_policy, probe_env
+from locomotion.learn.io.runs import resolve_checkpoint
 
 
 def export_checkpoint(checkpoint: str | Path, out_dir: str | Path | None = None) -> dict:
