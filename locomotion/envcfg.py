@@ -1,6 +1,6 @@
 """The env's schema: EnvCfg composes the schemas that live beside their code, and `validate_env` adds
 only the rules that span two of them. `load_env_cfg` validates once and returns the typed dataclass the
-env and its terms read; `make_env_cfg` composes one from conf/ groups without Hydra's CLI."""
+env and its terms read; `make_env_cfg` composes one from conf/ groups with Hydra's compose API (no CLI)."""
 
 from __future__ import annotations
 
@@ -165,12 +165,41 @@ def load_env_cfg(cfg) -> EnvCfg:
     return to_typed(cfg)
 
 
-def _load_group(group: str, name: str):
-    """conf/<group>/<name>.yaml, with a `defaults: [base, _self_]` list applied as Hydra would."""
-    node = OmegaConf.load(CONF_DIR / group / f"{name}.yaml")
-    assert isinstance(node, DictConfig), f"conf/{group}/{name}.yaml is not a mapping"
-    bases = [d for d in node.pop("defaults", []) if d != "_self_"]
-    return OmegaConf.merge(*[_load_group(group, b) for b in bases], node) if bases else node
+ENV_SCHEMA = "env_schema"  # EnvCfg in Hydra's ConfigStore: what make_env_cfg composes the conf/ groups onto
+
+
+def _compose_env(groups: dict[str, str]) -> DictConfig:
+    """EnvCfg with conf/<group>/<name>.yaml merged in, in that order, by Hydra's compose API (a group file's own
+    `defaults: [base, _self_]` applied as every app applies it)."""
+    from hydra import compose, initialize_config_dir
+    from hydra.core.config_store import ConfigStore
+
+    cs = ConfigStore.instance()
+    cs.store(name=ENV_SCHEMA, node=EnvCfg)
+    cs.store(name="make_env_cfg", node={"defaults": [ENV_SCHEMA, "_self_"]})
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3", job_name="make_env_cfg"):
+        cfg = compose(config_name="make_env_cfg", overrides=[f"+{group}={name}" for group, name in groups.items()])
+    # unset, as OmegaConf.structured leaves it (Hydra sets it): the schema refuses unknown fields, free-form dicts grow
+    OmegaConf.set_struct(cfg, None)
+    return cfg
+
+
+def _update(cfg: DictConfig, key: str, value) -> None:
+    """OmegaConf.update(cfg, key, value, merge=True), where an entry of a mapping that the key passes through and
+    the preset lacks (a new reward term, say) is merged in bare first: OmegaConf cannot create an entry of a mapping
+    of dataclasses (dict[str, RewardTermCfg]) from a plain dict, but it merges one, with the dataclass's defaults."""
+    parts = key.split(".")
+    node: Any = cfg
+    for i, part in enumerate(parts):
+        if not isinstance(node, DictConfig):
+            break
+        last = i == len(parts) - 1
+        if part not in node and OmegaConf.get_type(node) is dict and (not last or isinstance(value, dict)):
+            OmegaConf.update(cfg, ".".join(parts[:i]), {part: {}}, merge=True)
+        if last or part not in node:
+            break
+        node = node[part]
+    OmegaConf.update(cfg, key, value, merge=True)
 
 
 def make_env_cfg(
@@ -182,16 +211,8 @@ def make_env_cfg(
     **overrides,
 ):
     """EnvCfg from conf/ groups plus dotted overrides, e.g. make_env_cfg(num_envs=16, **{"sim.decimation": 2})."""
-    cfg = OmegaConf.structured(EnvCfg)
-    parts = {"robot": _load_group("robot", robot), "task": _load_group("task", task)}
-    if terrain is not None:
-        parts["terrain"] = _load_group("terrain", terrain)
-    if randomization is not None:
-        parts["randomization"] = _load_group("randomization", randomization)
-    cfg = OmegaConf.merge(cfg, parts)
+    groups = {"robot": robot, "task": task, "terrain": terrain, "randomization": randomization}
+    cfg = _compose_env({group: name for group, name in groups.items() if name is not None})
     for key, value in overrides.items():
-        m = TERM_KEY.fullmatch(key)
-        if m:  # a term the preset may not have: merged in bare first (OmegaConf cannot create it from a dict)
-            OmegaConf.update(cfg, m[1], {m[2]: {}}, merge=True)
-        OmegaConf.update(cfg, key, value, merge=True)
+        _update(cfg, key, value)
     return cfg
