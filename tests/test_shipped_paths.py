@@ -1,6 +1,6 @@
-"""Moving a module must not break a shipped file: every class or function the pickles of pretrained/*/model_*.pt
-name imports under that name (they hold tensors and plain data, none of this project's classes), and no shipped
-config names a module by dotted path (a Hydra `_target_`, a term's `func`) that does not import."""
+"""Moving a module must not break a shipped file or a path the code names: every class or function the pickles of
+pretrained/*/model_*.pt name imports under that name (they hold tensors and plain data, none of this project's
+classes), and every dotted `module:name` a config or the code names (a term's func, rsl-rl's class_name) imports."""
 
 import importlib
 import io
@@ -60,3 +60,24 @@ def test_shipped_configs_name_only_modules_that_import():
             if not ok:
                 bad.append(f"{path.relative_to(ROOT)}: {module}:{name}")
     assert not bad, bad
+
+
+def test_every_dotted_path_the_code_names_imports():
+    """A `module:name` string in locomotion/ (rsl-rl's class_name, the writer table, the apps' schema paths) that
+    a move left behind would only fail when that path is taken; each resolves here."""
+    import ast
+
+    found, bad = 0, []
+    for path in sorted((ROOT / "locomotion").rglob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.Constant) and isinstance(node.value, str):
+                m = re.fullmatch(r"((?:locomotion|terrains)(?:\.\w+)+):(\w*)", node.value)
+                if m:
+                    found += 1
+                    try:
+                        ok = _resolves(m[1], m[2]) if m[2] else importlib.import_module(m[1]) is not None
+                    except ImportError:
+                        ok = False
+                    if not ok:
+                        bad.append(f"{path.relative_to(ROOT)}: {node.value}")
+    assert found >= 8 and not bad, bad
