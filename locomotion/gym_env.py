@@ -18,7 +18,6 @@ array_type="torch" returns torch tensors and takes them, with no copies (the env
 
 from __future__ import annotations
 
-import os
 from collections.abc import Sequence
 from typing import Any, cast
 
@@ -125,8 +124,12 @@ class GymVectorEnv(gym.vector.VectorEnv):
         if self.render_mode is None:
             return None
         if self._renderer is None:
-            self._renderer = _Renderer(self.env, *self._render_size)
-        return _Frames(self._renderer, self.num_envs)
+            from locomotion.deploy.video import FollowCamera
+
+            height, width = self._render_size
+            model = self.env.sim.batch.get_model(0)
+            self._renderer = FollowCamera(model, height=height, width=width, base_qpos_adr=self.env.info.base_qpos_adr)
+        return _Frames(self.env, self._renderer)
 
     def close(self, **kwargs):
         if self._renderer is not None:
@@ -157,35 +160,11 @@ def _tensors(obs) -> dict[str, torch.Tensor]:
     return {str(k): cast(torch.Tensor, v) for k, v in obs.items()}
 
 
-class _Renderer:
-    """Frames of one env at a time: its qpos into one MjData, a camera following its base."""
-
-    def __init__(self, env: LocomotionEnv, height: int, width: int):
-        os.environ.setdefault("MUJOCO_GL", "egl")
-        import mujoco
-
-        self.env, self.mujoco = env, mujoco
-        self.model = env.sim.batch.get_model(0)
-        self.data = mujoco.MjData(self.model)
-        self.renderer = mujoco.Renderer(self.model, height, width)
-        self.cam = mujoco.MjvCamera()
-        self.cam.type = mujoco.mjtCamera.mjCAMERA_FREE
-        self.cam.distance, self.cam.elevation, self.cam.azimuth = 1.6, -20.0, 135.0
-
-    def frame(self, i: int) -> np.ndarray:
-        self.data.qpos[:] = self.env.sim.qpos[i].numpy()
-        self.mujoco.mj_forward(self.model, self.data)
-        self.cam.lookat[:] = self.data.qpos[self.env.info.base_qpos_adr : self.env.info.base_qpos_adr + 3]
-        self.renderer.update_scene(self.data, self.cam)
-        return self.renderer.render().copy()
-
-    def close(self) -> None:
-        self.renderer.close()
-
-
 class _Frames(Sequence):
-    def __init__(self, renderer: _Renderer, n: int):
-        self.renderer, self.n = renderer, n
+    """One frame per env, env i's qpos posed in the camera's MjData when item i is read."""
+
+    def __init__(self, env: LocomotionEnv, camera):
+        self.env, self.camera, self.n = env, camera, env.num_envs
 
     def __len__(self) -> int:
         return self.n
@@ -195,7 +174,7 @@ class _Frames(Sequence):
             return [self[j] for j in range(*i.indices(self.n))]
         if not -self.n <= i < self.n:
             raise IndexError(i)
-        return self.renderer.frame(i % self.n)
+        return self.camera.render(self.env.sim.qpos[i % self.n].numpy()).copy()
 
 
 # ---------------------------------------------------------------------- gymnasium ids

@@ -139,9 +139,8 @@ def test_the_goal_is_drawn_as_a_red_box_in_replays_and_videos(tmp_path, needs_re
         env.step(torch.zeros(1, 12))
         rrd.log_step()
         video.log_step()
-    frame = video.renderer.render()  # the last scene, the box added
-    video.renderer.update_scene(video.data, video.cam)
-    plain = video.renderer.render()  # the same scene without it
+    frame = video.camera.renderer.render().copy()  # the last scene, the box added
+    plain = video.camera.render()  # the same scene without it
     rrd.close()
     video.close()
     assert "/world/env0/goal" in {c.entity_path for c in RrdReader(tmp_path / "g.rrd").stream()}

@@ -24,6 +24,7 @@ import torch
 
 from locomotion.deploy.rerun_geoms import geom_archetype as _geom_archetype
 from locomotion.deploy.rerun_geoms import wxyz_to_xyzw as _wxyz_to_xyzw
+from locomotion.deploy.video import Video
 from locomotion.learn import markers
 
 FORCE_ARROW_M_PER_N = 0.002
@@ -209,36 +210,17 @@ class RerunRecorder:
         self.rec.disconnect()
 
 
-class VideoRecorder:
-    """MP4 of env 0 with a camera that tracks its base (MUJOCO_GL=egl for headless machines)."""
+class VideoRecorder(Video):
+    """MP4 of env 0 with a camera that tracks its base, the task's markers drawn in (MUJOCO_GL=egl headless)."""
 
     def __init__(self, env, path: str | Path, *, width: int = 480, height: int = 320, fps: int | None = None):
-        import imageio
-
-        self.env, self.path = env, Path(path)
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        self.model = env.sim.batch.get_model(0)
-        self.data = mujoco.MjData(self.model)
-        self.renderer = mujoco.Renderer(self.model, height, width)
-        self.cam = mujoco.MjvCamera()
-        self.cam.type = mujoco.mjtCamera.mjCAMERA_FREE
-        self.cam.distance, self.cam.elevation, self.cam.azimuth = 1.6, -20.0, 135.0
-        self.fps = fps or int(round(1.0 / env.step_dt))
-        self.writer = imageio.get_writer(str(self.path), fps=self.fps, codec="libx264", quality=7, macro_block_size=16)
-        self.frames = 0
+        self.env = env
+        fps = fps or int(round(1.0 / env.step_dt))
+        super().__init__(env.sim.batch.get_model(0), None, path, fps=fps, width=width, height=height)
 
     def log_step(self):
-        self.data.qpos[:] = self.env.sim.qpos[0].numpy()
-        mujoco.mj_forward(self.model, self.data)
-        self.cam.lookat[:] = self.data.qpos[:3]
-        self.renderer.update_scene(self.data, self.cam)
-        markers.add_to_scene(self.renderer.scene, markers.task_boxes(self.env, 0))
-        self.writer.append_data(self.renderer.render())
-        self.frames += 1
-
-    def close(self):
-        self.writer.close()
-        self.renderer.close()
+        decorate = lambda scene: markers.add_to_scene(scene, markers.task_boxes(self.env, 0))  # noqa: E731
+        self.frame(self.env.sim.qpos[0].numpy(), decorate)
 
 
 def reset_done_envs(policy, done: torch.Tensor) -> None:
