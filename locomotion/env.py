@@ -14,6 +14,7 @@ from rsl_rl.env import VecEnv
 from tensordict import TensorDict
 
 from locomotion import math as lm
+from locomotion.constants import GROUND_FRICTION
 from locomotion.envcfg import EnvCfg, load_env_cfg, terrain_config
 from locomotion.ground import ground_height_m
 from locomotion.robot import build_scene
@@ -61,7 +62,7 @@ class LocomotionEnv(VecEnv):
             from terrains import TerrainGrid
 
             grid = self.terrain = TerrainGrid(terrain_config(cfg.terrain))
-            ground = lambda spec: grid.add_to_spec(spec, friction=[1.0, 0.005, 0.0001])
+            ground = lambda spec: grid.add_to_spec(spec, friction=GROUND_FRICTION)
 
         self.model, self.info = build_scene(cfg.robot, cfg.sim, add_ground=ground)
         # before any per-env buffer: a num_envs that cannot fit is one line, not a bad_alloc minutes later

@@ -18,6 +18,7 @@ import mujoco
 import numpy as np
 from omegaconf import MISSING, DictConfig, OmegaConf
 
+from locomotion.constants import GROUND_FRICTION
 from locomotion.errors import ConfigError, check_positive, check_range
 
 ROBOTS_DIR = Path(__file__).resolve().parent.parent / "robots"
@@ -236,7 +237,7 @@ def build_scene(robot_cfg: RobotCfg, sim_cfg, add_ground: Optional[Callable[[muj
     spec.worldbody.add_light(**light)  # for videos; physics ignores it
     # the robot's geoms have conaffinity 0; the ground must accept them
     if add_ground is None:
-        plane = dict(type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0, 0, 0.05], friction=[1.0, 0.005, 0.0001])
+        plane = dict(type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0, 0, 0.05], friction=list(GROUND_FRICTION))
         spec.worldbody.add_geom(name="ground", contype=1, conaffinity=1, rgba=[0.45, 0.5, 0.55, 1.0], **plane)
     else:
         add_ground(spec)

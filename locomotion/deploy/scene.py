@@ -14,6 +14,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
+from locomotion.constants import GROUND_FRICTION
 from locomotion.errors import ConfigError
 
 ROBOTS_DIR = Path(__file__).resolve().parents[2] / "robots"
@@ -75,7 +76,7 @@ def resolve_physics(meta: dict, opts: PhysicsOptions) -> dict:
         raise ConfigError("cone", f"unknown cone {p['cone']!r}; known: {', '.join(CONES)}")
     if p["integrator"] not in INTEGRATORS:
         raise ConfigError("integrator", f"unknown integrator {p['integrator']!r}; known: {', '.join(INTEGRATORS)}")
-    p["ground_friction"] = list(p.get("ground_friction") or [1.0, 0.005, 0.0001])
+    p["ground_friction"] = list(p.get("ground_friction") or GROUND_FRICTION)
     if opts.friction is not None:
         p["ground_friction"][0] = float(opts.friction)
     return p

@@ -28,6 +28,8 @@ from pathlib import Path
 import torch
 from omegaconf import OmegaConf
 
+from locomotion.constants import GROUND_FRICTION
+
 METADATA_KEY = "locomotion_policy"
 FORMAT = "locomotion-policy/1"
 COMMAND_LAYOUT = ["lin_vel_x_m_s", "lin_vel_y_m_s", "ang_vel_z_rad_s"]  # velocity_command's columns, base frame
@@ -237,7 +239,7 @@ def policy_metadata(env, run_config: dict, *, model=None) -> dict:
             "ls_iterations": int(cfg.sim.ls_iterations),
             "cone": mujoco.mjtCone(model.opt.cone).name.removeprefix("mjCONE_").lower(),
             "integrator": mujoco.mjtIntegrator(model.opt.integrator).name.removeprefix("mjINT_").lower(),
-            "ground_friction": [1.0, 0.005, 0.0001],
+            "ground_friction": list(GROUND_FRICTION),
         },
         "height_scan": None
         if rings is None
