@@ -10,13 +10,6 @@ def quat_rotate_inverse(q_wxyz: torch.Tensor, v: torch.Tensor) -> torch.Tensor:
     return v - w * t + torch.linalg.cross(xyz, t, dim=-1)
 
 
-def quat_rotate(q_wxyz: torch.Tensor, v: torch.Tensor) -> torch.Tensor:
-    """Rotate frame-of-q vectors v (N, 3) into the world: R(q) v."""
-    w, xyz = q_wxyz[:, :1], q_wxyz[:, 1:]
-    t = 2.0 * torch.linalg.cross(xyz, v, dim=-1)
-    return v + w * t + torch.linalg.cross(xyz, t, dim=-1)
-
-
 def yaw_from_quat(q_wxyz: torch.Tensor) -> torch.Tensor:
     w, x, y, z = q_wxyz.unbind(-1)
     return torch.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))

@@ -97,10 +97,6 @@ class BatchSim:
         self._warn_seen = np.zeros((num_envs, len(_WARNINGS)), dtype=np.int64)
         self.dt = float(model.opt.timestep)
 
-    @property
-    def nthread(self) -> int:
-        return self.batch.nthread
-
     def step(self, nstep: int, ids: np.ndarray | None = None) -> Dict[str, torch.Tensor]:
         """Advance envs ids (all if None) by nstep physics substeps; return per-cause fault masks (N,) bool.
 
@@ -159,6 +155,3 @@ class BatchSim:
     def expand(self, name: str) -> np.ndarray:
         """Per-env values of a model field (for domain randomization)."""
         return self.batch.expand(name)
-
-    def get_data(self, env: int, data: Optional[mujoco.MjData] = None) -> mujoco.MjData:
-        return self.batch.get_data(env, data)
