@@ -52,3 +52,17 @@ def tiny_run(tmp_path_factory):
     train(cfg, run)
     torch.set_num_threads(1)
     return run
+
+
+@pytest.fixture(scope="session")
+def tiny_robot_files(tmp_path_factory):
+    """tests/tiny_robot.py's MJCF and mapping YAML, written once: the robot=custom pair."""
+    from tests.tiny_robot import write_tiny_robot
+    return write_tiny_robot(tmp_path_factory.mktemp("tiny_robot"))
+
+
+@pytest.fixture
+def tiny_env_cfg(tiny_robot_files):
+    """env_cfg's twin on the tiny robot (8 joints, 4 legs), for unit tests that need no Go1 dynamics."""
+    from tests.tiny_robot import tiny_cfg
+    return lambda **overrides: tiny_cfg(*tiny_robot_files, **overrides)

@@ -11,6 +11,7 @@ import torch
 from locomotion.errors import ConfigError
 from locomotion.env import LocomotionEnv
 from locomotion.envcfg import make_env_cfg
+from tests.tiny_robot import MAPPING, POSITION, tiny_mjcf
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -38,21 +39,6 @@ def tiny_urdf() -> str:
             f'<joint name="{n}_foot_fixed" type="fixed"><parent link="{n}_shin"/><child link="{n}_foot"/>'
             '<origin xyz="0 0 -0.2"/></joint>']
     return "\n".join(parts + ["</robot>"])
-
-
-MAPPING = """\
-name: tiny
-base_body: base
-foot_bodies: [fl_foot, fr_foot, hl_foot, hr_foot]
-joint_names: [fl_hip, fl_knee, fr_hip, fr_knee, hl_hip, hl_knee, hr_hip, hr_knee]
-default_joint_pos: {".._hip": 0.5, ".._knee": -1.0}
-kp: {".*": 30.0}
-kd: {".*": 0.5}
-effort_limit_nm: 20.0
-nominal_base_height_m: 0.36
-init_base_height_m: 0.4
-termination_contact_bodies: [base]
-"""
 
 
 @pytest.fixture
@@ -116,29 +102,6 @@ def test_a_typo_in_the_mapping_names_the_key(robot_files):
         LocomotionEnv(custom_cfg(urdf, mapping))
 
 
-def tiny_mjcf(actuator: str, extra: str = "") -> str:
-    """tiny_urdf's quadruped in MJCF, named actuators (so none are added) from `actuator`, formatted per joint j."""
-    legs = {"fl": (0.15, 0.1), "fr": (0.15, -0.1), "hl": (-0.15, 0.1), "hr": (-0.15, -0.1)}
-    inertial = '<inertial pos="0 0 {1}" mass="{0}" diaginertia="{2} {2} {2}"/>'
-    body = [
-        '<mujoco model="tiny"><compiler angle="radian"/><default><joint axis="0 1 0"/><geom contype="1" conaffinity="0"/></default>',
-        f'<worldbody><body name="base" pos="0 0 0.4"><freejoint/>{inertial.format(4.0, 0, 0.04)}'
-        '<geom type="box" size="0.2 0.1 0.04"/>',
-    ]
-    for n, (x, y) in legs.items():
-        body += [
-            f'<body name="{n}_thigh" pos="{x} {y} 0"><joint name="{n}_hip" range="-1.5 1.5"/>',
-            f'{inertial.format(0.5, -0.1, 0.002)}<geom type="cylinder" size="0.02 0.09" pos="0 0 -0.1"/>',
-            f'<body name="{n}_shin" pos="0 0 -0.2"><joint name="{n}_knee" range="-2.5 0"/>',
-            f'{inertial.format(0.2, -0.1, 0.001)}<body name="{n}_foot" pos="0 0 -0.2">',
-            f'{inertial.format(0.05, 0, 1e-5)}<geom size="0.02"/></body></body></body>',
-        ]
-    joints = [f"{n}_{j}" for n in legs for j in ("hip", "knee")]
-    acts = "".join(actuator.format(j=j) for j in joints)
-    return "\n".join(body + ["</body></worldbody>", extra, f"<actuator>{acts}</actuator></mujoco>"])
-
-
-POSITION = '<position name="{j}" joint="{j}" forcerange="-20 20"/>'
 OTHERS = {  # each bounds the joint torque at 20 N m; their ctrlrange is a torque or velocity range, not a target's
     "motor": '<motor name="{j}" joint="{j}" gear="10" ctrlrange="-2 2"/>',
     "velocity": '<velocity name="{j}" joint="{j}" kv="1" ctrlrange="-0.2 0.2" forcerange="-20 20"/>',
