@@ -1,10 +1,12 @@
-"""Domain randomization writes per-sim model fields that change the physics; history terms shift."""
+"""Domain randomization writes per-sim model fields that change the physics; history terms shift. The field
+and draw checks run on the tiny robot (tests/tiny_robot.py), the physics ones on the Go1."""
 import numpy as np
 import torch
 
 from locomotion.terms.observations import ObsTermCfg
 from locomotion.env import LocomotionEnv
 from locomotion.envcfg import make_env_cfg
+from tests.tiny_robot import NUM_JOINTS, NUM_LEGS
 
 DR = {"randomization.friction": [0.3, 1.2], "randomization.motor_strength": [0.5, 1.0],
       "randomization.added_base_mass_kg": [-1.0, 1.0], "randomization.com_offset_m": [-0.02, 0.02],
@@ -79,8 +81,8 @@ def test_history_terms_hold_the_last_steps_newest_first():
     assert obs["critic"][:, env.obs_manager.term_slices("critic")["joint_pos_rel_history"]].shape == (3, 36)
 
 
-def test_physical_parameters_are_redrawn_when_an_env_resets():
-    env = LocomotionEnv(make_env_cfg(num_envs=4, **{"sim.num_threads": 1, **DR}))
+def test_physical_parameters_are_redrawn_when_an_env_resets(tiny_env_cfg):
+    env = LocomotionEnv(tiny_env_cfg(num_envs=4, **DR))
     before = env.randomization.params.clone()
     env._reset_envs(torch.tensor([1]))
     after = env.randomization.params
@@ -91,12 +93,11 @@ def test_physical_parameters_are_redrawn_when_an_env_resets():
     assert np.isclose(m.body_mass[env.info.base_body_id], env.model.body_mass[env.info.base_body_id] + after[1, 2].item())
 
 
-def test_a_motor_strength_of_half_halves_the_saturated_torque():
+def test_a_motor_strength_of_half_halves_the_saturated_torque(tiny_env_cfg):
     tau = []
     for strength in (1.0, 0.5):
-        env = LocomotionEnv(make_env_cfg(num_envs=2, **{"sim.num_threads": 1,
-                                                         "randomization.motor_strength": [strength, strength]}))
-        env.step(torch.full((2, 12), 50.0))  # targets 12.5 rad off: every actuator saturates
+        env = LocomotionEnv(tiny_env_cfg(num_envs=2, **{"randomization.motor_strength": [strength, strength]}))
+        env.step(torch.full((2, NUM_JOINTS), 50.0))  # targets 12.5 rad off: every actuator saturates
         tau.append(env.state.joint_torque.abs().amax(0))
     assert torch.all(tau[0] > 0)
     assert torch.allclose(tau[1], 0.5 * tau[0], rtol=1e-5)
@@ -109,8 +110,8 @@ STILL = {"sim.num_threads": 1, "task.reset.joint_vel_noise_rad_s": [0, 0], "task
 KNEE = 2  # FR calf
 
 
-def _env(n=2, **rz):
-    return LocomotionEnv(make_env_cfg(num_envs=n, **STILL, **{f"randomization.{k}": v for k, v in rz.items()}))
+def _env(n=2, make_cfg=make_env_cfg, **rz):
+    return LocomotionEnv(make_cfg(num_envs=n, **STILL, **{f"randomization.{k}": v for k, v in rz.items()}))
 
 
 def _knee_speed_after_one_substep(env, v0=4.0):
@@ -123,13 +124,13 @@ def _knee_speed_after_one_substep(env, v0=4.0):
     return env.sim.qvel[:, dof].clone()
 
 
-def test_model_terms_reach_each_worlds_compiled_model():
+def test_model_terms_reach_each_worlds_compiled_model(tiny_env_cfg):
     rz = {"link_mass_scale": [0.8, 1.2], "link_inertia_scale": [0.7, 1.3], "joint_friction_loss_Nm": [0.0, 0.3],
           "joint_damping_Nms_rad": [0.0, 1.0], "joint_armature_scale": [0.5, 2.0]}
-    env = _env(4, **rz)
+    env = _env(4, tiny_env_cfg, **rz)
     dr, m0 = env.randomization, env.model
     links, dofs = dr._links, env.info.qvel_adr
-    assert env.info.base_body_id not in links and len(links) == 16  # hip, thigh, calf and foot per leg
+    assert env.info.base_body_id not in links and len(links) == 3 * NUM_LEGS  # thigh, shin and foot per leg
     for i in range(4):
         m = env.sim.batch.get_model(i)
         d = {k: v[i].numpy() for k, v in dr.model_draws.items()}
@@ -173,20 +174,20 @@ def test_heavier_links_press_harder_on_the_ground():
     assert abs((heavy - light) - legs_kg * 9.81) < 0.15 * legs_kg * 9.81
 
 
-def test_motor_strength_per_joint_draws_each_actuators_torque_limit():
-    env = _env(4, motor_strength=[0.6, 1.2], motor_strength_per_joint=True)
+def test_motor_strength_per_joint_draws_each_actuators_torque_limit(tiny_env_cfg):
+    env = _env(4, tiny_env_cfg, motor_strength=[0.6, 1.2], motor_strength_per_joint=True)
     a = env.info.actuator_ids
     for i in range(4):
         m = env.sim.batch.get_model(i)
         s = env.randomization.model_draws["motor_strength"][i].numpy()
         np.testing.assert_allclose(m.actuator_forcerange[a, 1], env.model.actuator_forcerange[a, 1] * s, rtol=1e-6)
         assert s.std() > 0.05  # joints of one robot differ
-    one = _env(4, motor_strength=[0.6, 1.2]).randomization.model_draws["motor_strength"]
+    one = _env(4, tiny_env_cfg, motor_strength=[0.6, 1.2]).randomization.model_draws["motor_strength"]
     assert torch.all(one.std(1) == 0)  # the default: one scale per robot
 
 
-def test_imu_bias_offsets_the_policys_gyro_and_gravity_and_leaves_the_critic_exact():
-    cfg = make_env_cfg(num_envs=3, **STILL, **{"randomization.imu_gyro_bias_rad_s": [-0.2, 0.2],
+def test_imu_bias_offsets_the_policys_gyro_and_gravity_and_leaves_the_critic_exact(tiny_env_cfg):
+    cfg = tiny_env_cfg(num_envs=3, **STILL, **{"randomization.imu_gyro_bias_rad_s": [-0.2, 0.2],
                                                 "randomization.imu_gravity_bias": [-0.05, 0.05]})
     for t in cfg.task.observations.policy.terms.values():
         t.noise = 0.0  # only the bias
@@ -200,7 +201,7 @@ def test_imu_bias_offsets_the_policys_gyro_and_gravity_and_leaves_the_critic_exa
     torch.testing.assert_close(gyro, bias[:, :3], atol=1e-5, rtol=0)
     torch.testing.assert_close(grav, bias[:, 3:], atol=1e-6, rtol=0)
     env.set_observation_noise(False)  # evaluation: an ideal sensor
-    obs, *_ = env.step(torch.zeros(3, 12))
+    obs, *_ = env.step(torch.zeros(3, NUM_JOINTS))
     torch.testing.assert_close(obs["policy"][:, pol["base_ang_vel"]], obs["critic"][:, cri["base_ang_vel"]])
 
 

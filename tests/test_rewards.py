@@ -1,4 +1,4 @@
-"""Each reward term against a hand-computed state."""
+"""Each reward term against a hand-computed state, on the tiny robot (tests/tiny_robot.py: 8 joints, 4 feet)."""
 import math
 
 import pytest
@@ -6,12 +6,13 @@ import torch
 
 from locomotion.env import LocomotionEnv
 from locomotion.terms import rewards as R
+from tests.tiny_robot import NUM_JOINTS as J
 
 
 @pytest.fixture
-def env(env_cfg):
-    e = LocomotionEnv(env_cfg(num_envs=4))
-    e.step(torch.zeros(4, 12))
+def env(tiny_env_cfg):
+    e = LocomotionEnv(tiny_env_cfg(num_envs=4))
+    e.step(torch.zeros(4, J))
     return e
 
 
@@ -57,14 +58,14 @@ def test_height_penalties(env):
 def test_joint_penalties(env):
     s, a = env.state, env.action_term
     s.joint_torque[:] = 2.0
-    assert torch.allclose(R.torques(env), torch.full((4,), 48.0))
+    assert torch.allclose(R.torques(env), torch.full((4,), 4.0 * J))
     s.joint_pos[:] = a.default + 0.1
-    assert torch.allclose(R.pose_similarity(env), torch.full((4,), 12 * 0.01), atol=1e-6)
-    a.last_action = torch.zeros(4, 12)
-    a.action = torch.full((4, 12), 0.5)
-    assert torch.allclose(R.action_rate(env), torch.full((4,), 3.0))
+    assert torch.allclose(R.pose_similarity(env), torch.full((4,), J * 0.01), atol=1e-6)
+    a.last_action = torch.zeros(4, J)
+    a.action = torch.full((4, J), 0.5)
+    assert torch.allclose(R.action_rate(env), torch.full((4,), 0.25 * J))
     s.joint_acc[:] = 10.0
-    assert torch.allclose(R.dof_acc(env), torch.full((4,), 1200.0))
+    assert torch.allclose(R.dof_acc(env), torch.full((4,), 100.0 * J))
 
 
 def test_dof_pos_limits_zero_inside_and_linear_outside(env):
@@ -117,9 +118,9 @@ def test_collision_counts_thigh_and_shank_contacts(env):
     assert R.collision(env).tolist() == [0, 2, 0, 0]
 
 
-def test_reward_sum_is_weighted_and_scaled_by_dt(env_cfg):
-    env = LocomotionEnv(env_cfg(num_envs=4, **{"task.clip_reward_at_zero": False}))
-    _, rew, _, _ = env.step(torch.zeros(4, 12))
+def test_reward_sum_is_weighted_and_scaled_by_dt(tiny_env_cfg):
+    env = LocomotionEnv(tiny_env_cfg(num_envs=4, **{"task.clip_reward_at_zero": False}))
+    _, rew, _, _ = env.step(torch.zeros(4, J))
     parts = env.reward_manager.last_step
     assert torch.allclose(rew, sum(parts.values()), atol=1e-6)
     r = env.reward_manager
@@ -127,11 +128,11 @@ def test_reward_sum_is_weighted_and_scaled_by_dt(env_cfg):
     assert torch.allclose(parts[name], func(env, **params) * weight * env.step_dt, atol=1e-6)
 
 
-def test_clip_at_zero(env_cfg):
-    env = LocomotionEnv(env_cfg(num_envs=4, **{"task.clip_reward_at_zero": True,
+def test_clip_at_zero(tiny_env_cfg):
+    env = LocomotionEnv(tiny_env_cfg(num_envs=4, **{"task.clip_reward_at_zero": True,
                                                 "task.rewards.tracking_lin_vel.weight": 0.0,
                                                 "task.rewards.tracking_ang_vel.weight": 0.0}))
-    _, rew, _, _ = env.step(torch.randn(4, 12))
+    _, rew, _, _ = env.step(torch.randn(4, J))
     assert torch.all(rew == 0.0)
 
 
@@ -150,13 +151,13 @@ def test_feet_clearance_pays_for_lifted_swing_feet_up_to_the_target(env):
     assert R.feet_clearance(env).abs().max() == 0.0  # nothing for standing still
 
 
-def test_termination_penalty_is_added_after_the_clip(env_cfg):
+def test_termination_penalty_is_added_after_the_clip(tiny_env_cfg):
     # every other term is a penalty here, so the clip zeroes the step; a fall must still cost its weight x dt
-    env = LocomotionEnv(env_cfg(num_envs=4, **{"task.clip_reward_at_zero": True,
+    env = LocomotionEnv(tiny_env_cfg(num_envs=4, **{"task.clip_reward_at_zero": True,
                                                "task.rewards.tracking_lin_vel.weight": 0.0,
                                                "task.rewards.tracking_ang_vel.weight": 0.0,
                                                "task.rewards.termination.weight": -100.0}))
-    env.step(torch.randn(4, 12))
+    env.step(torch.randn(4, J))
     env.terminated[:] = False
     env.terminated[1] = True
     rew = env.reward_manager.compute(env)
@@ -166,8 +167,8 @@ def test_termination_penalty_is_added_after_the_clip(env_cfg):
 
 
 def test_dof_vel_is_the_squared_joint_speed(env):
-    env.state.joint_vel[:] = torch.arange(12, dtype=torch.float32) * 0.5
-    assert torch.allclose(R.dof_vel(env), torch.full((4,), sum((0.5 * j) ** 2 for j in range(12))))
+    env.state.joint_vel[:] = torch.arange(J, dtype=torch.float32) * 0.5
+    assert torch.allclose(R.dof_vel(env), torch.full((4,), sum((0.5 * j) ** 2 for j in range(J))))
 
 
 def test_stand_still_penalizes_the_pose_error_only_under_a_zero_command(env):
@@ -193,11 +194,11 @@ def test_feet_air_time_counts_a_turn_in_place_as_moving_only_with_include_yaw(en
     assert torch.allclose(R.feet_air_time(env, target_s=0.5, include_yaw=False), torch.zeros(4))
 
 
-def test_feet_clearance_is_measured_from_the_ground_under_the_foot(env_cfg):
+def test_feet_clearance_is_measured_from_the_ground_under_the_foot(tiny_env_cfg):
     """On stairs a foot 10 cm above a 12 cm step is 10 cm clear, not 22."""
     from locomotion.eval import scenarios
     from locomotion.envcfg import load_env_cfg
-    cfg = load_env_cfg(env_cfg(num_envs=1))
+    cfg = load_env_cfg(tiny_env_cfg(num_envs=1))
     t = scenarios._tile_cfg(cfg, "pyramid_stairs", 0.0, params={"step_height_min_m": 0.12, "step_height_max_m": 0.12})
     env = scenarios._make_env(cfg, 1, t, duration_s=1.0, seed=0, threads=1)
     env.command.vel[:] = torch.tensor([0.5, 0.0, 0.0])
@@ -213,12 +214,12 @@ def test_feet_clearance_is_measured_from_the_ground_under_the_foot(env_cfg):
     assert out[0] == pytest.approx(0.5 / 4, abs=1e-4)  # 6 of 12 cm, one foot of four
 
 
-def test_feet_below_platform_counts_a_foot_in_a_pit_on_the_types_named(env_cfg):
+def test_feet_below_platform_counts_a_foot_in_a_pit_on_the_types_named(tiny_env_cfg):
     """A 20 cm gaps tile: the robot spawns on the centre platform (z = 0); a sole 10 cm into the pit beyond it
     counts, one on the platform or within the margin does not, nor the same foot when gaps is not named."""
     from locomotion.eval import scenarios
     from locomotion.envcfg import load_env_cfg
-    cfg = load_env_cfg(env_cfg(num_envs=1))
+    cfg = load_env_cfg(tiny_env_cfg(num_envs=1))
     t = scenarios._tile_cfg(cfg, "gaps", 0.4, params={"gap_min_m": 0.0, "gap_max_m": 0.5})
     env = scenarios._make_env(cfg, 1, t, duration_s=1.0, seed=0, threads=1)
     assert env.curriculum.types[env.curriculum.col[0]] == "gaps"

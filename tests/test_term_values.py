@@ -1,5 +1,6 @@
 """Terms and their managers against values worked out by hand: observation noise, clip and scale, the
-joint-position action, the fall thresholds, and the velocity grid's error for a robot that stands."""
+joint-position action and the fall thresholds on the tiny robot (tests/tiny_robot.py), and the velocity grid's
+error for a Go1 that stands."""
 
 import math
 
@@ -8,10 +9,11 @@ import torch
 
 from locomotion.env import LocomotionEnv
 from locomotion.terms import terminations as T
+from tests.tiny_robot import NUM_JOINTS
 
 
-def test_an_observation_is_clipped_then_scaled_and_its_noise_stays_in_the_actor(env_cfg):
-    env = LocomotionEnv(env_cfg(num_envs=64, **{"task.observations.policy.terms.base_lin_vel.scale": 2.0,
+def test_an_observation_is_clipped_then_scaled_and_its_noise_stays_in_the_actor(tiny_env_cfg):
+    env = LocomotionEnv(tiny_env_cfg(num_envs=64, **{"task.observations.policy.terms.base_lin_vel.scale": 2.0,
                                                 "task.observations.policy.terms.base_lin_vel.noise": 0.1,
                                                 "task.observations.policy.terms.base_lin_vel.clip": 0.5,
                                                 "task.observations.critic.terms.base_lin_vel.scale": 2.0,
@@ -30,10 +32,10 @@ def test_an_observation_is_clipped_then_scaled_and_its_noise_stays_in_the_actor(
     assert torch.equal(a["critic"], b["critic"]) and torch.equal(a["critic"][:, cri], clean["critic"][:, cri])
 
 
-def test_joint_position_targets_are_the_homing_pose_plus_scale_times_the_clipped_action(env_cfg):
-    env = LocomotionEnv(env_cfg(num_envs=2, **{"task.actions.clip": 2.0}))
+def test_joint_position_targets_are_the_homing_pose_plus_scale_times_the_clipped_action(tiny_env_cfg):
+    env = LocomotionEnv(tiny_env_cfg(num_envs=2, **{"task.actions.clip": 2.0}))
     term = env.action_term
-    a = torch.zeros(2, 12)
+    a = torch.zeros(2, NUM_JOINTS)
     a[0, 0], a[0, 1], a[1, 2] = 1.0, 5.0, -9.0
     env.step(a)
     want = term.default + term.scale * torch.clamp(a, -2.0, 2.0)
@@ -47,8 +49,8 @@ def _roll_pitch_quat(roll, pitch):
     return torch.tensor([cr * cp, sr * cp, cr * sp, -sr * sp])  # roll about x, then pitch about y
 
 
-def test_bad_orientation_fires_just_past_23_degrees_of_roll_and_30_of_pitch(env_cfg):
-    env = LocomotionEnv(env_cfg(num_envs=4))
+def test_bad_orientation_fires_just_past_23_degrees_of_roll_and_30_of_pitch(tiny_env_cfg):
+    env = LocomotionEnv(tiny_env_cfg(num_envs=4))
     q = env.state.base_quat_w
     for i, (r, p) in enumerate([(math.radians(22.5), 0.0), (math.radians(23.5), 0.0),
                                 (0.0, math.radians(29.5)), (0.0, math.radians(30.5))]):
@@ -56,8 +58,8 @@ def test_bad_orientation_fires_just_past_23_degrees_of_roll_and_30_of_pitch(env_
     assert T.bad_orientation(env).tolist() == [False, True, False, True]
 
 
-def test_base_too_low_fires_below_its_height_over_the_ground(env_cfg):
-    env = LocomotionEnv(env_cfg(num_envs=2))
+def test_base_too_low_fires_below_its_height_over_the_ground(tiny_env_cfg):
+    env = LocomotionEnv(tiny_env_cfg(num_envs=2))
     env.state.base_pos_w[:, 2] = torch.tensor([0.149, 0.151])
     assert T.base_too_low(env, min_height_m=0.15).tolist() == [True, False]
 
