@@ -98,6 +98,30 @@ def test_an_env_that_ended_starts_with_a_zero_hidden_state_and_the_others_keep_t
     assert not torch.allclose(acted[1], zero_memory[1], atol=1e-4)  # env 1 remembers its K + 1 steps
 
 
+class _Memoryless:
+    """A feed-forward policy: no reset(), and a count of its calls."""
+
+    def __init__(self):
+        self.calls = 0
+
+    def __call__(self, obs):
+        self.calls += 1
+        return obs
+
+
 def test_a_policy_without_memory_is_left_alone():
     from locomotion.learn.replay import reset_done_envs
-    reset_done_envs(lambda obs: obs, torch.tensor([True, False]))  # no reset(): nothing to clear, no error
+    policy = _Memoryless()
+    reset_done_envs(policy, torch.tensor([True, False]))  # no reset(): nothing to clear, no error
+    assert vars(policy) == {"calls": 0}  # not called, nothing set on it
+    assert not hasattr(policy, "reset")
+
+
+def test_a_policy_with_memory_is_reset_for_the_envs_that_ended_only():
+    from locomotion.learn.replay import reset_done_envs
+    calls = []
+    policy = type("Recurrent", (), {"reset": lambda self, dones: calls.append(dones.clone())})()
+    reset_done_envs(policy, torch.tensor([False, False]))  # no episode ended: the memory is kept
+    assert calls == []
+    reset_done_envs(policy, torch.tensor([True, False]))
+    assert len(calls) == 1 and calls[0].tolist() == [True, False]
