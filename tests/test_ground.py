@@ -53,3 +53,20 @@ def test_shapes_and_the_plane(grid):
     plane = TerrainGrid(TerrainConfig(kind="plane", num_rows=2, num_cols=2))
     assert grid_heights(plane) is None and ground_height_m(plane, xy).abs().max() == 0
     assert grid_heights(grid) is grid_heights(grid)  # built once per grid
+
+
+def test_the_plane_the_terrain_and_sim2sims_default_ground_share_one_friction(tiny_env_cfg):
+    """constants.GROUND_FRICTION is the ground's (sliding, torsional, rolling) friction wherever one is built."""
+    from locomotion.constants import GROUND_FRICTION
+    from locomotion.deploy.scene import PhysicsOptions, resolve_physics
+    from locomotion.env import LocomotionEnv
+
+    for terrain in (None, "stairs"):
+        model = LocomotionEnv(tiny_env_cfg(num_envs=1, terrain=terrain, **{"terrain.num_rows": 1,
+                                                                           "terrain.num_cols": 1})).model
+        world = model.geom_bodyid == 0
+        assert world.sum() >= 1
+        np.testing.assert_allclose(model.geom_friction[world], np.tile(GROUND_FRICTION, (int(world.sum()), 1)))
+    meta = {"physics": {"timestep_s": 0.005, "decimation": 4, "cone": "pyramidal", "integrator": "implicitfast"}}
+    assert resolve_physics(meta, PhysicsOptions())["ground_friction"] == list(GROUND_FRICTION)
+    assert resolve_physics(meta, PhysicsOptions(friction=0.4))["ground_friction"] == [0.4, *GROUND_FRICTION[1:]]
