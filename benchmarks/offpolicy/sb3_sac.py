@@ -15,13 +15,14 @@ def run(a, clock: Clock) -> dict:
     import stable_baselines3
     from stable_baselines3 import SAC
     from stable_baselines3.common.callbacks import BaseCallback
-    from stable_baselines3.common.vec_env import VecEnv
 
-    class SB3VecEnv(VecEnv):
+    from locomotion.learn.sb3_vec_env import ForwardingVecEnv
+
+    class SB3VecEnv(ForwardingVecEnv):
         """A stable_baselines3 VecEnv over the Face (same_step autoreset, torch arrays viewed as numpy)."""
 
         def __init__(self, face: Face):
-            self.face = face
+            self.env = self.face = face
             self._actions = None
             super().__init__(face.num_envs, face.single_observation_space, face.single_action_space)
 
@@ -43,21 +44,6 @@ def run(a, clock: Clock) -> dict:
                 for i in torch.nonzero(done).flatten().tolist():
                     infos[i] = {"terminal_observation": final[i].numpy(), "TimeLimit.truncated": bool(time_out[i])}
             return obs.numpy(), reward.numpy(), done.numpy(), infos
-
-        def close(self) -> None:
-            self.face.close()
-
-        def get_attr(self, attr_name, indices=None):
-            return [getattr(self.face, attr_name, None) for _ in self._get_indices(indices)]
-
-        def set_attr(self, attr_name, value, indices=None) -> None:
-            setattr(self.face, attr_name, value)
-
-        def env_method(self, method_name, *method_args, indices=None, **method_kwargs):
-            return [getattr(self.face, method_name)(*method_args, **method_kwargs) for _ in self._get_indices(indices)]
-
-        def env_is_wrapped(self, wrapper_class, indices=None):
-            return [False for _ in self._get_indices(indices)]
 
     class Budget(BaseCallback):
         def __init__(self, deadline: float):

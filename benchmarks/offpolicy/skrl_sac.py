@@ -7,21 +7,10 @@ import warnings
 
 import torch
 
-from .harness import (
-    LOG_STD_MAX,
-    LOG_STD_MIN,
-    Clock,
-    bench_updates,
-    evaluate,
-    make_face,
-    mlp,
-    train_for_minutes,
-    warm_up,
-    warmup_steps,
-)
+from . import harness as h
 
 
-def run(a, clock: Clock) -> dict:
+def run(a, clock: h.Clock) -> dict:
     import skrl
     from skrl.agents.torch.sac import SAC, SAC_CFG
     from skrl.envs.wrappers.torch import wrap_env
@@ -35,9 +24,9 @@ def run(a, clock: Clock) -> dict:
         def __init__(self, observation_space, action_space, device):
             Model.__init__(self, observation_space=observation_space, action_space=action_space, device=device)
             GaussianMixin.__init__(
-                self, clip_actions=False, clip_log_std=True, min_log_std=LOG_STD_MIN, max_log_std=LOG_STD_MAX
+                self, clip_actions=False, clip_log_std=True, min_log_std=h.LOG_STD_MIN, max_log_std=h.LOG_STD_MAX
             )
-            self.net = mlp(self.num_observations, 2 * self.num_actions)
+            self.net = h.mlp(self.num_observations, 2 * self.num_actions)
 
         def compute(self, inputs, role=""):
             mean, log_std = self.net(inputs["observations"]).chunk(2, dim=-1)
@@ -47,17 +36,17 @@ def run(a, clock: Clock) -> dict:
         def __init__(self, observation_space, action_space, device):
             Model.__init__(self, observation_space=observation_space, action_space=action_space, device=device)
             DeterministicMixin.__init__(self, clip_actions=False)
-            self.net = mlp(self.num_observations + self.num_actions, 1)
+            self.net = h.mlp(self.num_observations + self.num_actions, 1)
 
         def compute(self, inputs, role=""):
             return self.net(torch.cat([inputs["observations"], inputs["taken_actions"]], dim=-1)), {}
 
     warnings.filterwarnings("ignore", message="To copy construct from a tensor", category=UserWarning)
     set_seed(a.seed)  # also the key skrl's gymnasium wrapper resets the env with
-    gv, face = make_face(a, "same_step")
+    gv, face = h.make_face(a, "same_step")
     gv.device = a.device  # type: ignore[attr-defined]  # skrl's wrapper takes its device from env.unwrapped.device
     env = wrap_env(face, wrapper="gymnasium", verbose=False)
-    n, w, dev = a.num_envs, warmup_steps(a), torch.device(a.device)
+    n, w, dev = a.num_envs, h.warmup_steps(a), torch.device(a.device)
     obs_space, act_space = env.observation_space, env.action_space
     models = {
         "policy": Actor(obs_space, act_space, dev),
@@ -111,22 +100,22 @@ def run(a, clock: Clock) -> dict:
         agent.post_interaction(timestep=t, timesteps=never)
         state["obs"], state["t"] = next_obs, t + 1
 
-    warm_up(a, clock, step)
+    h.warm_up(a, clock, step)
     assert len(memory) == min(w, memory.memory_size) * n
 
     agent.cfg.gradient_steps = 1
     agent.enable_models_training_mode(True)
-    bench_updates(a, clock, lambda: agent.update(timestep=state["t"], timesteps=never))
+    h.bench_updates(a, clock, lambda: agent.update(timestep=state["t"], timesteps=never))
     agent.enable_models_training_mode(False)
     agent.cfg.gradient_steps = a.gradient_steps
 
-    steps = train_for_minutes(a, clock, face, step)
+    steps = h.train_for_minutes(a, clock, face, step)
     clock.out.update(total_env_steps=state["t"] * n, total_updates=steps * a.gradient_steps + a.bench_updates)
     agent.enable_training_mode(False)
 
     def act(obs):
         return agent.act(obs.to(dev), None, timestep=never, timesteps=never)[1]["mean_actions"].cpu()
 
-    clock.out.update(evaluate(a, act))
+    clock.out.update(h.evaluate(a, act))
     env.close()
     return {"version": skrl.__version__}

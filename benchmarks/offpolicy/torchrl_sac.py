@@ -7,21 +7,10 @@ from __future__ import annotations
 import torch
 from torch import nn
 
-from .harness import (
-    LOG_STD_MAX,
-    LOG_STD_MIN,
-    Clock,
-    bench_updates,
-    evaluate,
-    make_face,
-    mlp,
-    train_for_minutes,
-    warm_up,
-    warmup_steps,
-)
+from . import harness as h
 
 
-def run(a, clock: Clock) -> dict:
+def run(a, clock: h.Clock) -> dict:
     import torchrl
     from tensordict import TensorDict
     from tensordict.nn import TensorDictModule
@@ -33,29 +22,29 @@ def run(a, clock: Clock) -> dict:
     from torchrl.objectives import SACLoss, SoftUpdate, ValueEstimators
 
     class LocScale(nn.Module):
-        """The actor MLP's two heads: loc and exp(log-std clamped to [LOG_STD_MIN, LOG_STD_MAX])."""
+        """The actor MLP's two heads: loc and exp(log-std clamped to [h.LOG_STD_MIN, h.LOG_STD_MAX])."""
 
         def __init__(self, n_obs: int, n_act: int):
             super().__init__()
-            self.net = mlp(n_obs, 2 * n_act)
+            self.net = h.mlp(n_obs, 2 * n_act)
 
         def forward(self, obs):
             loc, log_std = self.net(obs).chunk(2, dim=-1)
-            return loc, log_std.clamp(LOG_STD_MIN, LOG_STD_MAX).exp()
+            return loc, log_std.clamp(h.LOG_STD_MIN, h.LOG_STD_MAX).exp()
 
     class QNet(nn.Module):
         def __init__(self, n_in: int):
             super().__init__()
-            self.net = mlp(n_in, 1)
+            self.net = h.mlp(n_in, 1)
 
         def forward(self, obs, action):
             return self.net(torch.cat([obs, action], dim=-1))
 
     torch.manual_seed(a.seed)
-    _, face = make_face(a, "same_step")
+    _, face = h.make_face(a, "same_step")
     env = GymWrapper(face, device=a.device)
     env.set_seed(a.seed)
-    n, w = a.num_envs, warmup_steps(a)
+    n, w = a.num_envs, h.warmup_steps(a)
     n_obs, n_act = face.single_observation_space.shape[0], face.single_action_space.shape[0]
     actor = ProbabilisticActor(
         TensorDictModule(LocScale(n_obs, n_act), in_keys=["observation"], out_keys=["loc", "scale"]),
@@ -112,17 +101,17 @@ def run(a, clock: Clock) -> dict:
         for _ in range(a.gradient_steps):
             update()  # the collector runs this same actor module (no weight copy to sync)
 
-    warm_up(a, clock, collect)
+    h.warm_up(a, clock, collect)
     assert len(buffer) == min(w * n, a.buffer_size)
-    bench_updates(a, clock, update)
-    steps = train_for_minutes(a, clock, face, train_step)
+    h.bench_updates(a, clock, update)
+    steps = h.train_for_minutes(a, clock, face, train_step)
     clock.out.update(total_env_steps=(w + steps) * n, total_updates=steps * a.gradient_steps + a.bench_updates)
 
     def act(obs):
         with set_exploration_type(ExplorationType.DETERMINISTIC):
             return actor(TensorDict({"observation": obs.to(a.device)}, batch_size=[obs.shape[0]]))["action"].cpu()
 
-    clock.out.update(evaluate(a, act))
+    clock.out.update(h.evaluate(a, act))
     collector.shutdown()
     env.close()
     return {"version": torchrl.__version__}

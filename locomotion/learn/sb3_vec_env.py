@@ -9,6 +9,7 @@ whether it ran out of time ("TimeLimit.truncated"), so SAC bootstraps through ti
 from __future__ import annotations
 
 from collections import deque
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -20,7 +21,28 @@ from locomotion.learn.sac_policy import ActionMap
 LAST_EPISODES = 100  # the return and length in the progress line average this many ended episodes
 
 
-class Sb3VecEnv(VecEnv):
+class ForwardingVecEnv(VecEnv):
+    """VecEnv's remaining interface (close, attributes, methods) forwarded to the one batched env, self.env."""
+
+    env: Any
+
+    def close(self) -> None:
+        self.env.close()
+
+    def get_attr(self, attr_name, indices=None):
+        return [getattr(self.env, attr_name, None) for _ in self._get_indices(indices)]
+
+    def set_attr(self, attr_name, value, indices=None) -> None:
+        setattr(self.env, attr_name, value)
+
+    def env_method(self, method_name, *method_args, indices=None, **method_kwargs):
+        return [getattr(self.env, method_name)(*method_args, **method_kwargs) for _ in self._get_indices(indices)]
+
+    def env_is_wrapped(self, wrapper_class, indices=None):
+        return [False for _ in self._get_indices(indices)]
+
+
+class Sb3VecEnv(ForwardingVecEnv):
     def __init__(self, env, action_map: ActionMap):
         self.env, self.action_map = env, action_map
         env.return_final_obs = True
@@ -70,19 +92,3 @@ class Sb3VecEnv(VecEnv):
             self.lengths.extend(self._len[ids].tolist())
             self._ret[ids], self._len[ids] = 0.0, 0
             self.episode_logs.append(extras["log"])
-
-    # ------------------------------------------------------------------ VecEnv's remaining interface
-    def close(self) -> None:
-        self.env.close()
-
-    def get_attr(self, attr_name, indices=None):
-        return [getattr(self.env, attr_name, None) for _ in self._get_indices(indices)]
-
-    def set_attr(self, attr_name, value, indices=None) -> None:
-        setattr(self.env, attr_name, value)
-
-    def env_method(self, method_name, *method_args, indices=None, **method_kwargs):
-        return [getattr(self.env, method_name)(*method_args, **method_kwargs) for _ in self._get_indices(indices)]
-
-    def env_is_wrapped(self, wrapper_class, indices=None):
-        return [False for _ in self._get_indices(indices)]
