@@ -43,6 +43,12 @@ def render_top(grid: TerrainGrid, path: str, *, max_px: int = 1200, title: str |
     ax.set_xlabel("y [m]")
     ax.set_ylabel("x [m] (rows = difficulty)")
     fig.colorbar(im, ax=ax, label="height [m]", shrink=0.8)
+    return _save(fig, ax, path, title=title)
+
+
+def _save(fig, ax, path: str, *, title: str | None) -> str:
+    import matplotlib.pyplot as plt
+
     if title:
         ax.set_title(title)
     fig.tight_layout()
@@ -68,12 +74,7 @@ def render_3d(grid: TerrainGrid, path: str, *, max_px: int = 240, title: str | N
     ax.set_box_aspect((grid.size_m[0], grid.size_m[1], max(zr, 0.1 * max(grid.size_m))))
     ax.view_init(elev=40, azim=-60)
     ax.set_axis_off()
-    if title:
-        ax.set_title(title)
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
-    return path
+    return _save(fig, ax, path, title=title)
 
 
 def export_terrain(
