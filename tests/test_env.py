@@ -1,4 +1,5 @@
-"""The env's physics and semantics on the Go1-class robot."""
+"""The env's physics on the Go1-class robot; its semantics (observation layout, time-outs, resets, commands) on
+the tiny robot (tests/tiny_robot.py)."""
 import math
 
 import numpy as np
@@ -10,6 +11,8 @@ import yaml
 from locomotion.env import LocomotionEnv
 from locomotion.envcfg import CONF_DIR
 from locomotion.state import EnvState
+from tests.tiny_robot import NUM_JOINTS as J
+from tests.tiny_robot import NUM_LEGS
 
 # conf/sim/*.yaml as env overrides: the robot must stand at every physics rate a preset offers
 PHYSICS = {p.stem: {f"sim.{k}": v for k, v in yaml.safe_load(p.read_text()).items()}
@@ -42,13 +45,13 @@ def test_standing_feet_carry_the_weight(env_cfg, physics):
     assert env.state.foot_contact.all()
 
 
-def test_observation_shapes_and_dtypes(env_cfg):
-    env = LocomotionEnv(env_cfg())
+def test_observation_shapes_and_dtypes(tiny_env_cfg):
+    env = LocomotionEnv(tiny_env_cfg())
     obs = env.get_observations()
-    assert obs["policy"].shape == (8, 3 + 3 + 3 + 3 + 12 + 12 + 12)
-    assert obs["critic"].shape == (8, 48 + 1 + 4)
+    assert obs["policy"].shape == (8, 3 + 3 + 3 + 3 + 3 * J)
+    assert obs["critic"].shape == (8, 12 + 3 * J + 1 + NUM_LEGS)
     for _ in range(3):
-        obs, rew, done, extras = env.step(torch.randn(8, 12))
+        obs, rew, done, extras = env.step(torch.randn(8, J))
     for v in obs.values():
         assert v.dtype == torch.float32 and torch.isfinite(v).all()
     assert rew.shape == (8,) and rew.dtype == torch.float32
@@ -62,9 +65,9 @@ def test_seed000_preset_has_48_dim_policy_obs(env_cfg):
     assert env.get_observations()["policy"].shape == (4, 48)
 
 
-def test_time_out_exactly_at_the_limit(env_cfg):
-    env = LocomotionEnv(env_cfg(**{"task.episode_length_s": 0.5}))
-    zeros = torch.zeros(8, 12)
+def test_time_out_exactly_at_the_limit(tiny_env_cfg):
+    env = LocomotionEnv(tiny_env_cfg(**{"task.episode_length_s": 0.5}))
+    zeros = torch.zeros(8, J)
     for i in range(1, env.max_episode_length):
         _, _, done, extras = env.step(zeros)
         assert not done.any() and not extras["time_outs"].any(), f"early done at step {i}"
@@ -73,9 +76,9 @@ def test_time_out_exactly_at_the_limit(env_cfg):
     assert (env.episode_length_buf == 0).all()
 
 
-def test_terminated_env_restarts_at_spawn(env_cfg):
-    env = LocomotionEnv(env_cfg())
-    zeros = torch.zeros(8, 12)
+def test_terminated_env_restarts_at_spawn(tiny_env_cfg):
+    env = LocomotionEnv(tiny_env_cfg())
+    zeros = torch.zeros(8, J)
     env.step(zeros)
     b = env.info.base_qpos_adr
     env.sim.qpos[3, b + 3:b + 7] = torch.tensor([0.0, 1.0, 0.0, 0.0], dtype=torch.float64)  # upside down
@@ -88,12 +91,12 @@ def test_terminated_env_restarts_at_spawn(env_cfg):
     assert abs(env.state.base_pos_w[3, 2].item() - env.info.init_base_height_m) < 0.01
 
 
-def test_unstable_env_is_reset_and_counted(env_cfg):
-    env = LocomotionEnv(env_cfg())
-    env.step(torch.zeros(8, 12))
+def test_unstable_env_is_reset_and_counted(tiny_env_cfg):
+    env = LocomotionEnv(tiny_env_cfg())
+    env.step(torch.zeros(8, J))
     env.sim.qvel[2, :] = float("nan")
     env.sim.qvel[5, 0] = 1e6
-    obs, rew, done, extras = env.step(torch.zeros(8, 12))
+    obs, rew, done, extras = env.step(torch.zeros(8, J))
     assert done[2] and done[5] and done.sum() == 2
     assert extras["time_outs"][2] and extras["time_outs"][5]  # truncations, not the policy's failure
     assert all(torch.isfinite(v).all() for v in obs.values()) and torch.isfinite(rew).all()
@@ -102,8 +105,8 @@ def test_unstable_env_is_reset_and_counted(env_cfg):
     assert torch.isfinite(env.sim.qvel).all()
 
 
-def test_commands_respect_ranges_and_standing(env_cfg):
-    env = LocomotionEnv(env_cfg(num_envs=256, **{"task.commands.lin_vel_x": [0.2, 0.5],
+def test_commands_respect_ranges_and_standing(tiny_env_cfg):
+    env = LocomotionEnv(tiny_env_cfg(num_envs=256, **{"task.commands.lin_vel_x": [0.2, 0.5],
                                                   "task.commands.heading_command": False,
                                                   "task.commands.standing_fraction": 0.5,
                                                   "task.commands.turn_in_place_fraction": 0.0}))
@@ -114,15 +117,15 @@ def test_commands_respect_ranges_and_standing(env_cfg):
     assert 0.35 < env.command.standing.float().mean() < 0.65
 
 
-def test_heading_mode_turns_towards_heading(env_cfg):
-    env = LocomotionEnv(env_cfg(**{"task.reset.yaw_rad": [0, 0], "task.commands.heading_command": True}))
+def test_heading_mode_turns_towards_heading(tiny_env_cfg):
+    env = LocomotionEnv(tiny_env_cfg(**{"task.reset.yaw_rad": [0, 0], "task.commands.heading_command": True}))
     env.command.heading_rad[:] = 0.5
     env.command.update(env.step_dt, env.state.base_quat_w)
     assert torch.allclose(env.command.vel[~env.command.standing, 2], torch.tensor(0.25), atol=0.02)
 
 
-def test_turn_in_place_fraction_zeroes_linear_commands(env_cfg):
-    env = LocomotionEnv(env_cfg(num_envs=400, **{"task.commands.turn_in_place_fraction": 0.5,
+def test_turn_in_place_fraction_zeroes_linear_commands(tiny_env_cfg):
+    env = LocomotionEnv(tiny_env_cfg(num_envs=400, **{"task.commands.turn_in_place_fraction": 0.5,
                                                   "task.commands.standing_fraction": 0.0,
                                                   "task.commands.lin_vel_x": [0.5, 1.0]}))
     v = env.command.vel
@@ -131,8 +134,8 @@ def test_turn_in_place_fraction_zeroes_linear_commands(env_cfg):
     assert torch.all(v[turning, 2] != 0)
 
 
-def test_turn_in_place_min_rate_bounds_in_place_yaw(env_cfg):
-    env = LocomotionEnv(env_cfg(num_envs=400, **{"task.commands.turn_in_place_fraction": 0.5,
+def test_turn_in_place_min_rate_bounds_in_place_yaw(tiny_env_cfg):
+    env = LocomotionEnv(tiny_env_cfg(num_envs=400, **{"task.commands.turn_in_place_fraction": 0.5,
                                                   "task.commands.turn_in_place_min_rad_s": 0.6,
                                                   "task.commands.standing_fraction": 0.0,
                                                   "task.commands.lin_vel_x": [0.5, 1.0]}))
@@ -145,8 +148,8 @@ def test_turn_in_place_min_rate_bounds_in_place_yaw(env_cfg):
     assert (walking_yaw.abs() < 0.6).any()               # walking commands keep the full range
 
 
-def test_sidestep_fraction_commands_pure_lateral_velocities_of_at_least_the_min(env_cfg):
-    env = LocomotionEnv(env_cfg(num_envs=400, **{"task.commands.sidestep_fraction": 0.5,
+def test_sidestep_fraction_commands_pure_lateral_velocities_of_at_least_the_min(tiny_env_cfg):
+    env = LocomotionEnv(tiny_env_cfg(num_envs=400, **{"task.commands.sidestep_fraction": 0.5,
                                                   "task.commands.sidestep_min_m_s": 0.3,
                                                   "task.commands.turn_in_place_fraction": 0.0,
                                                   "task.commands.standing_fraction": 0.0}))
@@ -158,8 +161,8 @@ def test_sidestep_fraction_commands_pure_lateral_velocities_of_at_least_the_min(
     assert torch.all(v[~side, 2] != 0)                    # the others keep their sampled yaw rates
 
 
-def test_sidesteps_stay_inside_a_forward_only_range(env_cfg):
-    env = LocomotionEnv(env_cfg(num_envs=200, **{"task.commands.sidestep_fraction": 1.0,
+def test_sidesteps_stay_inside_a_forward_only_range(tiny_env_cfg):
+    env = LocomotionEnv(tiny_env_cfg(num_envs=200, **{"task.commands.sidestep_fraction": 1.0,
                                                   "task.commands.turn_in_place_fraction": 0.0,
                                                   "task.commands.standing_fraction": 0.0,
                                                   "task.commands.lin_vel_x": [0.2, 0.5]}))
@@ -167,8 +170,8 @@ def test_sidesteps_stay_inside_a_forward_only_range(env_cfg):
     assert torch.all(v[:, 0] == 0.2) and torch.all(v[:, 2] == 0)   # the slowest forward speed the range has
 
 
-def test_turn_in_place_min_rate_respects_a_one_sided_range(env_cfg):
-    env = LocomotionEnv(env_cfg(num_envs=200, **{"task.commands.turn_in_place_fraction": 1.0,
+def test_turn_in_place_min_rate_respects_a_one_sided_range(tiny_env_cfg):
+    env = LocomotionEnv(tiny_env_cfg(num_envs=200, **{"task.commands.turn_in_place_fraction": 1.0,
                                                   "task.commands.turn_in_place_min_rad_s": 0.5,
                                                   "task.commands.standing_fraction": 0.0,
                                                   "task.commands.ang_vel_z": [0.1, 0.3]}))
