@@ -129,7 +129,7 @@ class TerrainConfig:
 
         Runs before anything is allocated or built.
         """
-        from terrains.types import TERRAIN_TYPES, validate_type_params
+        from terrains.types import terrain_type, validate_type_params
 
         def bad(key: str, msg: str):
             raise ValueError(f"terrain config: {key}: {msg}")
@@ -186,25 +186,26 @@ class TerrainConfig:
         ):
             bad("difficulty_range", f"got {dr!r}; must be [min, max] with 0 <= min <= max <= 1")
 
-        known = sorted(TERRAIN_TYPES)
+        def check_type(key: str, name: str) -> None:
+            try:
+                terrain_type(name)
+            except KeyError as e:
+                bad(key, str(e.args[0]))
+
         for name in self.proportions if isinstance(self.proportions, dict) else ():  # a plane's too: a typo
-            if name not in TERRAIN_TYPES:
-                bad(f"proportions.{name}", f"unknown terrain type; known types: {known}")
+            check_type(f"proportions.{name}", name)
         if self.kind == "grid":
             if not isinstance(self.proportions, dict) or not self.proportions:
-                bad("proportions", f"must be a non-empty mapping type->proportion; known types: {known}")
+                bad("proportions", "must be a non-empty mapping type->proportion")
             for name, p in self.proportions.items():
-                if name not in TERRAIN_TYPES:
-                    bad(f"proportions.{name}", f"unknown terrain type; known types: {known}")
                 if not isinstance(p, (int, float)) or not math.isfinite(p) or p < 0:
                     bad(f"proportions.{name}", f"got {p!r}; proportions must be >= 0 (0 leaves the type out)")
             if sum(self.proportions.values()) <= 0:
-                bad("proportions", f"all zero; give at least one type a proportion > 0; known types: {known}")
+                bad("proportions", "all zero; give at least one type a proportion > 0")
         if not isinstance(self.params, dict):
             bad("params", "must be a mapping type -> {param: value}")
         for name, overrides in self.params.items():
-            if name not in TERRAIN_TYPES:
-                bad(f"params.{name}", f"unknown terrain type; known types: {known}")
+            check_type(f"params.{name}", name)
             validate_type_params(name, overrides or {}, self)
 
         need = self.estimate_bytes()

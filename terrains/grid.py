@@ -18,7 +18,7 @@ from __future__ import annotations
 import numpy as np
 
 from terrains.config import TerrainConfig
-from terrains.types import TERRAIN_TYPES, TileGeometry, resolve_params
+from terrains.types import TileGeometry, resolve_params, terrain_type
 
 
 def allocate_columns(proportions: dict[str, float], num_cols: int) -> list[str]:
@@ -82,7 +82,7 @@ class TerrainGrid:
             for c in range(C):
                 t = self.tile_types[c]
                 rng = np.random.default_rng([cfg.seed, r, c])
-                geo: TileGeometry = TERRAIN_TYPES[t].fn(float(self.difficulties[r, c]), rng, params_by_type[t])
+                geo: TileGeometry = terrain_type(t).fn(float(self.difficulties[r, c]), rng, params_by_type[t])
                 if geo.heightmap.shape != (n + 1, n + 1):
                     raise ValueError(
                         f"terrain type {t!r} returned heightmap {geo.heightmap.shape}, expected {(n + 1, n + 1)}"

@@ -15,6 +15,7 @@ its defaults) in one file; a new type is one more function and a register_terrai
 
 from __future__ import annotations
 
+import importlib
 import math
 from dataclasses import dataclass, field
 from typing import Any, Callable
@@ -72,10 +73,32 @@ def register_terrain(
     return deco
 
 
+def terrain_type(name: str) -> TerrainType:
+    """A terrain type by its registered name, or by the dotted path of a ``register_terrain`` function
+    (``my_pkg.my_terrains.waves`` or ``my_pkg.my_terrains:waves``): importing its module registers it.
+    ``KeyError`` (one line) for anything else."""
+    if name in TERRAIN_TYPES:
+        return TERRAIN_TYPES[name]
+    module, _, attr = name.replace(":", ".").rpartition(".")
+    known = sorted(TERRAIN_TYPES)
+    if not module:
+        raise KeyError(
+            f"unknown terrain type {name!r}; known: {', '.join(known)}, or a dotted path pkg.module.function"
+        )
+    try:
+        fn = getattr(importlib.import_module(module), attr)
+    except (ImportError, AttributeError) as e:
+        raise KeyError(f"terrain type {name!r}: cannot import it ({e}); known: {', '.join(known)}") from None
+    t = next((t for t in TERRAIN_TYPES.values() if t.fn is fn), None)
+    if t is None:
+        raise KeyError(f"terrain type {name!r} is not a function decorated with terrains.types.register_terrain")
+    return t
+
+
 # ---------------------------------------------------------------- params
 def resolve_params(name: str, overrides: dict[str, Any] | None, cfg=None) -> dict[str, Any]:
     """Defaults <- preset <- overrides <- common keys from ``cfg``."""
-    t = TERRAIN_TYPES[name]
+    t = terrain_type(name)
     overrides = dict(overrides or {})
     p = dict(t.defaults)
     preset = overrides.pop("preset", None)
@@ -93,7 +116,7 @@ MAX_COUNT = 100_000  # blocks, stones, ... per tile
 
 def validate_type_params(name: str, overrides: dict[str, Any], cfg) -> None:
     """One-line ValueError naming ``params.<type>.<key>``."""
-    t = TERRAIN_TYPES[name]
+    t = terrain_type(name)
 
     def bad(key, msg):
         raise ValueError(f"terrain config: params.{name}.{key}: {msg}")

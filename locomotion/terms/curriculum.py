@@ -22,10 +22,9 @@ from typing import Any
 
 import torch
 
-from locomotion.errors import check_choice, check_fraction, check_positive
+from locomotion.errors import check_fraction, check_positive
 from locomotion.terms import registry
 from locomotion.terms.manager import TermManager
-from terrains.types import TERRAIN_TYPES
 
 TERMS: dict = {}  # the package's own curriculum is the terrain's (TerrainCurriculum); a config names its own
 
@@ -58,7 +57,7 @@ def validate(cu: CurriculumCfg, key: str = "curriculum") -> None:
     check_positive(f"{key}.spawn_jitter_m", cu.spawn_jitter_m, allow_zero=True)
     check_positive(f"{key}.out_of_terrain_margin_m", cu.out_of_terrain_margin_m, allow_zero=True)
     for name in cu.demote_on_fall_only:
-        check_choice(f"{key}.demote_on_fall_only", name, sorted(TERRAIN_TYPES), what="terrain type")
+        registry.check_terrain_type(f"{key}.demote_on_fall_only", name)
     registry.check_terms(f"{key}.terms", cu.terms, TERMS)
 
 

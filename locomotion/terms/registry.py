@@ -15,8 +15,8 @@ import inspect
 from collections.abc import Callable, Mapping, Sequence
 from typing import Any, cast
 
-from locomotion.errors import POSITIVE, PROBABILITY, ConfigError, check_choice
-from terrains.types import TERRAIN_TYPES
+from locomotion.errors import POSITIVE, PROBABILITY, ConfigError
+from terrains.types import terrain_type
 
 
 def resolve(table: Mapping[str, Callable], func: str, key: str) -> Callable:
@@ -91,9 +91,17 @@ def check_param(key: str, value: Any, default: Any) -> None:
         raise ConfigError(key, f"expected a {type(default).__name__} like its default {default!r}, got {value!r}")
     if name == "tile_types":
         for t in cast("Sequence[str]", value):  # a list, checked above
-            check_choice(key, t, sorted(TERRAIN_TYPES), what="terrain type")
+            check_terrain_type(key, t)
     if isinstance(default, (int, float)) and not isinstance(default, bool):
         if name.endswith(("prob", "fraction")):
             PROBABILITY.check(key, value)
         elif name.startswith("sigma"):
             POSITIVE.check(key, value)
+
+
+def check_terrain_type(key: str, name: str) -> None:
+    """A terrain type's name or dotted path (terrains.types.terrain_type), or a one-line error at `key`."""
+    try:
+        terrain_type(name)
+    except KeyError as e:
+        raise ConfigError(key, str(e.args[0])) from None

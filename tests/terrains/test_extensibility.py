@@ -39,3 +39,49 @@ def test_package_imports_only_allowed_modules():
                        cwd=__import__("os").path.dirname(__import__("os").path.dirname(
                            __import__("os").path.dirname(__import__("os").path.abspath(__file__)))))
     assert r.returncode == 0, r.stdout + r.stderr
+
+
+USER_TERRAIN = '''
+import numpy as np
+from terrains.types import TileGeometry, register_terrain
+
+
+@register_terrain("ridge", defaults=dict(height_max_m=0.1))
+def ridge(difficulty, rng, params):
+    n = round(params["tile_size_m"] / params["horizontal_scale_m"]) + 1
+    z = np.zeros((n, n))
+    z[:, n // 2] = difficulty * params["height_max_m"]
+    return TileGeometry(z, bounds=(0.0, params["height_max_m"]))
+'''
+
+
+@pytest.fixture
+def user_terrain_module(tmp_path, monkeypatch):
+    (tmp_path / "my_terrains.py").write_text(USER_TERRAIN)
+    monkeypatch.syspath_prepend(str(tmp_path))
+    yield "my_terrains"
+    sys.modules.pop("my_terrains", None)
+    TERRAIN_TYPES.pop("ridge", None)
+
+
+@pytest.mark.parametrize("sep", [".", ":"])
+def test_a_terrain_type_named_by_dotted_path_is_imported_and_built(user_terrain_module, sep):
+    name = f"{user_terrain_module}{sep}ridge"
+    cfg = TerrainConfig(num_rows=2, num_cols=1, difficulty_range=[1.0, 1.0], proportions={name: 1.0},
+                        params={name: {"height_max_m": 0.2}})
+    g = TerrainGrid(cfg)
+    assert g.tile_types == [name]
+    assert g.heightmap.max() == pytest.approx(0.2)  # the ridge at full difficulty, with the overridden height
+    with pytest.raises(ValueError, match=rf"params\.{name}\.height_m: unknown parameter"):
+        TerrainConfig(proportions={name: 1.0}, params={name: {"height_m": 0.2}}).validate()
+
+
+@pytest.mark.parametrize(("name", "says"), [
+    ("no_such_type", "unknown terrain type 'no_such_type'"),
+    ("no_such_pkg.ridge", "cannot import it"),
+    ("numpy.zeros", "not a function decorated with terrains.types.register_terrain"),
+])
+def test_a_bad_terrain_type_is_refused_in_one_line(name, says):
+    with pytest.raises(ValueError, match=f"proportions.{name}: .*{says}") as e:
+        TerrainConfig(proportions={name: 1.0}).validate()
+    assert "\n" not in str(e.value)
