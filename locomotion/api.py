@@ -16,57 +16,45 @@ from pathlib import Path
 
 from omegaconf import DictConfig
 
+from locomotion.apps.registry import app_of_config, load
 from locomotion.learn.runs import expand_checkpoint_overrides, new_run_dir, resolve_checkpoint
 from locomotion.schemas import compose as _compose
 
-_VALIDATORS = {
-    "train": "locomotion.learn.ppo:validate_train",
-    "distill": "locomotion.learn.distill:validate_distill",
-    "adapt": "locomotion.learn.adapt:validate_adapt",
-    "evaluate": "locomotion.eval.config:validate_evaluate",
-    "replay": "locomotion.eval.replay:validate_replay",
-    "terrain_export": "locomotion.terrain_export:validate",
-}
-
 
 def compose(app: str = "train", overrides: list[str] | tuple[str, ...] = ()) -> DictConfig:
-    """App `app`'s config with command-line overrides (checkpoint shortcuts resolved), validated."""
-    import importlib
-
-    if app not in _VALIDATORS:
-        raise ValueError(f"app: unknown {app!r}; known: {', '.join(_VALIDATORS)}")
+    """App `app`'s config (its config name: train, distill, adapt, evaluate, replay, terrain_export) with
+    command-line overrides (checkpoint shortcuts resolved), validated by the app's own check."""
+    spec = app_of_config(app)
     cfg = _compose(app, expand_checkpoint_overrides(list(overrides), app))
-    module, func = _VALIDATORS[app].split(":")
-    getattr(importlib.import_module(module), func)(cfg)
+    if spec.validate:
+        load(spec.validate)(cfg)
     return cfg
 
 
-def train(overrides: list[str] | tuple[str, ...] | DictConfig = (), *, run_dir: str | Path | None = None) -> Path:
-    """A PPO training run (`train <overrides>`, or a config from `compose`); returns its run dir."""
-    from locomotion.learn.ppo import train as train_ppo
+def _run(config: str, overrides, run_dir: str | Path | None) -> Path:
+    """What the app's command line runs (apps/registry.py's `run`), into run_dir or a new one."""
+    cfg = overrides if isinstance(overrides, DictConfig) else compose(config, overrides)
+    path = Path(run_dir) if run_dir else new_run_dir(config)
+    path.mkdir(parents=True, exist_ok=True)
+    spec = app_of_config(config)
+    assert spec.run is not None, f"{config} has no Python run"
+    return load(spec.run)(cfg, path)
 
-    cfg = overrides if isinstance(overrides, DictConfig) else compose("train", overrides)
-    return train_ppo(cfg, Path(run_dir) if run_dir else new_run_dir("train"))
+
+def train(overrides: list[str] | tuple[str, ...] | DictConfig = (), *, run_dir: str | Path | None = None) -> Path:
+    """A training run (`train <overrides>`, or a config from `compose`): PPO, or SAC with algo=sac; returns
+    its run dir."""
+    return _run("train", overrides, run_dir)
 
 
 def distill(overrides: list[str] | tuple[str, ...] | DictConfig = (), *, run_dir: str | Path | None = None) -> Path:
     """A DAgger student (`distill teacher=... <overrides>`); returns its run dir."""
-    from locomotion.learn.distill import distill as distill_student
-
-    cfg = overrides if isinstance(overrides, DictConfig) else compose("distill", overrides)
-    path = Path(run_dir) if run_dir else new_run_dir("distill")
-    path.mkdir(parents=True, exist_ok=True)
-    return distill_student(cfg, path)
+    return _run("distill", overrides, run_dir)
 
 
 def adapt(overrides: list[str] | tuple[str, ...] | DictConfig = (), *, run_dir: str | Path | None = None) -> Path:
     """RMA's phase 2 (`adapt teacher=<phase-1 checkpoint> <overrides>`); returns its run dir."""
-    from locomotion.learn.adapt import adapt as adapt_module
-
-    cfg = overrides if isinstance(overrides, DictConfig) else compose("adapt", overrides)
-    path = Path(run_dir) if run_dir else new_run_dir("adapt")
-    path.mkdir(parents=True, exist_ok=True)
-    return adapt_module(cfg, path)
+    return _run("adapt", overrides, run_dir)
 
 
 def evaluate(checkpoint: str | Path, **settings) -> dict:

@@ -13,13 +13,8 @@ import re
 from hydra.core.config_store import ConfigStore
 from omegaconf import OmegaConf
 
+from locomotion.apps.registry import APPS, load
 from locomotion.envcfg import CONF_DIR, TERM_KEY
-from locomotion.eval.config import EvaluateCfg
-from locomotion.learn.adapt import AdaptCfg
-from locomotion.learn.distill import DistillCfg
-from locomotion.learn.ppo import TrainCfg
-from locomotion.eval.replay import ReplayCfg
-from locomotion.terrain_export import TerrainExportCfg
 
 
 def job_dirname(num: int, overrides: str) -> str:
@@ -42,14 +37,7 @@ def job_dirname(num: int, overrides: str) -> str:
 # at import: a joblib worker resolves its job dir after unpickling the app, which imports this module
 OmegaConf.register_new_resolver("job_dirname", job_dirname, replace=True)
 
-SCHEMAS = {
-    "train": TrainCfg,
-    "distill": DistillCfg,
-    "adapt": AdaptCfg,
-    "evaluate": EvaluateCfg,
-    "replay": ReplayCfg,
-    "terrain_export": TerrainExportCfg,
-}
+SCHEMAS = {a.config: load(a.schema) for a in APPS.values() if a.config and a.schema}  # the Hydra apps'
 
 
 # Term tables are Dict[str, <term dataclass>] nodes, and OmegaConf cannot add a key to one from an override:

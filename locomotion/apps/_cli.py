@@ -128,6 +128,12 @@ def run(
 ) -> None:
     """The app's main: job(cfg) under hydra.main, cfg validated once. prepare(cfg) runs in the job when
     the precheck has already validated (what validation would have filled in: robot=custom's mapping)."""
+    from locomotion.apps.help import app_help, wants_help
+    from locomotion.apps.registry import app_of_config
+
+    if wants_help(sys.argv[1:]):  # the app's own settings (Hydra's --help lists train's groups for every app)
+        print(app_help(app_of_config(config_name).name))
+        sys.exit(0)
     register_schemas()
     try:  # checkpoint=latest / <run name> / <run dir> -> the file
         argv = expand_checkpoint_overrides(expand_term_overrides(sys.argv[1:]), config_name)

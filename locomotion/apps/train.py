@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import logging
 import os
+from pathlib import Path
 
 from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, OmegaConf
@@ -21,15 +22,19 @@ from locomotion.robot import resolve_robot
 log = logging.getLogger(__name__)
 
 
-def train(cfg: DictConfig):
-    """The run dir; with evaluate_at_end, the final checkpoint's sweep metric (what a sweeper minimizes)."""
-    _threads_for_this_job(cfg)
+def train_in(cfg: DictConfig, path: Path) -> Path:
+    """A training run into path, by cfg.algo.name: PPO (rsl-rl) or SAC (stable-baselines3); returns path."""
     if cfg.algo.name == "sac":
         from locomotion.learn.sac import train as train_sac
 
-        out = train_sac(cfg, run_dir(cfg, "train"))
-    else:
-        out = train_ppo(cfg, run_dir(cfg, "train"))
+        return train_sac(cfg, path)
+    return train_ppo(cfg, path)
+
+
+def train(cfg: DictConfig):
+    """The run dir; with evaluate_at_end, the final checkpoint's sweep metric (what a sweeper minimizes)."""
+    _threads_for_this_job(cfg)
+    out = train_in(cfg, run_dir(cfg, "train"))
     if int(os.environ.get("RANK", "0")) != 0:
         return out
     ckpt = max(out.glob("model_*.pt"), key=lambda p: int(p.stem.split("_")[1]), default=None)

@@ -14,9 +14,17 @@ def run_cli(schema: type, fn: Callable, argv: list[str] | None = None) -> None:
 
     from locomotion.errors import ConfigError
 
+    args = list(sys.argv[1:] if argv is None else argv)
+    if any(a in ("--help", "-h") for a in args):
+        from locomotion.apps.help import app_help
+        from locomotion.apps.registry import APPS
+
+        ref = f"{schema.__module__}:{schema.__name__}"
+        print(app_help(next(a.name for a in APPS.values() if a.schema == ref)))
+        sys.exit(0)
     logging.basicConfig(level=logging.INFO, format="%(message)s")
     try:
-        cli = OmegaConf.from_dotlist(list(sys.argv[1:] if argv is None else argv))
+        cli = OmegaConf.from_dotlist(args)
         cfg = OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(schema), cli))
         fn(cfg)
     except ConfigError as e:
