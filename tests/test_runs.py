@@ -85,3 +85,23 @@ def test_a_run_dir_with_override_syntax_in_its_name_is_quoted_for_hydra(runs, tm
     from locomotion.schemas import compose
     assert compose("evaluate", [out]).checkpoint == str(odd / "model_1.pt")
     assert expand_checkpoint_overrides([f"checkpoint={odd}"], "evaluate") == [out]  # a path with a comma, unsplit
+
+
+def test_a_students_resume_latest_is_a_run_of_its_own_app(runs, tmp_path):
+    """distill resume=latest picked the newest adapt run (both were `student`), and failed in load_state_dict."""
+    adapt = _run(tmp_path, "2026-12-03/09-00-00_adapt", 2, 4_000, teacher="outputs/teacher5/run/model_11.pt")
+    (adapt / "config.yaml").write_text((adapt / "config.yaml").read_text() + "adaptation:\n  hidden_dims: [64]\n")
+    assert expand_checkpoint_overrides(["resume=latest"], "distill") == [f"resume={runs['student'] / 'model_3.pt'}"]
+    assert expand_checkpoint_overrides(["resume=latest"], "adapt") == [f"resume={adapt / 'model_1.pt'}"]
+    with pytest.raises(ConfigError) as e:
+        expand_checkpoint_overrides([f"resume={adapt / 'model_1.pt'}"], "distill")
+    assert str(e.value) == f"resume: {adapt / 'model_1.pt'}: from an adapt run ({adapt}); resume= takes a distill run's checkpoint"
+    with pytest.raises(ConfigError, match=r"resume= takes an adapt run's checkpoint"):
+        expand_checkpoint_overrides([f"resume={runs['student']}"], "adapt")
+    with pytest.raises(ConfigError, match=r"teacher= takes a train run's"):
+        expand_checkpoint_overrides([f"teacher={runs['student']}"], "distill")
+
+
+def test_latest_without_a_run_of_the_kind_says_what_was_found(runs):
+    with pytest.raises(ConfigError, match=r"^resume: latest: no adapt run under outputs, multirun \(found: distill runs, train runs\)$"):
+        expand_checkpoint_overrides(["resume=latest"], "adapt")

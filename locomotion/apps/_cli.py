@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import logging
 import math
+import os
 import sys
 import traceback
 from collections.abc import Callable
@@ -158,13 +159,42 @@ def run(
         except (ConfigError, RunError) as e:
             if multirun:
                 return job_failed(str(e))
+            remove_stub_run_dir(STARTED_FILES)
             fail(str(e), code=USAGE_EXIT if isinstance(e, ConfigError) else RUN_EXIT)
         except Exception as e:
             if multirun:  # one bad trial must not end the sweep: recorded, the sweep goes on
                 return job_failed(one_line(e), traceback.format_exc())
+            remove_stub_run_dir(STARTED_FILES)
             raise
+        finally:
+            if int(os.environ.get("RANK", "0")) != 0:  # torchrun: rank 0 alone writes the run
+                remove_stub_run_dir(HYDRA_FILES)
 
     hydra.main(config_path=str(CONF_DIR), config_name=config_name, version_base="1.3")(checked)()
+
+
+HYDRA_FILES = (".hydra", "*.log")  # what Hydra writes into a run dir before the job starts
+STARTED_FILES = (*HYDRA_FILES, "config.yaml", "git")  # and what a run writes before its first iteration
+
+
+def remove_stub_run_dir(stub: tuple[str, ...]) -> None:
+    """This job's run dir, if it holds nothing but stub (a run that failed before its first checkpoint, a
+    torchrun rank other than 0): removed, so that no half run is left for `runs` or a user to find."""
+    import shutil
+
+    from hydra.core.hydra_config import HydraConfig
+
+    path = Path(HydraConfig.get().runtime.output_dir)
+    if not path.is_dir() or not all(any(p.match(pattern) for pattern in stub) for p in path.iterdir()):
+        return
+    root = logging.getLogger()
+    for h in list(root.handlers):  # the job's log file (Hydra's), closed before its dir goes
+        if isinstance(h, logging.FileHandler) and Path(h.baseFilename).parent == path.absolute():
+            root.removeHandler(h)
+            h.close()
+    shutil.rmtree(path, ignore_errors=True)
+    if stub is STARTED_FILES:
+        print(f"removed the unfinished run dir {path}", file=sys.stderr)
 
 
 def run_dir(cfg, app: str) -> Path:

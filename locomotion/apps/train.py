@@ -7,6 +7,7 @@ train resume=outputs/<run>/model_99.pt  # continue a (killed) run: iteration, op
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import os
 from pathlib import Path
@@ -28,7 +29,22 @@ def train_in(cfg: DictConfig, path: Path) -> Path:
         from locomotion.learn.sac import train as train_sac
 
         return train_sac(cfg, path)
-    return train_ppo(cfg, path)
+    with tracker_dirs(path):
+        return train_ppo(cfg, path)
+
+
+@contextlib.contextmanager
+def tracker_dirs(run_dir: Path):
+    """W&B's local files (an offline run, a sync cache) under the run dir instead of ./wandb/, unless
+    WANDB_DIR says where; restored after, so that the next run in this process gets its own."""
+    given = os.environ.get("WANDB_DIR")
+    if given is None:
+        os.environ["WANDB_DIR"] = str(Path(run_dir).absolute())
+    try:
+        yield
+    finally:
+        if given is None:
+            os.environ.pop("WANDB_DIR", None)
 
 
 def train(cfg: DictConfig):

@@ -19,8 +19,8 @@ RUN_ROOTS = ("outputs", "multirun")
 # the settings that name a checkpoint, per app, and which kind of run each must come from (None: any)
 CHECKPOINT_KEYS = {
     "train": {"resume": "train", "init_from": "train"},
-    "distill": {"teacher": "train", "resume": "student"},
-    "adapt": {"teacher": "train", "resume": "student"},
+    "distill": {"teacher": "train", "resume": "distill"},
+    "adapt": {"teacher": "train", "resume": "adapt"},
     "evaluate": {"checkpoint": None},
     "replay": {"checkpoint": None},
 }
@@ -29,7 +29,7 @@ CHECKPOINT_KEYS = {
 @dataclass
 class Run:
     path: Path
-    kind: str  # train or student
+    kind: str  # train, distill or adapt (the two students: `student` names either)
     checkpoints: list[Path]  # by iteration
 
     @property
@@ -51,8 +51,26 @@ def read_run(path: Path) -> Run | None:
     ckpts = sorted((p for p in path.glob("model_*.pt") if _iteration(p) >= 0), key=_iteration)
     if not cfg_file.is_file() or not ckpts:
         return None
-    kind = "student" if "teacher" in (yaml.safe_load(cfg_file.read_text()) or {}) else "train"
+    cfg = yaml.safe_load(cfg_file.read_text()) or {}
+    kind = "adapt" if "adaptation" in cfg else "distill" if "teacher" in cfg else "train"
     return Run(path, kind, ckpts)
+
+
+def _is(run: Run, kind: str | None) -> bool:
+    return kind is None or run.kind == kind or (kind == "student" and run.kind in ("distill", "adapt"))
+
+
+def _a(kind: str | None) -> str:
+    return f"an {kind}" if str(kind)[0] in "aeiou" else f"a {kind}"
+
+
+def _check_kind(run: Run | None, value: str, key: str, *, kind: str | None) -> None:
+    """A checkpoint of another kind of run (an adapt run to distill's resume=) fails later as a state_dict
+    mismatch: here it is one line naming both kinds."""
+    if run is not None and not _is(run, kind):
+        raise ConfigError(
+            key, f"{value}: from {_a(run.kind)} run ({run.path}); {key}= takes {_a(kind)} run's checkpoint"
+        )
 
 
 def find_runs(roots=RUN_ROOTS) -> list[Run]:
@@ -66,17 +84,22 @@ def resolve_checkpoint(value: str, key: str = "checkpoint", *, kind: str | None 
     any other name: the run whose dir path ends with it (e.g. `teacher5/run`, `14-02-11_velocity_go1`)."""
     p = Path(value)
     if p.is_file():
+        _check_kind(read_run(p.parent), value, key, kind=kind)
         return value
     if p.is_dir():
         run = read_run(p)
         if run is None:
             raise ConfigError(key, f"{value} is a directory without config.yaml and model_<it>.pt (not a run dir)")
+        _check_kind(run, value, key, kind=kind)
         return str(run.latest)
-    runs = [r for r in find_runs(roots) if kind is None or r.kind == kind]
+    every = find_runs(roots)
+    runs = [r for r in every if _is(r, kind)]
     what = f"{kind} run" if kind else "run"
     if value == "latest":
         if not runs:
-            raise ConfigError(key, f"latest: no {what} under {', '.join(roots)}")
+            others = sorted({r.kind for r in every})
+            found = f" (found: {', '.join(f'{k} runs' for k in others)})" if others else ""
+            raise ConfigError(key, f"latest: no {what} under {', '.join(roots)}{found}")
         return str(runs[-1].latest)
     named = [r for r in runs if r.path.as_posix().endswith("/" + value.strip("/")) or r.path.name == value]
     if len(named) == 1:

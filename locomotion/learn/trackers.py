@@ -28,6 +28,24 @@ def check_logger(name: str) -> None:
     package = _PACKAGE.get(name)
     if package is not None and importlib.util.find_spec(package) is None:
         raise ConfigError("logger", f"{name} needs the {package} package, not installed here: pip install {package}")
+    if name == "wandb" and not _wandb_can_log():
+        raise ConfigError("logger", "wandb: no W&B login here: run `wandb login`, or set WANDB_MODE=offline")
+
+
+def _wandb_can_log() -> bool:
+    """A W&B key (WANDB_API_KEY, or the netrc entry `wandb login` writes), or a mode that needs none; checked
+    before any work, as wandb.init fails at the run's start with a long traceback."""
+    import netrc
+    import os
+    from urllib.parse import urlparse
+
+    if os.environ.get("WANDB_API_KEY") or os.environ.get("WANDB_MODE", "").lower() in ("offline", "disabled", "dryrun"):
+        return True
+    host = urlparse(os.environ.get("WANDB_BASE_URL", "https://api.wandb.ai")).hostname or "api.wandb.ai"
+    try:
+        return netrc.netrc(os.environ.get("NETRC")).authenticators(host) is not None
+    except (OSError, netrc.NetrcParseError):
+        return False
 
 
 def writer_cfg(cfg) -> str | dict:

@@ -1,0 +1,103 @@
+"""A newcomer's first hour (#67): a tracker without a login is one line before any work, a run that stops
+before its first checkpoint leaves no run dir, and nothing a user runs writes into the repo root."""
+import logging
+from pathlib import Path
+from types import SimpleNamespace
+
+import pytest
+
+from locomotion.errors import ConfigError
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture
+def no_wandb_login(tmp_path, monkeypatch):
+    for k in ("WANDB_API_KEY", "WANDB_MODE", "WANDB_BASE_URL"):
+        monkeypatch.delenv(k, raising=False)
+    monkeypatch.setenv("HOME", str(tmp_path))
+    monkeypatch.setenv("NETRC", str(tmp_path / ".netrc"))
+    return tmp_path
+
+
+def test_wandb_without_a_login_is_one_line_saying_how(no_wandb_login, monkeypatch):
+    pytest.importorskip("wandb")
+    from locomotion.learn.ppo import validate_train
+    from locomotion.schemas import make_train_cfg
+
+    cfg = make_train_cfg(["num_envs=2", "logger=wandb"])
+    with pytest.raises(ConfigError) as e:
+        validate_train(cfg)
+    assert str(e.value) == "logger: wandb: no W&B login here: run `wandb login`, or set WANDB_MODE=offline"
+    monkeypatch.setenv("WANDB_MODE", "offline")
+    validate_train(cfg)
+    monkeypatch.delenv("WANDB_MODE")
+    (no_wandb_login / ".netrc").write_text("machine api.wandb.ai\n  login user\n  password 0123456789\n")
+    validate_train(cfg)  # what `wandb login` writes
+
+
+def test_an_offline_wandb_run_writes_under_its_run_dir(tmp_path, monkeypatch):
+    """W&B's offline files went to ./wandb/ (the repo root, not ignored)."""
+    import os
+
+    from locomotion.apps import train as train_app
+
+    monkeypatch.delenv("WANDB_DIR", raising=False)
+    seen = {}
+    monkeypatch.setattr(train_app, "train_ppo", lambda cfg, path: seen.setdefault("dir", os.environ["WANDB_DIR"]))
+    train_app.train_in(SimpleNamespace(algo=SimpleNamespace(name="ppo")), tmp_path / "run")  # pyright: ignore
+    assert seen["dir"] == str((tmp_path / "run").absolute()) and "WANDB_DIR" not in os.environ
+    monkeypatch.setenv("WANDB_DIR", "/elsewhere")
+    train_app.train_in(SimpleNamespace(algo=SimpleNamespace(name="ppo")), tmp_path / "run2")  # pyright: ignore
+    assert os.environ["WANDB_DIR"] == "/elsewhere"
+
+
+def _hydra_dir(monkeypatch, path: Path):
+    from hydra.core import hydra_config
+
+    monkeypatch.setattr(hydra_config.HydraConfig, "get", staticmethod(
+        lambda: SimpleNamespace(runtime=SimpleNamespace(output_dir=str(path)))))
+
+
+def test_a_run_that_stops_before_its_first_checkpoint_leaves_no_run_dir(tmp_path, monkeypatch, capsys):
+    from locomotion.apps._cli import STARTED_FILES, remove_stub_run_dir
+
+    stub = tmp_path / "outputs" / "2026-12-24" / "10-00-00_velocity_go1"
+    (stub / ".hydra").mkdir(parents=True)
+    (stub / "train.log").write_text("started\n")
+    (stub / "config.yaml").write_text("num_envs: 2\n")
+    handler = logging.FileHandler(stub / "train.log")
+    logging.getLogger().addHandler(handler)
+    _hydra_dir(monkeypatch, stub)
+    remove_stub_run_dir(STARTED_FILES)
+    assert not stub.exists() and handler not in logging.getLogger().handlers
+    assert f"removed the unfinished run dir {stub}" in capsys.readouterr().err
+    kept = tmp_path / "outputs" / "kept"
+    (kept / ".hydra").mkdir(parents=True)
+    (kept / "model_0.pt").write_bytes(b"x")
+    _hydra_dir(monkeypatch, kept)
+    remove_stub_run_dir(STARTED_FILES)
+    assert (kept / "model_0.pt").is_file()
+
+
+def test_a_torchrun_rank_other_than_0_leaves_no_stub(tmp_path, monkeypatch):
+    """Rank 1 left a run dir holding only .hydra and train.log; a dir it shares with rank 0 stays."""
+    from locomotion.apps._cli import HYDRA_FILES, remove_stub_run_dir
+
+    own, shared = tmp_path / "own", tmp_path / "shared"
+    for d in (own, shared):
+        (d / ".hydra").mkdir(parents=True)
+        (d / "train.log").write_text("")
+    (shared / "config.yaml").write_text("num_envs: 2\n")  # rank 0's, written before its first iteration
+    for d in (own, shared):
+        _hydra_dir(monkeypatch, d)
+        remove_stub_run_dir(HYDRA_FILES)
+    assert not own.exists() and (shared / "config.yaml").is_file()
+
+
+def test_wandb_and_terrain_exports_are_ignored_and_the_docs_write_under_outputs():
+    ignored = (ROOT / ".gitignore").read_text().split()
+    assert "wandb/" in ignored and "out/" in ignored and "outputs/" in ignored
+    assert "out_dir=out/" not in (ROOT / "docs" / "terrains.md").read_text()
+    assert "--out out/" not in (ROOT / "docs" / "terrains.md").read_text()
+
