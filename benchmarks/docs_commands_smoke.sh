@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Every README/docs command line, shortened (few envs, 1-2 iterations); prints OK/FAIL per line and a
 # closing count. About 5 minutes on 2 cores: bash benchmarks/docs_commands_smoke.sh (logs in outputs/smoke/).
-cd /work/main
-export PATH=/work/main/.venv/bin:$PATH MUJOCO_GL=egl
+# The checkout this script is in, and its .venv (when there is one; else the console scripts on PATH).
+# The quick subset, in the test command: tests/test_docs_commands.py.
+cd "$(dirname "$0")/.."
+[ -d .venv/bin ] && export PATH=$PWD/.venv/bin:$PATH
+export MUJOCO_GL=${MUJOCO_GL:-egl}
 mkdir -p outputs/smoke; S=outputs/smoke; Q="num_envs=32 max_iterations=2 max_time_min=null sim.num_threads=1 save_interval=1"
 n=0; bad=0
 run() { n=$((n+1)); if timeout 600 bash -c "$1" > $S/log_$n.txt 2>&1; then echo "OK   $1"; else bad=$((bad+1)); echo "FAIL $1 (see $S/log_$n.txt)"; tail -3 $S/log_$n.txt; fi; }

@@ -101,3 +101,22 @@ def test_wandb_and_terrain_exports_are_ignored_and_the_docs_write_under_outputs(
     assert "out_dir=out/" not in (ROOT / "docs" / "terrains.md").read_text()
     assert "--out out/" not in (ROOT / "docs" / "terrains.md").read_text()
 
+
+
+def test_no_tracked_file_names_a_path_of_one_machine():
+    """benchmarks/docs_commands_smoke.sh changed into one checkout, and five pretrained results recorded their
+    checkpoint by that checkout's absolute path: stored paths are relative to the repo (or the card's folder)."""
+    import subprocess
+
+    roots = ["/" + d + "/" for d in ("work", "root", "home")]  # spelled apart: this file is tracked too
+    found = subprocess.run(["git", "grep", "-n", "-I", *sum((["-e", r] for r in roots), [])], cwd=ROOT,
+                           capture_output=True, text=True).stdout.splitlines()
+    assert found == []
+
+
+def test_a_pretrained_checkpoint_is_recorded_relative_to_where_the_command_runs(monkeypatch):
+    from locomotion.learn.runs import expand_checkpoint_overrides
+
+    monkeypatch.chdir(ROOT)
+    assert expand_checkpoint_overrides(["pretrained=go1_flat"], "evaluate") == [
+        "checkpoint=" + str(next((ROOT / "pretrained" / "go1_flat").glob("model_*.pt")).relative_to(ROOT))]

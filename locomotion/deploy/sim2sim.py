@@ -94,7 +94,8 @@ def run(cfg: Sim2SimCfg) -> dict:
         result = robustness(policy, cfg)
     else:
         result = stairs(policy, cfg, up=cfg.scenario == "stairs_up")
-    result["policy"] = str(path)
+    here = Path.cwd()  # the policy as the user would name it here, not this machine's absolute path
+    result["policy"] = str(path.relative_to(here) if path.is_absolute() and path.is_relative_to(here) else path)
     log.info(format_table(result, cfg.scenario))
     from locomotion.pretrained import output_dir
 

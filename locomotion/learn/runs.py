@@ -124,7 +124,7 @@ def expand_checkpoint_overrides(argv: list[str], app: str) -> list[str]:
         if eq and bare == "pretrained" and "checkpoint" in keys:  # a shipped policy by name (pretrained/<name>/)
             from locomotion import pretrained
 
-            out.append(f"checkpoint={_quoted(str(pretrained.checkpoint(value)))}")
+            out.append(f"checkpoint={_quoted(_from_here(pretrained.checkpoint(value)))}")
             continue
         if eq and bare in keys and value not in ("", "null"):
             values = [value] if Path(value).exists() else value.split(",")  # a path may hold a comma
@@ -144,6 +144,11 @@ def new_run_dir(app: str, root: str = "outputs") -> Path:
         except FileExistsError:
             continue
     raise RuntimeError(f"no free run dir under {root}/{stamp}")
+
+
+def _from_here(path: Path) -> str:
+    """path relative to the working directory when under it: what a result file records (not this machine's)."""
+    return str(path.relative_to(Path.cwd())) if path.is_relative_to(Path.cwd()) else str(path)
 
 
 def _quoted(path: str) -> str:
