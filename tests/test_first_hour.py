@@ -120,3 +120,35 @@ def test_a_pretrained_checkpoint_is_recorded_relative_to_where_the_command_runs(
     monkeypatch.chdir(ROOT)
     assert expand_checkpoint_overrides(["pretrained=go1_flat"], "evaluate") == [
         "checkpoint=" + str(next((ROOT / "pretrained" / "go1_flat").glob("model_*.pt")).relative_to(ROOT))]
+
+
+def test_play_without_a_display_says_rerun_true_in_one_line(monkeypatch):
+    """MuJoCo's viewer printed "could not initialize GLFW" and the process ended."""
+    import glfw
+
+    from locomotion.deploy.play import check_display
+
+    monkeypatch.setattr(glfw, "init", lambda: False)
+    with pytest.raises(ConfigError) as e:
+        check_display()
+    assert str(e.value).startswith("rerun: no display") and "rerun=true" in str(e.value) and "\n" not in str(e.value)
+
+
+def test_the_progress_line_shows_a_dash_before_the_first_episode_and_warming_up_in_sacs_warm_up(
+    tmp_path, monkeypatch, caplog
+):
+    """It showed `return nan | ep len nan` and `ent coef nan`."""
+    from locomotion import api
+    from tests.test_registry import TINY_SAC
+
+    monkeypatch.chdir(tmp_path)
+    with caplog.at_level(logging.INFO, logger="locomotion"):
+        api.train([*TINY_SAC, "algo.sac.learning_starts=1000"])
+        api.train(["num_envs=8", "algo.num_steps_per_env=4", "max_iterations=1", "max_time_min=null",
+                   "sim.num_threads=1", "torch_threads=1", "export=false", "quick_check=false"])
+    lines = [r.getMessage() for r in caplog.records if r.getMessage().startswith("it 1/")]
+    assert len(lines) == 2 and not any("nan" in line for line in lines)
+    assert "return - | ep len - | lin err " in lines[0] and "ent coef warming up" in lines[0]  # 4 steps: no episode
+    from locomotion.learn.trackers import or_dash
+
+    assert or_dash(float("nan"), ".2f") == "-" and or_dash(0.123, ".2f") == "0.12"  # PPO's, same helper

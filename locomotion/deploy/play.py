@@ -13,6 +13,7 @@ key_interval_s, headless, no viewer): what the tests drive.
 from __future__ import annotations
 
 import logging
+import warnings
 
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -206,8 +207,26 @@ def play(cfg: PlayCfg) -> Player:
     else:
         from locomotion.deploy.live import run_viewer
 
+        check_display()
         run_viewer(player, cfg.duration_s)
     return player
+
+
+def check_display() -> None:
+    """MuJoCo's viewer without a display prints "could not initialize GLFW" and exits: one line naming the
+    way that works here instead."""
+    import glfw
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # glfw's own warning repeats what the line below says
+        ok = glfw.init()
+    if not ok:
+        raise ConfigError(
+            "rerun",
+            "no display for MuJoCo's viewer (GLFW cannot start): add rerun=true to stream "
+            "to a rerun viewer (web, port 9090), or keys=... to play a key sequence headless",
+        )
+    glfw.terminate()
 
 
 def main() -> None:

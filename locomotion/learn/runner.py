@@ -122,7 +122,8 @@ class Runner(OnPolicyRunner):
         err = extras.get("Metrics/lin_vel_error_m_s", float("nan"))
         log.info(
             f"it {it + 1}/{total} | ETA {int(eta // 60)}:{int(eta % 60):02d} | {fps:,.0f} steps/s | "
-            f"return {ret:.2f} | ep len {eplen:.0f} | lin err {err:.3f} m/s | {top_s}"
+            f"return {trackers.or_dash(ret, '.2f')} | ep len {trackers.or_dash(eplen, '.0f')} | lin err {trackers.or_dash(err, '.3f')} m/s | "
+            f"{top_s}"
         )
         row = {
             "iteration": it + 1,

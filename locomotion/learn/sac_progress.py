@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import copy
 import logging
+import math
 import time
 from pathlib import Path
 
@@ -16,7 +17,7 @@ from stable_baselines3.common.callbacks import BaseCallback
 from locomotion.errors import ConfigError, RunError
 from locomotion.learn import checkpoints
 from locomotion.learn import sac_checkpoints as sac
-from locomotion.learn.trackers import append_csv_row
+from locomotion.learn.trackers import append_csv_row, or_dash
 
 log = logging.getLogger(__name__)
 
@@ -97,8 +98,8 @@ class Progress(BaseCallback):
         err = extras.get("Metrics/lin_vel_error_m_s", float("nan"))
         log.info(
             f"it {self.iteration}/{self.total} | ETA {int(eta // 60)}:{int(eta % 60):02d} | {fps:,.0f} steps/s | "
-            f"return {ret:.2f} | ep len {eplen:.0f} | lin err {err:.3f} m/s | "
-            f"updates {int(self.model_._n_updates)} | ent coef {losses.get('ent_coef', float('nan')):.3g}"
+            f"return {or_dash(ret, '.2f')} | ep len {or_dash(eplen, '.0f')} | lin err {or_dash(err, '.3f')} m/s | "
+            f"updates {int(self.model_._n_updates)} | ent coef {or_dash(losses.get('ent_coef', math.nan), '.3g', 'warming up')}"
         )
         row = {
             "iteration": self.iteration,

@@ -48,6 +48,11 @@ def _wandb_can_log() -> bool:
         return False
 
 
+def or_dash(value: float, spec: str, missing: str = "-") -> str:
+    """A progress number, or `missing` while there is none (NaN: no episode has ended, SAC's warm-up)."""
+    return missing if value != value else format(value, spec)
+
+
 def writer_cfg(cfg) -> str | dict:
     """rsl-rl's `logger` entry for a TrainCfg: tensorboard, or the class and project of its W&B / Neptune writer."""
     if cfg.logger == "tensorboard":
