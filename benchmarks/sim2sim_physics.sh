@@ -14,7 +14,7 @@ $BIN/evaluate checkpoint="$CKPT" envs_per_command=$M output_json="$OUT/evaluate.
 for case in "dt5 timestep_s=0.005" "dt2 timestep_s=0.002" "dt1 timestep_s=0.001" "dt5_elliptic timestep_s=0.005 cone=elliptic"; do
   set -- $case
   name=$1; shift
-  /usr/bin/time -f "%e s" -o "$OUT/$name.time" $BIN/sim2sim policy="$ONNX" robots_per_command=$M "$@" \
+  /usr/bin/time -f "%e s" -o "$OUT/$name.time" $BIN/sim2sim policy="$ONNX" envs_per_command=$M "$@" \
       output_json="$OUT/$name.json" > "$OUT/$name.log" 2>&1
 done
 $BIN/python - "$OUT" <<'PY'

@@ -196,7 +196,7 @@ def test_sim2sim_runs_without_the_training_env_torch_or_rsl_rl(tiny_run, tmp_pat
     code = (
         "import sys\n"
         "from locomotion.deploy import sim2sim, play, runner\n"
-        f"sim2sim.run(sim2sim.Sim2SimCfg(policy={str(tiny_run / 'exported/policy.onnx')!r}, robots_per_command=1,"
+        f"sim2sim.run(sim2sim.Sim2SimCfg(policy={str(tiny_run / 'exported/policy.onnx')!r}, envs_per_command=1,"
         f" episode_length_s=0.4, settle_s=0.1, output_json={str(out)!r}))\n"
         f"bad = sorted(m for m in sys.modules if m.split('.')[0] in ('torch', 'rsl_rl') or m.startswith({FORBIDDEN!r}))\n"
         "print('IMPORTED', bad)\n"
@@ -308,7 +308,7 @@ def test_sim2sim_and_evaluate_agree_on_the_same_policy_and_commands():
 
     ckpt, onnx_path = _pretrained_or_skip()
     ours = evaluate_checkpoint(ckpt, envs_per_command=8, num_threads=1, output_json="/dev/null", episode_length_s=8.0)
-    theirs = run(Sim2SimCfg(policy=str(onnx_path), robots_per_command=8, output_json="/dev/null", episode_length_s=8.0))
+    theirs = run(Sim2SimCfg(policy=str(onnx_path), envs_per_command=8, output_json="/dev/null", episode_length_s=8.0))
     a, b = ours["summary"], theirs["summary"]
     assert abs(a["lin_vel_error_m_s"] - b["lin_vel_error_m_s"]) <= 0.02, (a, b)
     assert abs(a["yaw_rate_error_rad_s"] - b["yaw_rate_error_rad_s"]) <= 0.03, (a, b)
@@ -321,7 +321,7 @@ def test_a_flat_policy_walks_the_same_at_100_and_200_hz_physics():
     from locomotion.deploy.sim2sim import Sim2SimCfg, run
 
     _, onnx_path = _pretrained_or_skip()
-    at = {dt: run(Sim2SimCfg(policy=str(onnx_path), robots_per_command=4, episode_length_s=6.0, timestep_s=dt,
+    at = {dt: run(Sim2SimCfg(policy=str(onnx_path), envs_per_command=4, episode_length_s=6.0, timestep_s=dt,
                              output_json="/dev/null"))["summary"] for dt in (0.005, 0.01)}
     a, b = at[0.005], at[0.01]
     assert a["fall_rate"] == b["fall_rate"] == 0.0, (a, b)
@@ -401,7 +401,7 @@ def test_sim2sim_writes_a_rerun_file_of_robot_0(tiny_run, tmp_path):
 
     from locomotion.deploy.sim2sim import Sim2SimCfg, run
 
-    run(Sim2SimCfg(policy=str(tiny_run / "exported/policy.onnx"), robots_per_command=1, episode_length_s=0.5,
+    run(Sim2SimCfg(policy=str(tiny_run / "exported/policy.onnx"), envs_per_command=1, episode_length_s=0.5,
                    settle_s=0.1, rrd=str(tmp_path / "s.rrd"), output_json=str(tmp_path / "s.json")))
     paths, times = set(), set()
     for chunk in RrdReader(tmp_path / "s.rrd").stream():

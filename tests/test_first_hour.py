@@ -152,3 +152,61 @@ def test_the_progress_line_shows_a_dash_before_the_first_episode_and_warming_up_
     from locomotion.learn.trackers import or_dash
 
     assert or_dash(float("nan"), ".2f") == "-" and or_dash(0.123, ".2f") == "0.12"  # PPO's, same helper
+
+
+def test_sim2sim_takes_evaluates_name_for_robots_per_row_and_the_old_one_with_a_note(caplog):
+    from locomotion.deploy.scenarios import Sim2SimCfg, validate
+
+    cfg = Sim2SimCfg(robots_per_command=2)
+    with caplog.at_level(logging.WARNING, logger="sim2sim"):
+        validate(cfg)
+    assert cfg.envs_per_command == 2 and cfg.robots_per_command is None
+    assert "robots_per_command is deprecated: envs_per_command=2" in caplog.text
+
+
+def test_stairs_up_refuses_an_episode_length_it_would_ignore():
+    """scenario=stairs_up ran its own 10 s whatever episode_length_s said."""
+    from locomotion.deploy.scenarios import Sim2SimCfg, validate
+    from locomotion.eval.config import validate_evaluate
+    from locomotion.schemas import compose
+
+    msg = r"^episode_length_s: stairs_up climbs for stairs_time_limit_s \(null: 10 s\), not episode_length_s: give stairs_time_limit_s=5 instead$"
+    with pytest.raises(ConfigError, match=msg):
+        validate(Sim2SimCfg(scenario="stairs_up", episode_length_s=5.0))
+    validate(Sim2SimCfg(scenario="stairs_up", episode_length_s=5.0, stairs_time_limit_s=5.0))
+    validate(Sim2SimCfg(scenario="stairs_down", episode_length_s=5.0))  # the descent's limit is episode_length_s
+    ckpt = next((ROOT / "pretrained" / "go1_flat").glob("model_*.pt"))
+    with pytest.raises(ConfigError, match=msg):
+        validate_evaluate(compose("evaluate", [f"checkpoint={ckpt}", "scenario=stairs_up", "episode_length_s=5"]))
+    validate_evaluate(compose("evaluate", [f"checkpoint={ckpt}", "scenario=stairs_up"]))
+
+
+def test_sim2sim_shows_a_dash_where_every_robot_fell_as_evaluate_does():
+    from locomotion.deploy.sim2sim import format_table
+
+    nan = float("nan")
+    physics = {"timestep_s": 0.01, "decimation": 2, "cone": "pyramidal", "integrator": "implicitfast",
+               "solver_iterations": 4, "ls_iterations": 4, "ground_friction": [1.0]}
+    row = {"command": "vx +1.0", "lin_vel_error_m_s": nan, "yaw_rate_error_rad_s": nan, "fall_rate": 1.0}
+    table = format_table({"rows": [row], "summary": row, "physics": physics}, "velocity_grid")
+    assert "nan" not in table and "| vx +1.0 | - | - | 100.0 % |" in table
+
+
+def test_the_docs_default_physics_is_the_configs():
+    """docs/robots.md said 5 ms / 200 Hz while the default is 10 ms x 2 (100 Hz)."""
+    import re
+
+    from locomotion.schemas import make_train_cfg
+
+    cfg = make_train_cfg([])
+    m = re.search(r"`sim\.timestep_s` \(physics, ([\d.]+) s = (\d+) Hz by default.*?(\d) = 50 Hz by default",
+                  (ROOT / "docs" / "robots.md").read_text(), re.S)
+    assert m and float(m.group(1)) == cfg.sim.timestep_s and int(m.group(2)) == round(1 / cfg.sim.timestep_s)
+    assert int(m.group(3)) == cfg.sim.decimation
+
+
+def test_the_readme_shows_no_switch_that_is_already_on():
+    from locomotion.schemas import make_train_cfg
+
+    assert str(make_train_cfg([]).algo.symmetry.enabled) == "auto"
+    assert "\ntrain algo.symmetry.enabled=true " not in (ROOT / "README.md").read_text()

@@ -93,7 +93,7 @@ def test_sim2sim_model_variant_reaches_the_plain_mujoco_model_and_pushes_topple_
     from locomotion.deploy.runner import Sim2Sim, apply_model_variant
 
     policy = OnnxPolicy(tiny_run / "exported/policy.onnx")
-    cfg = ds.Sim2SimCfg(robots_per_command=1, episode_length_s=6.0, **dr.ROBUSTNESS_VARIANT)
+    cfg = ds.Sim2SimCfg(envs_per_command=1, episode_length_s=6.0, **dr.ROBUSTNESS_VARIANT)
     sim = Sim2Sim(policy, 2)
     mass0 = sim.model.body_mass.copy()
     applied = apply_model_variant(sim, cfg)
@@ -102,7 +102,7 @@ def test_sim2sim_model_variant_reaches_the_plain_mujoco_model_and_pushes_topple_
     assert np.all(sim.model.dof_damping[dofs] == 1.0) and np.allclose(sim.model.dof_frictionloss[dofs], 0.3)
     ratio = sim.model.body_mass[1:] / mass0[1:]
     assert np.all((ratio >= 0.85) & (ratio <= 1.15)) and ratio.std() > 0.02  # each body its own draw
-    out = dr.robustness(policy, ds.Sim2SimCfg(robots_per_command=1, episode_length_s=6.0, push_velocities_m_s=[4.0]))
+    out = dr.robustness(policy, ds.Sim2SimCfg(envs_per_command=1, episode_length_s=6.0, push_velocities_m_s=[4.0]))
     nominal, push, variant = out["rows"]
     assert [r["row"] for r in out["rows"]] == ["nominal", "push 4 m/s", "model variant"]
     assert "push_fall_rate" not in nominal and push["push_fall_rate"] > 0  # 4 m/s topples an untrained policy

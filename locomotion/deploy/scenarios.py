@@ -12,6 +12,7 @@ robustness     the velocity grid as evaluate's scenario=robustness runs it outsi
 
 from __future__ import annotations
 
+import logging
 import math
 from dataclasses import dataclass, field
 
@@ -22,6 +23,8 @@ from locomotion.deploy.policy import OnnxPolicy
 from locomotion.deploy.runner import Sim2Sim, apply_model_variant
 from locomotion.deploy.scene import PhysicsOptions
 from locomotion.errors import ConfigError
+
+log = logging.getLogger("sim2sim")
 
 HEADING_GAIN = 1.0  # as evaluate's rollout: commanded yaw rate (rad/s) per rad of heading error
 STAIRS_SPAWN_OUTSIDE_M = 0.3
@@ -41,7 +44,8 @@ class Sim2SimCfg:
     policy: str | None = None  # an exported .onnx (metadata inside, or policy.json beside it)
     pretrained: str | None = None  # or a shipped policy by name (pretrained/<name>/)
     scenario: str = "velocity_grid"
-    robots_per_command: int = 8  # robots per grid command / per step height
+    envs_per_command: int = 8  # robots per grid command / per step height (evaluate's name)
+    robots_per_command: int | None = None  # deprecated: envs_per_command
     episode_length_s: float = 20.0
     settle_s: float = 1.0
     command_scale: float | None = None  # grid speeds x this; None: fit to the trained vx range
@@ -76,7 +80,20 @@ class Sim2SimCfg:
 def validate(cfg: Sim2SimCfg) -> None:
     if cfg.scenario not in SCENARIOS:
         raise ConfigError("scenario", f"unknown scenario {cfg.scenario!r}; known: {', '.join(SCENARIOS)}")
-    for k in ("robots_per_command",):
+    if cfg.robots_per_command is not None:  # the old name, kept for the commands written with it
+        log.warning(f"robots_per_command is deprecated: envs_per_command={cfg.robots_per_command} (evaluate's name)")
+        cfg.envs_per_command, cfg.robots_per_command = cfg.robots_per_command, None
+    if (
+        cfg.scenario == "stairs_up"
+        and cfg.stairs_time_limit_s is None
+        and cfg.episode_length_s != Sim2SimCfg.episode_length_s
+    ):
+        raise ConfigError(
+            "episode_length_s",
+            f"stairs_up climbs for stairs_time_limit_s (null: 10 s), not episode_length_s: "
+            f"give stairs_time_limit_s={cfg.episode_length_s:g} instead",
+        )
+    for k in ("envs_per_command",):
         if int(getattr(cfg, k)) < 1:
             raise ConfigError(k, f"must be >= 1, got {getattr(cfg, k)}")
     for k in ("episode_length_s", "speed_m_s", "timestep_s", "stairs_time_limit_s", "friction", "command_scale"):
@@ -146,7 +163,7 @@ def velocity_grid(policy: OnnxPolicy, cfg: Sim2SimCfg, *, push_m_s: float | None
     """variant: apply the cfg's model variant keys (robustness's nominal and push rows pass False)."""
     c = policy.meta["command"]
     grid = scaled_grid(c["lin_vel_x_m_s"], c["ang_vel_z_rad_s"], cfg.command_scale)
-    m = cfg.robots_per_command
+    m = cfg.envs_per_command
     sim = Sim2Sim(
         policy,
         m * len(grid),
@@ -237,7 +254,7 @@ def stairs(policy: OnnxPolicy, cfg: Sim2SimCfg, *, up: bool) -> dict:
     limit = cfg.stairs_time_limit_s or (10.0 if up else cfg.episode_length_s)
     for h in cfg.step_heights_m:
         terrain = stairs_terrain(policy.meta, h)
-        m = cfg.robots_per_command
+        m = cfg.envs_per_command
         sim = Sim2Sim(
             policy,
             m,

@@ -28,6 +28,11 @@ from locomotion.errors import ConfigError
 log = logging.getLogger("sim2sim")
 
 
+def _num(value: float, spec: str) -> str:
+    """A table cell, "-" where there is no value (every robot of the row fell: no tracking error), as evaluate."""
+    return "-" if value != value else format(value, spec)
+
+
 def format_table(result: dict, scenario: str) -> str:
     if scenario == "robustness":
         lines = [
@@ -37,19 +42,19 @@ def format_table(result: dict, scenario: str) -> str:
         for r in result["rows"]:
             push = f"{100 * r['push_fall_rate']:.1f} %" if "push_fall_rate" in r else "-"
             lines.append(
-                f"| {r['row']} | {r['lin_vel_error_m_s']:.3f} | {r['yaw_rate_error_rad_s']:.3f} | "
+                f"| {r['row']} | {_num(r['lin_vel_error_m_s'], '.3f')} | {_num(r['yaw_rate_error_rad_s'], '.3f')} | "
                 f"{100 * r['fall_rate']:.1f} % | {push} | {r['robots']} |"
             )
     elif scenario == "velocity_grid":
         lines = ["| command | lin err (m/s) | yaw err (rad/s) | falls |", "|---|---|---|---|"]
         for r in result["rows"]:
             lines.append(
-                f"| {r['command']} | {r['lin_vel_error_m_s']:.3f} | {r['yaw_rate_error_rad_s']:.3f} | "
+                f"| {r['command']} | {_num(r['lin_vel_error_m_s'], '.3f')} | {_num(r['yaw_rate_error_rad_s'], '.3f')} | "
                 f"{100 * r['fall_rate']:.1f} % |"
             )
         s = result["summary"]
         lines.append(
-            f"| **summary** | {s['lin_vel_error_m_s']:.3f} | {s['yaw_rate_error_rad_s']:.3f} | "
+            f"| **summary** | {_num(s['lin_vel_error_m_s'], '.3f')} | {_num(s['yaw_rate_error_rad_s'], '.3f')} | "
             f"{100 * s['fall_rate']:.1f} % |"
         )
     else:
@@ -57,7 +62,7 @@ def format_table(result: dict, scenario: str) -> str:
         for r in result["rows"]:
             lines.append(
                 f"| {r['row']} | {100 * r['success_rate']:.1f} % | {100 * r['fall_rate']:.1f} % | "
-                f"{r['time_to_goal_s']:.2f} | {r['robots']} |"
+                f"{_num(r['time_to_goal_s'], '.2f')} | {r['robots']} |"
             )
     p = result["physics"]
     lines.append(

@@ -168,6 +168,7 @@ def validate_evaluate(cfg) -> None:
         raise ConfigError("layout_seeds", f"needs at least one seed, no repeats; got {list(cfg.layout_seeds)}")
     if cfg.settle_s >= cfg.episode_length_s:
         raise ConfigError("settle_s", f"must be shorter than episode_length_s ({cfg.episode_length_s})")
+    check_stairs_up_length(cfg, EvaluateCfg.episode_length_s)
     shortest_stairs_s = cfg.stairs_time_limit_s or STAIRS_UP_TIME_LIMIT_S
     if cfg.settle_s >= shortest_stairs_s:
         raise ConfigError("settle_s", f"must be shorter than the stairs time limit ({shortest_stairs_s} s)")
@@ -177,3 +178,14 @@ def validate_evaluate(cfg) -> None:
             raise ConfigError(key, "needs at least one value")
         if any(not lo <= v <= hi for v in values) or (open_lo and min(values) <= lo):
             raise ConfigError(key, f"values must be in {'(' if open_lo else '['}{lo}, {hi}], got {values}")
+
+
+def check_stairs_up_length(cfg, default_s: float) -> None:
+    """stairs_up's rollout lasts stairs_time_limit_s (null: 10 s), whatever episode_length_s says: a changed
+    episode_length_s there would be ignored, so it is refused, naming the key that sets the climb's time."""
+    if cfg.scenario == "stairs_up" and cfg.stairs_time_limit_s is None and cfg.episode_length_s != default_s:
+        raise ConfigError(
+            "episode_length_s",
+            f"stairs_up climbs for stairs_time_limit_s (null: {STAIRS_UP_TIME_LIMIT_S:g} s), not episode_length_s: "
+            f"give stairs_time_limit_s={cfg.episode_length_s:g} instead",
+        )
