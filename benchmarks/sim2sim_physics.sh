@@ -10,7 +10,7 @@ mkdir -p "$OUT"
 ONNX=$(ls "$DIR"/exported/*.onnx | head -1)
 CKPT=$(ls -v "$DIR"/model_*.pt | tail -1)
 BIN=${BIN:-.venv/bin}
-$BIN/evaluate checkpoint="$CKPT" envs_per_command=$M output_json="$OUT/evaluate.json" > "$OUT/evaluate.log" 2>&1
+$BIN/evaluate checkpoint="$CKPT" envs_per_command=$M output_json="$OUT/evaluate.json" > "$OUT/evaluate.out" 2>&1
 for case in "dt5 timestep_s=0.005" "dt2 timestep_s=0.002" "dt1 timestep_s=0.001" "dt5_elliptic timestep_s=0.005 cone=elliptic"; do
   set -- $case
   name=$1; shift

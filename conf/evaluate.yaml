@@ -8,5 +8,5 @@ hydra:
     dir: outputs/eval/${now:%Y-%m-%d_%H-%M-%S}
   output_subdir: null
   job:
-    name: evaluate  # the log file: <run dir>/evaluate.log
+    name: evaluate  # the log file: <run dir>/evaluate.log, moved to eval_<scenario>.log beside the results
     chdir: false

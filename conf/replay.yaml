@@ -9,5 +9,5 @@ hydra:
     dir: outputs/replay/${now:%Y-%m-%d_%H-%M-%S}
   output_subdir: null
   job:
-    name: replay  # the log file: <run dir>/replay.log
+    name: replay  # the log file: <run dir>/replay.log, moved to replay_<terrain>_<time>.log beside the recordings
     chdir: false

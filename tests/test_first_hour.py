@@ -155,18 +155,20 @@ def test_the_progress_line_shows_a_dash_before_the_first_episode_and_warming_up_
 
 
 def test_sim2sim_takes_evaluates_name_for_robots_per_row_and_the_old_one_with_a_note(caplog):
-    from locomotion.deploy.scenarios import Sim2SimCfg, validate
+    from locomotion.deploy.scenarios import Sim2SimCfg
+    from locomotion.deploy.sim2sim import check_names
 
     cfg = Sim2SimCfg(robots_per_command=2)
     with caplog.at_level(logging.WARNING, logger="sim2sim"):
-        validate(cfg)
+        check_names(cfg)
     assert cfg.envs_per_command == 2 and cfg.robots_per_command is None
     assert "robots_per_command is deprecated: envs_per_command=2" in caplog.text
 
 
 def test_stairs_up_refuses_an_episode_length_it_would_ignore():
     """scenario=stairs_up ran its own 10 s whatever episode_length_s said."""
-    from locomotion.deploy.scenarios import Sim2SimCfg, validate
+    from locomotion.deploy.scenarios import Sim2SimCfg
+    from locomotion.deploy.sim2sim import check_names as validate
     from locomotion.eval.config import validate_evaluate
     from locomotion.schemas import compose
 
@@ -210,3 +212,60 @@ def test_the_readme_shows_no_switch_that_is_already_on():
 
     assert str(make_train_cfg([]).algo.symmetry.enabled) == "auto"
     assert "\ntrain algo.symmetry.enabled=true " not in (ROOT / "README.md").read_text()
+
+
+def test_evaluate_reports_each_row_as_it_is_done_with_an_eta(monkeypatch, caplog):
+    """evaluate's tables appeared only at the end of minutes of silence."""
+    from locomotion.eval import scenarios
+    from locomotion.eval.config import EvaluateCfg
+
+    cfg = EvaluateCfg(checkpoint="x", scenario="stairs_up", step_heights_m=[0.08, 0.12], physics="both")
+    seen = []
+
+    def rows(su, scenario):
+        for h in cfg.step_heights_m:
+            seen.append(len(caplog.records))  # what had been logged when this row started
+            yield {"row": f"step_{100 * h:.0f}cm", "success_rate": 1.0, "fall_rate": 0.0}
+
+    monkeypatch.setattr(scenarios, "_rows_of", rows)
+    monkeypatch.setattr(scenarios, "_Setup", lambda *a: None)
+    train_cfg = SimpleNamespace(randomization=None)
+    with caplog.at_level(logging.INFO, logger="locomotion"):
+        out = scenarios.evaluate_scenario(None, train_cfg, "stairs_up", cfg=cfg)  # pyright: ignore[reportArgumentType]
+    lines = [r.getMessage() for r in caplog.records]
+    assert len(out["rows"]) == 4 and seen == [0, 1, 2, 3]  # a line per row, before the next one starts
+    assert lines[0].startswith("evaluate stairs_up: 1/4 | step_8cm (nominal): success 100.0 %, falls 0.0 % | ETA ")
+    assert lines[3].startswith("evaluate stairs_up: 4/4 | step_12cm (training): ") and lines[3].endswith("ETA 0:00")
+
+
+def test_a_long_loop_reports_at_most_once_per_interval(monkeypatch, caplog):
+    from locomotion import progress
+
+    clock = iter([0.0, 1.0, 6.0, 7.0, 12.5])
+    monkeypatch.setattr(progress.time, "perf_counter", lambda: next(clock))
+    p = progress.Progress("replay, 4 robots", 100, unit="steps")
+    with caplog.at_level(logging.INFO, logger="locomotion"):
+        for done in (10, 50, 60, 90):
+            p.update(done)
+    assert [r.getMessage() for r in caplog.records] == [
+        "replay, 4 robots: 50/100 steps | ETA 0:06", "replay, 4 robots: 90/100 steps | ETA 0:01"]
+
+
+def test_each_sim2sim_physics_variant_writes_its_own_file():
+    """Every physics variant overwrote the same sim2sim_velocity_grid.json."""
+    from locomotion.deploy.scenarios import Sim2SimCfg
+    from locomotion.deploy.sim2sim import physics_tag
+
+    assert physics_tag(Sim2SimCfg()) == ""  # the policy's own physics: sim2sim_<scenario>.json as before
+    assert physics_tag(Sim2SimCfg(timestep_s=0.002, cone="elliptic")) == "_timestep_s=0.002_cone=elliptic"
+    assert physics_tag(Sim2SimCfg(mjcf="vendor/go1.xml", link_mass_scale=[0.85, 1.15])) == (
+        "_mjcf=go1_link_mass_scale=0.85-1.15")
+
+
+def test_replays_are_named_by_terrain_and_time():
+    import re
+
+    from locomotion.eval.replay import replay_stem
+
+    assert re.fullmatch(r"replay_stairs_\d{4}-\d\d-\d\d_\d\d-\d\d-\d\d", replay_stem("stairs"))
+    assert replay_stem(None).startswith("replay_own_terrain_")

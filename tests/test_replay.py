@@ -164,8 +164,9 @@ def test_the_replay_job_writes_an_rrd_of_the_asked_length_on_the_asked_terrain(c
     stairs.num_rows, stairs.num_cols = 2, 2
     paths = replay(ReplayCfg(checkpoint=str(checkpoint), duration_s=0.5, num_envs=2, terrain=stairs,
                              command=[0.5, 0.0, 0.0], out_dir=str(tmp_path), num_threads=1))
-    assert paths["steps"] == 25 and paths["rrd"] == str(tmp_path / "replay.rrd")
-    assert (tmp_path / "replay.rrd").stat().st_size > 10_000
+    (rrd,) = tmp_path.glob("replay_own_terrain_*.rrd")  # named by terrain and time: a second one overwrites nothing
+    assert paths["steps"] == 25 and paths["rrd"] == str(rrd)
+    assert rrd.stat().st_size > 10_000
 
 
 def test_the_terrain_job_exports_the_composed_preset(tmp_path):

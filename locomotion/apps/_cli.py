@@ -197,6 +197,44 @@ def remove_stub_run_dir(stub: tuple[str, ...]) -> None:
         print(f"removed the unfinished run dir {path}", file=sys.stderr)
 
 
+def keep_log_beside(result: Path) -> Path | None:
+    """The app's log (Hydra's <run dir>/<app>.log, e.g. outputs/eval/<time>/) moved to result's name with
+    .log, beside what the app writes, and logging goes on there; Hydra's emptied dir is removed."""
+    import shutil
+
+    from hydra.core.hydra_config import HydraConfig
+
+    try:
+        run = Path(HydraConfig.get().runtime.output_dir).absolute()
+    except ValueError:  # outside Hydra: no log file
+        return None
+    root, target = logging.getLogger(), result.with_suffix(".log")
+    for h in [h for h in root.handlers if isinstance(h, logging.FileHandler)]:
+        if Path(h.baseFilename).parent != run:
+            continue
+        root.removeHandler(h)
+        h.close()
+        target.parent.mkdir(parents=True, exist_ok=True)
+        shutil.move(h.baseFilename, target)
+        moved = logging.FileHandler(target)
+        moved.setFormatter(h.formatter)
+        moved.setLevel(h.level)
+        root.addHandler(moved)
+    for d in (run, run.parent):  # outputs/eval/<time>, then outputs/eval if that was its last
+        if d.is_dir() and not any(d.iterdir()):
+            d.rmdir()
+    return target
+
+
+def announce(message: str) -> None:
+    """Where the results went: logged, or printed when verbose=0 keeps the log to warnings."""
+    logger = logging.getLogger("locomotion")
+    if logger.isEnabledFor(logging.INFO):
+        logger.info(message)
+    else:
+        print(message, flush=True)
+
+
 def run_dir(cfg, app: str) -> Path:
     """Hydra's output dir for this job (created); outside Hydra (a notebook, a test) cfg.run_dir if the
     config has one, else a new outputs/<date>/<time>_<app>[_<n>] per call (runs.new_run_dir)."""

@@ -12,7 +12,6 @@ robustness     the velocity grid as evaluate's scenario=robustness runs it outsi
 
 from __future__ import annotations
 
-import logging
 import math
 from dataclasses import dataclass, field
 
@@ -23,8 +22,6 @@ from locomotion.deploy.policy import OnnxPolicy
 from locomotion.deploy.runner import Sim2Sim, apply_model_variant
 from locomotion.deploy.scene import PhysicsOptions
 from locomotion.errors import ConfigError
-
-log = logging.getLogger("sim2sim")
 
 HEADING_GAIN = 1.0  # as evaluate's rollout: commanded yaw rate (rad/s) per rad of heading error
 STAIRS_SPAWN_OUTSIDE_M = 0.3
@@ -80,19 +77,6 @@ class Sim2SimCfg:
 def validate(cfg: Sim2SimCfg) -> None:
     if cfg.scenario not in SCENARIOS:
         raise ConfigError("scenario", f"unknown scenario {cfg.scenario!r}; known: {', '.join(SCENARIOS)}")
-    if cfg.robots_per_command is not None:  # the old name, kept for the commands written with it
-        log.warning(f"robots_per_command is deprecated: envs_per_command={cfg.robots_per_command} (evaluate's name)")
-        cfg.envs_per_command, cfg.robots_per_command = cfg.robots_per_command, None
-    if (
-        cfg.scenario == "stairs_up"
-        and cfg.stairs_time_limit_s is None
-        and cfg.episode_length_s != Sim2SimCfg.episode_length_s
-    ):
-        raise ConfigError(
-            "episode_length_s",
-            f"stairs_up climbs for stairs_time_limit_s (null: 10 s), not episode_length_s: "
-            f"give stairs_time_limit_s={cfg.episode_length_s:g} instead",
-        )
     for k in ("envs_per_command",):
         if int(getattr(cfg, k)) < 1:
             raise ConfigError(k, f"must be >= 1, got {getattr(cfg, k)}")

@@ -22,7 +22,7 @@ from pathlib import Path
 
 from locomotion.deploy.policy import OnnxPolicy
 from locomotion.deploy.robustness import robustness
-from locomotion.deploy.scenarios import Sim2SimCfg, stairs, validate, velocity_grid
+from locomotion.deploy.scenarios import VARIANT_KEYS, Sim2SimCfg, stairs, validate, velocity_grid
 from locomotion.errors import ConfigError
 
 log = logging.getLogger("sim2sim")
@@ -73,6 +73,21 @@ def format_table(result: dict, scenario: str) -> str:
     return "\n".join(lines)
 
 
+PHYSICS_KEYS = ("timestep_s", "decimation", "solver_iterations", "ls_iterations", "cone", "integrator", "friction")
+
+
+def physics_tag(cfg: Sim2SimCfg) -> str:
+    """The physics a run changed from the policy's own, for its file name (each variant its own file):
+    `_timestep_s=0.002_cone=elliptic`; "" for the training physics."""
+    parts = []
+    for k in (*PHYSICS_KEYS, "mjcf", *VARIANT_KEYS):
+        v = getattr(cfg, k)
+        if v is not None:
+            v = Path(v).stem if k == "mjcf" else "-".join(f"{x:g}" for x in v) if isinstance(v, list) else v
+            parts.append(f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}")
+    return "".join(f"_{p}" for p in parts)
+
+
 def policy_path(cfg: Sim2SimCfg) -> Path:
     if cfg.pretrained:
         from locomotion.pretrained import exported_policy
@@ -89,7 +104,26 @@ def policy_path(cfg: Sim2SimCfg) -> Path:
     return p
 
 
+def check_names(cfg: Sim2SimCfg) -> None:
+    """evaluate's names: robots_per_command read as envs_per_command (with a note), and an episode_length_s
+    that stairs_up would ignore refused."""
+    if cfg.robots_per_command is not None:  # the old name, kept for the commands written with it
+        log.warning(f"robots_per_command is deprecated: envs_per_command={cfg.robots_per_command} (evaluate's name)")
+        cfg.envs_per_command, cfg.robots_per_command = cfg.robots_per_command, None
+    if (
+        cfg.scenario == "stairs_up"
+        and cfg.stairs_time_limit_s is None
+        and cfg.episode_length_s != Sim2SimCfg.episode_length_s
+    ):
+        raise ConfigError(
+            "episode_length_s",
+            f"stairs_up climbs for stairs_time_limit_s (null: 10 s), not episode_length_s: "
+            f"give stairs_time_limit_s={cfg.episode_length_s:g} instead",
+        )
+
+
 def run(cfg: Sim2SimCfg) -> dict:
+    check_names(cfg)
     validate(cfg)
     path = policy_path(cfg)
     policy = OnnxPolicy(path, threads=cfg.threads)
@@ -104,7 +138,11 @@ def run(cfg: Sim2SimCfg) -> dict:
     log.info(format_table(result, cfg.scenario))
     from locomotion.pretrained import output_dir
 
-    out = Path(cfg.output_json) if cfg.output_json else output_dir(path) / f"sim2sim_{cfg.scenario}.json"
+    out = (
+        Path(cfg.output_json)
+        if cfg.output_json
+        else output_dir(path) / f"sim2sim_{cfg.scenario}{physics_tag(cfg)}.json"
+    )
     out.write_text(json.dumps(result, indent=2))
     log.info(f"wrote {out}")
     return result

@@ -55,9 +55,15 @@ def evaluate_checkpoint(checkpoint, cfg: EvaluateCfg | None = None, **settings) 
     result["checkpoint"] = str(checkpoint)
     result["stochastic"] = cfg.stochastic
     log.info(table)
-    from locomotion.pretrained import output_dir
-
-    out = Path(cfg.output_json or output_dir(checkpoint) / f"eval_{cfg.scenario}.json")
+    out = result_path(checkpoint, cfg)
     out.write_text(json.dumps(result, indent=2))
     log.info(f"wrote {out}")
     return result
+
+
+def result_path(checkpoint, cfg: EvaluateCfg) -> Path:
+    """Where evaluate writes its JSON: output_json, or eval_<scenario>.json beside the checkpoint (a shipped
+    policy's: under outputs/pretrained/<name>/)."""
+    from locomotion.pretrained import output_dir
+
+    return Path(cfg.output_json or output_dir(checkpoint) / f"eval_{cfg.scenario}.json")

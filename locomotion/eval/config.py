@@ -107,6 +107,16 @@ SCENARIOS = (
     "directions",
     "episodes",
 )
+# a terrain scenario's rows: one per value of this setting (the others: per difficulty)
+ROWS_FROM = {"stairs_up": "step_heights_m", "stairs_down": "step_heights_m", "push": "push_velocities_m_s"}
+ROWS_FROM |= {"friction": "frictions", "goal": "goal_terrains"}
+
+
+def row_count(cfg, scenario: str) -> int:
+    """Rows of one physics pass of a terrain scenario."""
+    return len(getattr(cfg, ROWS_FROM.get(scenario, "difficulties")))
+
+
 GOAL_TERRAINS = ("flat", "pyramid_stairs", "discrete_blocks")
 _ROW_BOUNDS = {
     "step_heights_m": (0.0, 0.5, True),

@@ -3,6 +3,7 @@ recording and/or an MP4 (the recorders: learn/replay.py)."""
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -41,8 +42,15 @@ def validate_replay(cfg) -> None:
         raise ConfigError("rrd", "nothing to write: set rrd=true or video=true")
 
 
-def replay(cfg: ReplayCfg) -> dict:
-    """Run cfg.checkpoint's policy and write replay.rrd and/or replay.mp4; returns {kind: path}."""
+def replay_stem(terrain: str | None = None) -> str:
+    """A replay's file names: what it ran on and when (a second replay neither overwrites the first's .rrd
+    nor leaves its .mp4 beside a new .rrd)."""
+    return f"replay_{terrain or 'own_terrain'}_{time.strftime('%Y-%m-%d_%H-%M-%S')}"
+
+
+def replay(cfg: ReplayCfg, stem: str | None = None) -> dict:
+    """Run cfg.checkpoint's policy and write <stem>.rrd and/or <stem>.mp4 (default stem: replay_stem());
+    returns {kind: path}."""
     from locomotion.env import LocomotionEnv
     from locomotion.learn.policy import load_policy, run_config
     from locomotion.learn.replay import RerunRecorder, VideoRecorder, rollout
@@ -58,13 +66,14 @@ def replay(cfg: ReplayCfg) -> dict:
     from locomotion.pretrained import output_dir
 
     out = Path(cfg.out_dir or output_dir(cfg.checkpoint))
+    stem = stem or replay_stem()
     recorders, paths = [], {}
     if cfg.rrd:
-        recorders.append(RerunRecorder(env, out / "replay.rrd", num_envs=cfg.num_envs))
-        paths["rrd"] = str(out / "replay.rrd")
+        recorders.append(RerunRecorder(env, out / f"{stem}.rrd", num_envs=cfg.num_envs))
+        paths["rrd"] = str(out / f"{stem}.rrd")
     if cfg.video:
-        recorders.append(VideoRecorder(env, out / "replay.mp4", width=cfg.video_width, height=cfg.video_height))
-        paths["video"] = str(out / "replay.mp4")
+        recorders.append(VideoRecorder(env, out / f"{stem}.mp4", width=cfg.video_width, height=cfg.video_height))
+        paths["video"] = str(out / f"{stem}.mp4")
     steps = rollout(env, policy, cfg.duration_s, recorders=recorders, command=cfg.command)
     paths["steps"] = steps
     return paths

@@ -38,9 +38,10 @@ from locomotion.eval.tiles import headings_over_blocks, terrain_preset
 from terrains.types import gaps_layout, lerp, pit_depth_m, resolve_params
 from locomotion.eval.tiles import tile_cfg as _tile_cfg
 from locomotion.envcfg import TerrainSchema
-from locomotion.eval.config import STAIRS_UP_TIME_LIMIT_S, EvaluateCfg
+from locomotion.eval.config import STAIRS_UP_TIME_LIMIT_S, EvaluateCfg, row_count
 from locomotion.ground import ground_height_m
 from locomotion.learn.ppo import TrainCfg
+from locomotion.progress import Progress, row_outcome
 from locomotion.terms.randomization import RandomizationCfg
 
 TERRAIN_SCENARIOS = ("stairs_up", "stairs_down", "fractal", "blocks", "push", "friction", "gaps", "stepping_stones")
@@ -209,33 +210,32 @@ def stairs_time_limit_s(cfg, scenario: str) -> float:
     return STAIRS_UP_TIME_LIMIT_S if scenario == "stairs_up" else float(cfg.episode_length_s)
 
 
-def _rows_of(su: _Setup, scenario: str) -> list[dict]:
-    """One pass of a scenario's rows (one randomization setting)."""
-    c, rows, seeds = su.cfg, [], list(su.cfg.layout_seeds)
+def _rows_of(su: _Setup, scenario: str):
+    """One pass of a scenario's rows (one randomization setting), each as it is done."""
+    c, seeds = su.cfg, list(su.cfg.layout_seeds)
     if scenario in ("stairs_up", "stairs_down"):  # one layout: a stairs tile has no random part
         limit = stairs_time_limit_s(c, scenario)
         for h in c.step_heights_m:
             o = _stairs(su, up=scenario == "stairs_up", step_height_m=h, limit_s=limit)
-            rows.append(row(f"step_{100 * h:.0f}cm", [o], extra={"step_height_m": h}))
+            yield row(f"step_{100 * h:.0f}cm", [o], extra={"step_height_m": h})
     elif scenario in TRAVERSAL_KINDS:
         kind = TRAVERSAL_KINDS[scenario]
         for d in c.difficulties:
             outs = [_walk(su, kind, d, layout_seed=s) for s in seeds]
-            rows.append(row(f"difficulty_{d:g}", outs, extra=_terrain_extra(su, kind, d)))
+            yield row(f"difficulty_{d:g}", outs, extra=_terrain_extra(su, kind, d))
     elif scenario == "push":  # one layout: flat ground
         for p in c.push_velocities_m_s:
-            rows.append(row(f"push_{p:g}_m_s", [_walk(su, None, 0.0, push=p)]))
+            yield row(f"push_{p:g}_m_s", [_walk(su, None, 0.0, push=p)])
     elif scenario == "friction":
         for mu in c.frictions:
             outs = [_walk(su, "fractal", 1.0, layout_seed=s, friction=mu) for s in seeds]
-            rows.append(row(f"friction_{mu:g}", outs))
+            yield row(f"friction_{mu:g}", outs)
     elif scenario == "goal":
         from locomotion.eval.goal import goal_rows
 
-        rows = goal_rows(su)
+        yield from goal_rows(su)
     else:
         raise ValueError(f"unknown scenario {scenario!r}; known: {', '.join(TERRAIN_SCENARIOS)}, goal")
-    return rows
 
 
 def _terrain_extra(su: _Setup, kind: str, difficulty: float) -> dict:
@@ -258,13 +258,12 @@ def evaluate_scenario(policy, train_cfg: TrainCfg, scenario: str, *, cfg: Evalua
     passes = {"nominal": [("nominal", None)], "training": [("training", train_cfg.randomization)]}
     passes["both"] = passes["nominal"] + passes["training"]
     rows = []
+    progress = Progress(f"evaluate {scenario}", row_count(cfg, scenario) * len(passes[cfg.physics]), every_s=0.0)
     for name, rz in passes[cfg.physics]:
         for r in _rows_of(_Setup(policy, train_cfg, cfg, rz), scenario):
             rows.append({**r, "randomization": name})
-    summary = {
-        "success_rate": sum(r["success_rate"] for r in rows) / len(rows),
-        "fall_rate": sum(r["fall_rate"] for r in rows) / len(rows),
-    }
+            progress.update(len(rows), f"{r['row']} ({name}): {row_outcome(r)}")
+    summary = {k: sum(r[k] for r in rows) / len(rows) for k in ("success_rate", "fall_rate")}
     out = {"scenario": scenario, "rows": rows, "summary": summary, "layout_seeds": list(cfg.layout_seeds)}
     if scenario in ("stairs_up", "stairs_down"):
         out["time_limit_s"] = stairs_time_limit_s(cfg, scenario)

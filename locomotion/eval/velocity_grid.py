@@ -13,6 +13,7 @@ from locomotion.eval.envs import eval_env
 from locomotion.learn.policy import reset_policy
 from locomotion.learn.ppo import TrainCfg
 from locomotion.learn.replay import reset_done_envs
+from locomotion.progress import Progress
 
 
 TRIPODS = ((0, 2, 4), (1, 3, 5))  # a hexapod's legs L1 L2 L3 R1 R2 R3: {L1, L3, R2} and {L2, R1, R3}
@@ -93,8 +94,10 @@ def evaluate_velocity_grid(
     lin_err, yaw_err, speed, power, torque, read = (torch.zeros(n) for _ in range(6))
     air = torch.zeros(n, env.info.num_legs)
     tripod, swinging = torch.zeros(n), torch.zeros(n)  # a hexapod's alternating-tripod steps, and steps with a swing
+    progress = Progress(f"velocity grid, {n} robots", steps, unit="steps")
     with torch.inference_mode():
         for t in range(steps):
+            progress.update(t)
             if push_at is not None and push_dir is not None:
                 due = torch.nonzero((push_at == t) & ~ended).flatten()
                 v = env.info.base_qvel_adr

@@ -25,6 +25,7 @@ import torch
 from locomotion.deploy.rerun_geoms import geom_archetype as _geom_archetype
 from locomotion.deploy.rerun_geoms import wxyz_to_xyzw as _wxyz_to_xyzw
 from locomotion.learn import markers
+from locomotion.progress import Progress
 
 FORCE_ARROW_M_PER_N = 0.002
 SCALAR_CHUNK_STEPS = 250  # policy steps of scalars buffered per send_columns (5 s at 50 Hz)
@@ -255,8 +256,10 @@ def rollout(env, policy, duration_s: float, *, recorders, command=None) -> int:
         env.command.set(torch.as_tensor(command, dtype=torch.float32).expand(env.num_envs, 3))
     obs = env.get_observations()
     steps = int(round(duration_s / env.step_dt))
+    progress = Progress(f"replay, {env.num_envs} robots", steps, unit="steps")  # a line every 5 s, with an ETA
     with torch.inference_mode():
-        for _ in range(steps):
+        for t in range(steps):
+            progress.update(t)
             obs, _, done, _ = env.step(policy(obs))
             reset_done_envs(policy, done)
             if command is not None:
