@@ -12,6 +12,7 @@ import hashlib
 import os
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent
@@ -34,12 +35,21 @@ def ensure_venv():
     ).hexdigest()
     if STAMP.exists() and STAMP.read_text() == want and PY.exists():
         return
-    if not PY.exists():
-        _run([sys.executable, "-m", "venv", VENV])
-    pip = [PY, "-m", "pip", "install", "-q", "--disable-pip-version-check"]
-    _run(pip + [TORCH])
-    _run(pip + ["-c", CONSTRAINTS, "-e", f"{ROOT}[dev]"])
+    pip = [PY, "-m", "pip", "install", "--disable-pip-version-check"]  # pip's own lines: each package as it comes
+    steps = [
+        ("create the virtual environment .venv/", [sys.executable, "-m", "venv", VENV]) if not PY.exists() else None,
+        (f"install {TORCH} (the CPU build, ~200 MB)", pip + [TORCH]),
+        ("install the project and its pinned dependencies (constraints.txt)", pip + ["-c", CONSTRAINTS, "-e", f"{ROOT}[dev]"]),
+    ]
+    steps = [s for s in steps if s is not None]
+    why = "first run" if not STAMP.exists() else "pyproject.toml or constraints.txt changed"
+    print(f"setting up {VENV} ({why}): {len(steps)} steps, about 2-3 minutes", flush=True)
+    t0 = time.time()
+    for i, (what, cmd) in enumerate(steps, 1):
+        print(f"[{i}/{len(steps)}] {what}", flush=True)
+        _run(cmd)
     STAMP.write_text(want)
+    print(f"{VENV} ready ({time.time() - t0:.0f} s)", flush=True)
 
 
 def main(argv):

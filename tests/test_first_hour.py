@@ -269,3 +269,51 @@ def test_replays_are_named_by_terrain_and_time():
 
     assert re.fullmatch(r"replay_stairs_\d{4}-\d\d-\d\d_\d\d-\d\d-\d\d", replay_stem("stairs"))
     assert replay_stem(None).startswith("replay_own_terrain_")
+
+
+def test_weights_that_do_not_fit_say_which():
+    """The error ended at "Error(s) in loading state_dict for BeliefStudent:" with nothing after the colon."""
+    from locomotion.learn.runner import Runner
+
+    def load(*a):
+        raise RuntimeError('Error(s) in loading state_dict for BeliefStudent:\n\tMissing key(s) in state_dict: "gru.w".')
+
+    fake = SimpleNamespace(alg=SimpleNamespace(load=load), checkpoint_key="resume")
+    with pytest.raises(ConfigError) as e:
+        Runner._load_weights(fake, {}, "m.pt", None, True)  # pyright: ignore[reportArgumentType]
+    assert str(e.value).endswith('BeliefStudent: Missing key(s) in state_dict: "gru.w".')
+
+
+def test_the_first_install_says_each_step(tmp_path, monkeypatch, capsys):
+    """The first run's install (~150 s) printed nothing (pip -q)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("tasks_under_test", ROOT / "tasks.py")
+    assert spec and spec.loader
+    tasks = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(tasks)
+    ran = []
+    monkeypatch.setattr(tasks, "STAMP", tmp_path / ".installed")
+    monkeypatch.setattr(tasks, "PY", tmp_path / "python")  # not there: the venv is created first
+    monkeypatch.setattr(tasks, "_run", lambda cmd, **kw: ran.append([str(c) for c in cmd]))
+    tasks.ensure_venv()
+    out = capsys.readouterr().out
+    assert "(first run): 3 steps" in out and "[1/3] create" in out and "[3/3] install the project" in out
+    assert all("-q" not in cmd for cmd in ran) and len(ran) == 3
+
+
+def test_verbose_0_still_says_where_the_results_went(capsys, caplog):
+    from locomotion.apps._cli import announce
+
+    logger = logging.getLogger("locomotion")
+    level = logger.level
+    try:
+        logger.setLevel(logging.WARNING)  # verbose=0
+        announce("run dir: outputs/x")
+        assert capsys.readouterr().out == "run dir: outputs/x\n"
+        logger.setLevel(logging.INFO)
+        with caplog.at_level(logging.INFO, logger="locomotion"):
+            announce("run dir: outputs/y")
+        assert capsys.readouterr().out == "" and "run dir: outputs/y" in caplog.text  # the log line, not twice
+    finally:
+        logger.setLevel(level)

@@ -8,13 +8,15 @@ from __future__ import annotations
 
 from omegaconf import DictConfig
 
-from locomotion.apps._cli import run, run_dir
+from locomotion.apps._cli import announce, run, run_dir
 from locomotion.learn.adapt import adapt as adapt_module
 from locomotion.learn.adapt import validate_adapt
 
 
 def adapt(cfg: DictConfig):
-    return adapt_module(cfg, run_dir(cfg, "adapt"))
+    out = adapt_module(cfg, run_dir(cfg, "adapt"))
+    announce(f"run dir: {out}")  # also with verbose=0
+    return out
 
 
 def main():

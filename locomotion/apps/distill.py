@@ -8,13 +8,15 @@ from __future__ import annotations
 
 from omegaconf import DictConfig
 
-from locomotion.apps._cli import run, run_dir
+from locomotion.apps._cli import announce, run, run_dir
 from locomotion.learn.distill import distill as distill_student
 from locomotion.learn.distill import validate_distill
 
 
 def distill(cfg: DictConfig):
-    return distill_student(cfg, run_dir(cfg, "distill"))
+    out = distill_student(cfg, run_dir(cfg, "distill"))
+    announce(f"run dir: {out}")  # also with verbose=0
+    return out
 
 
 def main():

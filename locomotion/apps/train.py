@@ -15,7 +15,7 @@ from pathlib import Path
 from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, OmegaConf
 
-from locomotion.apps._cli import run, run_dir
+from locomotion.apps._cli import announce, run, run_dir
 from locomotion.learn.ppo import train as train_ppo
 from locomotion.learn.ppo import validate_train
 from locomotion.robot import resolve_robot
@@ -53,6 +53,7 @@ def train(cfg: DictConfig):
     out = train_in(cfg, run_dir(cfg, "train"))
     if int(os.environ.get("RANK", "0")) != 0:
         return out
+    announce(f"run dir: {out}")  # also with verbose=0, where its start line is not shown
     ckpt = max(out.glob("model_*.pt"), key=lambda p: int(p.stem.split("_")[1]), default=None)
     if not cfg.evaluate_at_end:
         if cfg.quick_check and ckpt is not None:

@@ -253,7 +253,8 @@ class Runner(OnPolicyRunner):
         try:
             return self.alg.load(loaded, load_cfg, strict)
         except (RuntimeError, KeyError) as e:  # state_dict size mismatch, missing keys
-            why = str(e).splitlines()[0] if str(e) else repr(e)
+            lines = [line.strip() for line in str(e).splitlines() if line.strip()]  # torch's: "...:" then what
+            why = " ".join(lines[:2])[:300] if lines else repr(e)
             raise ConfigError(self.checkpoint_key, f"{path} does not fit this run's networks: {why}") from None
 
     def resume(self, path: str) -> None:
