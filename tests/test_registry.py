@@ -3,6 +3,7 @@ read it, every console script answers --help with its own settings, and a consol
 renders through EGL."""
 
 import dataclasses
+import re
 import sys
 import tomllib
 from pathlib import Path
@@ -103,3 +104,18 @@ def test_api_train_runs_the_algorithm_it_is_given(tmp_path, monkeypatch):
     run = api.train(TINY_SAC)
     assert (run / BUFFER_FILE).is_file()  # SAC's replay buffer: PPO writes none
     assert run.parent.parent == Path("outputs") and run.name.endswith("_train")
+
+
+def test_the_docs_list_every_app():
+    text = (ROOT / "docs" / "architecture.md").read_text()
+    listed = re.search(r"apps/\s+the entry points, a few lines each: (.*?); registry\.py", text, re.S)
+    assert listed and [a.strip() for a in re.split(r",\s*", listed.group(1).replace("\n", " "))] == list(APPS)
+
+
+def test_runs_and_sweep_summary_take_help_as_help_not_as_a_path(capsys):
+    from locomotion.apps.runs import main as runs_main
+    from locomotion.apps.sweep_summary import main as sweep_main
+
+    assert runs_main(["--help"]) == 0 and sweep_main(["-h"]) == 0
+    out = capsys.readouterr().out
+    assert "usage: runs [ROOT ...]" in out and "usage: sweep-summary MULTIRUN_DIR" in out

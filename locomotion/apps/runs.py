@@ -11,7 +11,13 @@ from locomotion.learn.runs import RUN_ROOTS, find_runs, summary
 
 
 def main(argv=None) -> int:
-    roots = (sys.argv[1:] if argv is None else argv) or list(RUN_ROOTS)
+    args = sys.argv[1:] if argv is None else argv
+    if any(a in ("-h", "--help") for a in args):  # not a root named --help
+        from locomotion.apps.help import app_help
+
+        print(app_help("runs"))
+        return 0
+    roots = args or list(RUN_ROOTS)
     runs = [summary(r) for r in find_runs(roots)]
     if not runs:
         print(f"no runs under {', '.join(roots)}", file=sys.stderr)

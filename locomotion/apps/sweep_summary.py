@@ -94,6 +94,11 @@ def to_markdown(jobs) -> str:
 
 def main(argv=None) -> int:
     argv = sys.argv[1:] if argv is None else argv
+    if any(a in ("-h", "--help") for a in argv):  # not a dir named --help
+        from locomotion.apps.help import app_help
+
+        print(app_help("sweep-summary"))
+        return 0
     if len(argv) != 1:
         print("usage: sweep-summary MULTIRUN_DIR", file=sys.stderr)
         return 2
