@@ -1,6 +1,7 @@
 """A newcomer's first hour (#67): a tracker without a login is one line before any work, a run that stops
 before its first checkpoint leaves no run dir, and nothing a user runs writes into the repo root."""
 import logging
+import sys
 from pathlib import Path
 from types import SimpleNamespace
 
@@ -317,3 +318,30 @@ def test_verbose_0_still_says_where_the_results_went(capsys, caplog):
         assert capsys.readouterr().out == "" and "run dir: outputs/y" in caplog.text  # the log line, not twice
     finally:
         logger.setLevel(level)
+
+
+def test_a_run_dir_in_use_by_another_run_is_never_removed(tmp_path, monkeypatch):
+    """The RunError of a run dir in use stops this job before its first checkpoint; the dir is the other run's."""
+    from locomotion.apps._cli import STARTED_FILES, remove_stub_run_dir
+    from locomotion.learn.checkpoints import run_dir_lock
+
+    other = tmp_path / "run"
+    (other / ".hydra").mkdir(parents=True)
+    (other / "config.yaml").write_text("num_envs: 2\n")
+    _hydra_dir(monkeypatch, other)
+    import subprocess
+
+    holder = subprocess.Popen([sys.executable, "-c", "import fcntl, sys, time; f = open(sys.argv[1], 'a+'); "
+                               "fcntl.flock(f, fcntl.LOCK_EX); print('held', flush=True); time.sleep(30)",
+                               str(other / ".lock")], stdout=subprocess.PIPE, text=True)
+    try:
+        assert holder.stdout and holder.stdout.readline().strip() == "held"
+        remove_stub_run_dir(STARTED_FILES)
+        assert (other / "config.yaml").is_file()
+    finally:
+        holder.kill()
+        holder.wait()
+    with run_dir_lock(other):
+        pass  # this process's own lock, released: a stub again
+    remove_stub_run_dir(STARTED_FILES)
+    assert not other.exists()

@@ -174,7 +174,7 @@ def run(
 
 
 HYDRA_FILES = (".hydra", "*.log")  # what Hydra writes into a run dir before the job starts
-STARTED_FILES = (*HYDRA_FILES, "config.yaml", "git")  # and what a run writes before its first iteration
+STARTED_FILES = (*HYDRA_FILES, ".lock", "config.yaml", "git")  # and what a run writes before its first iteration
 
 
 def remove_stub_run_dir(stub: tuple[str, ...]) -> None:
@@ -186,6 +186,8 @@ def remove_stub_run_dir(stub: tuple[str, ...]) -> None:
 
     path = Path(HydraConfig.get().runtime.output_dir)
     if not path.is_dir() or not all(any(p.match(pattern) for pattern in stub) for p in path.iterdir()):
+        return
+    if _held_by_another(path / ".lock"):  # a run dir in use (the RunError that ended this job): not ours
         return
     root = logging.getLogger()
     for h in list(root.handlers):  # the job's log file (Hydra's), closed before its dir goes
@@ -233,6 +235,21 @@ def announce(message: str) -> None:
         logger.info(message)
     else:
         print(message, flush=True)
+
+
+def _held_by_another(lock: Path) -> bool:
+    """Whether another live process holds lock (checkpoints.run_dir_lock's flock)."""
+    import fcntl
+
+    if not lock.exists():
+        return False
+    with open(lock, "a+") as f:
+        try:
+            fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            return True
+        fcntl.flock(f, fcntl.LOCK_UN)
+    return False
 
 
 def run_dir(cfg, app: str) -> Path:
