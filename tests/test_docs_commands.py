@@ -150,6 +150,37 @@ def test_the_readme_has_commands_and_the_quick_test_skips_few():
     assert sum(why_not_here(line) is not None for line in lines) <= 5
 
 
+SHIPPED = [  # placeholders as shipped policies: what the quick check below composes against
+    ("outputs/<run>/model_176.pt", "pretrained/go1_flat/model_400.pt"),
+    ("outputs/<run>/model_100.pt", "pretrained/go1_flat/model_400.pt"),
+    ("outputs/<teacher>/model_<it>.pt", "pretrained/teacher_rough/model_732.pt"),
+    ("teacher5/run", "pretrained/teacher_rough"),
+    ("outputs/teacher/run/model_494.pt", "pretrained/teacher_rough/model_732.pt"),
+]
+
+
+def test_every_readme_command_of_a_hydra_app_composes_and_validates(monkeypatch):
+    """The default run's quick part: each README command's settings exist and pass the app's checks (the
+    precheck every command runs before any work), placeholders as shipped policies; not those that name
+    `latest` or sweep (-m), which need runs."""
+    from locomotion import api
+    from locomotion.apps.registry import APPS
+
+    monkeypatch.chdir(ROOT)
+    monkeypatch.setenv("WANDB_MODE", "offline")  # `train logger=wandb`: the README says to log in or go offline
+    checked = 0
+    for command in readme_commands([line for line in readme_lines() if why_not_here(line) is None]):
+        for placeholder, value in SHIPPED:
+            command = command.replace(placeholder, value)
+        argv = shlex.split(command)
+        app = APPS.get(argv[0])
+        if app is None or app.config is None or "latest" in command or "-m" in argv or "<" in command:
+            continue
+        api.compose(app.config, argv[1:])
+        checked += 1
+    assert checked >= 30
+
+
 @pytest.mark.docs
 def test_every_readme_command_runs_as_written(results):
     by_command, _ = results
