@@ -2,7 +2,8 @@
 # Every README/docs command line, shortened (few envs, 1-2 iterations); prints OK/FAIL per line and a
 # closing count. About 5 minutes on 2 cores: bash benchmarks/docs_commands_smoke.sh (logs in outputs/smoke/).
 # The checkout this script is in, and its .venv (when there is one; else the console scripts on PATH).
-# The quick subset, in the test command: tests/test_docs_commands.py.
+# Every README command with a tiny budget, in one process: tests/test_docs_commands.py (`pytest -m docs`);
+# this script adds the docs/ pages' commands and the multi-process ones (torchrun, joblib sweeps).
 cd "$(dirname "$0")/.."
 [ -d .venv/bin ] && export PATH=$PWD/.venv/bin:$PATH
 export MUJOCO_GL=${MUJOCO_GL:-egl}
