@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
 # Every README/docs command line, shortened (few envs, 1-2 iterations); prints OK/FAIL per line and a
 # closing count. About 5 minutes on 2 cores: bash benchmarks/docs_commands_smoke.sh (logs in outputs/smoke/).
-cd /work/main
-export PATH=/work/main/.venv/bin:$PATH MUJOCO_GL=egl
+# The checkout this script is in, and its .venv (when there is one; else the console scripts on PATH).
+# Every README command with a tiny budget, in one process: tests/test_docs_commands.py (`pytest -m docs`);
+# this script adds the docs/ pages' commands and the multi-process ones (torchrun, joblib sweeps).
+cd "$(dirname "$0")/.."
+[ -d .venv/bin ] && export PATH=$PWD/.venv/bin:$PATH
+export MUJOCO_GL=${MUJOCO_GL:-egl}
 mkdir -p outputs/smoke; S=outputs/smoke; Q="num_envs=32 max_iterations=2 max_time_min=null sim.num_threads=1 save_interval=1"
 n=0; bad=0
 run() { n=$((n+1)); if timeout 600 bash -c "$1" > $S/log_$n.txt 2>&1; then echo "OK   $1"; else bad=$((bad+1)); echo "FAIL $1 (see $S/log_$n.txt)"; tail -3 $S/log_$n.txt; fi; }
@@ -47,14 +51,14 @@ run "train algo.symmetry.enabled=true $Q hydra.run.dir=$S/sym"
 run "train verbose=0 $Q hydra.run.dir=$S/quiet"
 run "python -c 'from locomotion import api; run = api.train([\"num_envs=32\", \"max_iterations=2\"]); print(api.evaluate(run, envs_per_command=2, episode_length_s=2.0)[\"summary\"])'"
 run "export-policy checkpoint=$CK out_dir=$S/exported"
-run "sim2sim policy=$S/exported/policy.onnx robots_per_command=1 episode_length_s=1 settle_s=0.2"
-run "sim2sim policy=$S/exported/policy.onnx robots_per_command=1 episode_length_s=1 settle_s=0.2 timestep_s=0.002 cone=elliptic"
-run "export-policy checkpoint=$TK out_dir=$S/teacher_exported && sim2sim policy=$S/teacher_exported/policy.onnx scenario=stairs_up step_heights_m=[0.12] robots_per_command=1 stairs_time_limit_s=1"
+run "sim2sim policy=$S/exported/policy.onnx envs_per_command=1 episode_length_s=1 settle_s=0.2"
+run "sim2sim policy=$S/exported/policy.onnx envs_per_command=1 episode_length_s=1 settle_s=0.2 timestep_s=0.002 cone=elliptic"
+run "export-policy checkpoint=$TK out_dir=$S/teacher_exported && sim2sim policy=$S/teacher_exported/policy.onnx scenario=stairs_up step_heights_m=[0.12] envs_per_command=1 stairs_time_limit_s=1"
 run "play policy=$S/exported/policy.onnx keys=WWAA duration_s=1"
 run "play checkpoint=$CK terrain=stairs keys=WW duration_s=1"
 run "play policy=$S/exported/policy.onnx rerun=true duration_s=1"
 for name in $(ls pretrained 2>/dev/null); do
-  run "sim2sim pretrained=$name robots_per_command=1 episode_length_s=1 settle_s=0.2"
+  run "sim2sim pretrained=$name envs_per_command=1 episode_length_s=1 settle_s=0.2"
   run "evaluate pretrained=$name envs_per_command=2 episode_length_s=2 num_threads=1"
   run "replay pretrained=$name duration_s=1 num_threads=1"
   run "play pretrained=$name keys=W duration_s=1"

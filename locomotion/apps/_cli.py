@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import logging
 import math
+import os
 import sys
 import traceback
 from collections.abc import Callable
@@ -128,6 +129,12 @@ def run(
 ) -> None:
     """The app's main: job(cfg) under hydra.main, cfg validated once. prepare(cfg) runs in the job when
     the precheck has already validated (what validation would have filled in: robot=custom's mapping)."""
+    from locomotion.apps.help import app_help, wants_help
+    from locomotion.apps.registry import app_of_config
+
+    if wants_help(sys.argv[1:]):  # the app's own settings (Hydra's --help lists train's groups for every app)
+        print(app_help(app_of_config(config_name).name))
+        sys.exit(0)
     register_schemas()
     try:  # checkpoint=latest / <run name> / <run dir> -> the file
         argv = expand_checkpoint_overrides(expand_term_overrides(sys.argv[1:]), config_name)
@@ -152,13 +159,97 @@ def run(
         except (ConfigError, RunError) as e:
             if multirun:
                 return job_failed(str(e))
+            remove_stub_run_dir(STARTED_FILES)
             fail(str(e), code=USAGE_EXIT if isinstance(e, ConfigError) else RUN_EXIT)
         except Exception as e:
             if multirun:  # one bad trial must not end the sweep: recorded, the sweep goes on
                 return job_failed(one_line(e), traceback.format_exc())
+            remove_stub_run_dir(STARTED_FILES)
             raise
+        finally:
+            if int(os.environ.get("RANK", "0")) != 0:  # torchrun: rank 0 alone writes the run
+                remove_stub_run_dir(HYDRA_FILES)
 
     hydra.main(config_path=str(CONF_DIR), config_name=config_name, version_base="1.3")(checked)()
+
+
+HYDRA_FILES = (".hydra", "*.log")  # what Hydra writes into a run dir before the job starts
+STARTED_FILES = (*HYDRA_FILES, ".lock", "config.yaml", "git")  # and what a run writes before its first iteration
+
+
+def remove_stub_run_dir(stub: tuple[str, ...]) -> None:
+    """This job's run dir, if it holds nothing but stub (a run that failed before its first checkpoint, a
+    torchrun rank other than 0): removed, so that no half run is left for `runs` or a user to find."""
+    import shutil
+
+    from hydra.core.hydra_config import HydraConfig
+
+    path = Path(HydraConfig.get().runtime.output_dir)
+    if not path.is_dir() or not all(any(p.match(pattern) for pattern in stub) for p in path.iterdir()):
+        return
+    if _held_by_another(path / ".lock"):  # a run dir in use (the RunError that ended this job): not ours
+        return
+    root = logging.getLogger()
+    for h in list(root.handlers):  # the job's log file (Hydra's), closed before its dir goes
+        if isinstance(h, logging.FileHandler) and Path(h.baseFilename).parent == path.absolute():
+            root.removeHandler(h)
+            h.close()
+    shutil.rmtree(path, ignore_errors=True)
+    if stub is STARTED_FILES:
+        print(f"removed the unfinished run dir {path}", file=sys.stderr)
+
+
+def keep_log_beside(result: Path) -> Path | None:
+    """The app's log (Hydra's <run dir>/<app>.log, e.g. outputs/eval/<time>/) moved to result's name with
+    .log, beside what the app writes, and logging goes on there; Hydra's emptied dir is removed."""
+    import shutil
+
+    from hydra.core.hydra_config import HydraConfig
+
+    try:
+        run = Path(HydraConfig.get().runtime.output_dir).absolute()
+    except ValueError:  # outside Hydra: no log file
+        return None
+    root, target = logging.getLogger(), result.with_suffix(".log")
+    for h in [h for h in root.handlers if isinstance(h, logging.FileHandler)]:
+        if Path(h.baseFilename).parent != run:
+            continue
+        root.removeHandler(h)
+        h.close()
+        target.parent.mkdir(parents=True, exist_ok=True)
+        shutil.move(h.baseFilename, target)
+        moved = logging.FileHandler(target)
+        moved.setFormatter(h.formatter)
+        moved.setLevel(h.level)
+        root.addHandler(moved)
+    for d in (run, run.parent):  # outputs/eval/<time>, then outputs/eval if that was its last
+        if d.is_dir() and not any(d.iterdir()):
+            d.rmdir()
+    return target
+
+
+def announce(message: str) -> None:
+    """Where the results went: logged, or printed when verbose=0 keeps the log to warnings."""
+    logger = logging.getLogger("locomotion")
+    if logger.isEnabledFor(logging.INFO):
+        logger.info(message)
+    else:
+        print(message, flush=True)
+
+
+def _held_by_another(lock: Path) -> bool:
+    """Whether another live process holds lock (checkpoints.run_dir_lock's flock)."""
+    import fcntl
+
+    if not lock.exists():
+        return False
+    with open(lock, "a+") as f:
+        try:
+            fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            return True
+        fcntl.flock(f, fcntl.LOCK_UN)
+    return False
 
 
 def run_dir(cfg, app: str) -> Path:

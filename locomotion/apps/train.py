@@ -7,13 +7,15 @@ train resume=outputs/<run>/model_99.pt  # continue a (killed) run: iteration, op
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import os
+from pathlib import Path
 
 from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, OmegaConf
 
-from locomotion.apps._cli import run, run_dir
+from locomotion.apps._cli import announce, run, run_dir
 from locomotion.learn.ppo.ppo import train as train_ppo
 from locomotion.learn.ppo.ppo import validate_train
 from locomotion.robot import resolve_robot
@@ -21,17 +23,37 @@ from locomotion.robot import resolve_robot
 log = logging.getLogger(__name__)
 
 
-def train(cfg: DictConfig):
-    """The run dir; with evaluate_at_end, the final checkpoint's sweep metric (what a sweeper minimizes)."""
-    _threads_for_this_job(cfg)
+def train_in(cfg: DictConfig, path: Path) -> Path:
+    """A training run into path, by cfg.algo.name: PPO (rsl-rl) or SAC (stable-baselines3); returns path."""
     if cfg.algo.name == "sac":
         from locomotion.learn.sac.sac import train as train_sac
 
-        out = train_sac(cfg, run_dir(cfg, "train"))
-    else:
-        out = train_ppo(cfg, run_dir(cfg, "train"))
+        return train_sac(cfg, path)
+    with tracker_dirs(path):
+        return train_ppo(cfg, path)
+
+
+@contextlib.contextmanager
+def tracker_dirs(run_dir: Path):
+    """W&B's local files (an offline run, a sync cache) under the run dir instead of ./wandb/, unless
+    WANDB_DIR says where; restored after, so that the next run in this process gets its own."""
+    given = os.environ.get("WANDB_DIR")
+    if given is None:
+        os.environ["WANDB_DIR"] = str(Path(run_dir).absolute())
+    try:
+        yield
+    finally:
+        if given is None:
+            os.environ.pop("WANDB_DIR", None)
+
+
+def train(cfg: DictConfig):
+    """The run dir; with evaluate_at_end, the final checkpoint's sweep metric (what a sweeper minimizes)."""
+    _threads_for_this_job(cfg)
+    out = train_in(cfg, run_dir(cfg, "train"))
     if int(os.environ.get("RANK", "0")) != 0:
         return out
+    announce(f"run dir: {out}")  # also with verbose=0, where its start line is not shown
     ckpt = max(out.glob("model_*.pt"), key=lambda p: int(p.stem.split("_")[1]), default=None)
     if not cfg.evaluate_at_end:
         if cfg.quick_check and ckpt is not None:

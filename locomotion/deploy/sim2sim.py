@@ -22,10 +22,15 @@ from pathlib import Path
 
 from locomotion.deploy.policy import OnnxPolicy
 from locomotion.deploy.robustness import robustness
-from locomotion.deploy.scenarios import Sim2SimCfg, stairs, validate, velocity_grid
+from locomotion.deploy.scenarios import VARIANT_KEYS, Sim2SimCfg, stairs, validate, velocity_grid
 from locomotion.errors import ConfigError
 
 log = logging.getLogger("sim2sim")
+
+
+def _num(value: float, spec: str) -> str:
+    """A table cell, "-" where there is no value (every robot of the row fell: no tracking error), as evaluate."""
+    return "-" if value != value else format(value, spec)
 
 
 def format_table(result: dict, scenario: str) -> str:
@@ -37,19 +42,19 @@ def format_table(result: dict, scenario: str) -> str:
         for r in result["rows"]:
             push = f"{100 * r['push_fall_rate']:.1f} %" if "push_fall_rate" in r else "-"
             lines.append(
-                f"| {r['row']} | {r['lin_vel_error_m_s']:.3f} | {r['yaw_rate_error_rad_s']:.3f} | "
+                f"| {r['row']} | {_num(r['lin_vel_error_m_s'], '.3f')} | {_num(r['yaw_rate_error_rad_s'], '.3f')} | "
                 f"{100 * r['fall_rate']:.1f} % | {push} | {r['robots']} |"
             )
     elif scenario == "velocity_grid":
         lines = ["| command | lin err (m/s) | yaw err (rad/s) | falls |", "|---|---|---|---|"]
         for r in result["rows"]:
             lines.append(
-                f"| {r['command']} | {r['lin_vel_error_m_s']:.3f} | {r['yaw_rate_error_rad_s']:.3f} | "
+                f"| {r['command']} | {_num(r['lin_vel_error_m_s'], '.3f')} | {_num(r['yaw_rate_error_rad_s'], '.3f')} | "
                 f"{100 * r['fall_rate']:.1f} % |"
             )
         s = result["summary"]
         lines.append(
-            f"| **summary** | {s['lin_vel_error_m_s']:.3f} | {s['yaw_rate_error_rad_s']:.3f} | "
+            f"| **summary** | {_num(s['lin_vel_error_m_s'], '.3f')} | {_num(s['yaw_rate_error_rad_s'], '.3f')} | "
             f"{100 * s['fall_rate']:.1f} % |"
         )
     else:
@@ -57,7 +62,7 @@ def format_table(result: dict, scenario: str) -> str:
         for r in result["rows"]:
             lines.append(
                 f"| {r['row']} | {100 * r['success_rate']:.1f} % | {100 * r['fall_rate']:.1f} % | "
-                f"{r['time_to_goal_s']:.2f} | {r['robots']} |"
+                f"{_num(r['time_to_goal_s'], '.2f')} | {r['robots']} |"
             )
     p = result["physics"]
     lines.append(
@@ -66,6 +71,21 @@ def format_table(result: dict, scenario: str) -> str:
         f"friction {p['ground_friction'][0]:g}"
     )
     return "\n".join(lines)
+
+
+PHYSICS_KEYS = ("timestep_s", "decimation", "solver_iterations", "ls_iterations", "cone", "integrator", "friction")
+
+
+def physics_tag(cfg: Sim2SimCfg) -> str:
+    """The physics a run changed from the policy's own, for its file name (each variant its own file):
+    `_timestep_s=0.002_cone=elliptic`; "" for the training physics."""
+    parts = []
+    for k in (*PHYSICS_KEYS, "mjcf", *VARIANT_KEYS):
+        v = getattr(cfg, k)
+        if v is not None:
+            v = Path(v).stem if k == "mjcf" else "-".join(f"{x:g}" for x in v) if isinstance(v, list) else v
+            parts.append(f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}")
+    return "".join(f"_{p}" for p in parts)
 
 
 def policy_path(cfg: Sim2SimCfg) -> Path:
@@ -84,7 +104,26 @@ def policy_path(cfg: Sim2SimCfg) -> Path:
     return p
 
 
+def check_names(cfg: Sim2SimCfg) -> None:
+    """evaluate's names: robots_per_command read as envs_per_command (with a note), and an episode_length_s
+    that stairs_up would ignore refused."""
+    if cfg.robots_per_command is not None:  # the old name, kept for the commands written with it
+        log.warning(f"robots_per_command is deprecated: envs_per_command={cfg.robots_per_command} (evaluate's name)")
+        cfg.envs_per_command, cfg.robots_per_command = cfg.robots_per_command, None
+    if (
+        cfg.scenario == "stairs_up"
+        and cfg.stairs_time_limit_s is None
+        and cfg.episode_length_s != Sim2SimCfg.episode_length_s
+    ):
+        raise ConfigError(
+            "episode_length_s",
+            f"stairs_up climbs for stairs_time_limit_s (null: 10 s), not episode_length_s: "
+            f"give stairs_time_limit_s={cfg.episode_length_s:g} instead",
+        )
+
+
 def run(cfg: Sim2SimCfg) -> dict:
+    check_names(cfg)
     validate(cfg)
     path = policy_path(cfg)
     policy = OnnxPolicy(path, threads=cfg.threads)
@@ -94,11 +133,16 @@ def run(cfg: Sim2SimCfg) -> dict:
         result = robustness(policy, cfg)
     else:
         result = stairs(policy, cfg, up=cfg.scenario == "stairs_up")
-    result["policy"] = str(path)
+    here = Path.cwd()  # the policy as the user would name it here, not this machine's absolute path
+    result["policy"] = str(path.relative_to(here) if path.is_absolute() and path.is_relative_to(here) else path)
     log.info(format_table(result, cfg.scenario))
     from locomotion.pretrained import output_dir
 
-    out = Path(cfg.output_json) if cfg.output_json else output_dir(path) / f"sim2sim_{cfg.scenario}.json"
+    out = (
+        Path(cfg.output_json)
+        if cfg.output_json
+        else output_dir(path) / f"sim2sim_{cfg.scenario}{physics_tag(cfg)}.json"
+    )
     out.write_text(json.dumps(result, indent=2))
     log.info(f"wrote {out}")
     return result

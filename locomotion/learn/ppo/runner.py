@@ -119,7 +119,8 @@ class Runner(OnPolicyRunner):
         err = extras.get("Metrics/lin_vel_error_m_s", float("nan"))
         log.info(
             f"it {it + 1}/{total} | ETA {int(eta // 60)}:{int(eta % 60):02d} | {fps:,.0f} steps/s | "
-            f"return {ret:.2f} | ep len {eplen:.0f} | lin err {err:.3f} m/s | {top_s}"
+            f"return {trackers.or_dash(ret, '.2f')} | ep len {trackers.or_dash(eplen, '.0f')} | lin err {trackers.or_dash(err, '.3f')} m/s | "
+            f"{top_s}"
         )
         row = {
             "iteration": it + 1,
@@ -243,7 +244,8 @@ class Runner(OnPolicyRunner):
         try:
             return self.alg.load(loaded, load_cfg, strict)
         except (RuntimeError, KeyError) as e:  # state_dict size mismatch, missing keys
-            why = str(e).splitlines()[0] if str(e) else repr(e)
+            lines = [line.strip() for line in str(e).splitlines() if line.strip()]  # torch's: "...:" then what
+            why = " ".join(lines[:2])[:300] if lines else repr(e)
             raise ConfigError(self.checkpoint_key, f"{path} does not fit this run's networks: {why}") from None
 
     def resume(self, path: str) -> None:
