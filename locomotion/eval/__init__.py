@@ -4,13 +4,15 @@ as a table and a JSON file. `evaluate` (apps/evaluate.py) is this package's comm
 from __future__ import annotations
 
 import dataclasses
+import importlib
 import json
 import logging
+from collections.abc import Callable
 from pathlib import Path
 
-from locomotion.eval import goal, scenarios
+from locomotion.eval import scenarios
 from locomotion.eval import velocity_grid as vg
-from locomotion.eval.config import EvaluateCfg
+from locomotion.eval.config import SCENARIOS, EvaluateCfg, user_scenario
 from locomotion.learn.io.policy import load_checkpoint
 from locomotion.terms.randomization import RandomizationCfg
 
@@ -23,35 +25,9 @@ def evaluate_checkpoint(checkpoint, cfg: EvaluateCfg | None = None, **settings) 
     the JSON (output_json, default <run dir>/eval_<scenario>.json)."""
     cfg = dataclasses.replace(cfg or EvaluateCfg(checkpoint=str(checkpoint)), checkpoint=str(checkpoint), **settings)
     policy, train_cfg = load_checkpoint(checkpoint, stochastic=cfg.stochastic)
-    if cfg.scenario == "velocity_grid":
-        # nominal physics unless physics=training (the policy's own randomization, pushes included)
-        rz = train_cfg.randomization if cfg.physics == "training" else RandomizationCfg(name="nominal")
-        result = vg.grid_from_cfg(policy, train_cfg, cfg, randomization=rz)
-        result["summary"]["physics"] = "training" if cfg.physics == "training" else "nominal"
-        table = vg.format_table(result)
-    elif cfg.scenario == "directions":
-        from locomotion.eval import directions
-
-        result = directions.evaluate_directions(policy, train_cfg, cfg)
-        table = directions.format_table(result)
-    elif cfg.scenario == "dynamics":
-        from locomotion.eval import dynamics
-
-        result = dynamics.evaluate_dynamics(policy, train_cfg, cfg)
-        table = dynamics.format_table(result)
-    elif cfg.scenario == "robustness":
-        from locomotion.eval import robustness
-
-        result = robustness.evaluate_robustness(policy, train_cfg, cfg)
-        table = robustness.format_table(result)
-    elif cfg.scenario == "episodes":
-        from locomotion.eval import episodes
-
-        result = episodes.evaluate_episodes(policy, train_cfg, cfg)
-        table = episodes.format_table(result)
-    else:
-        result = scenarios.evaluate_scenario(policy, train_cfg, cfg.scenario, cfg=cfg)
-        table = goal.format_table(result) if cfg.scenario == "goal" else scenarios.format_table(result)
+    evaluate, format_table = scenario_functions(cfg.scenario)
+    result = evaluate(policy, train_cfg, cfg)
+    table = format_table(result)
     result["checkpoint"] = str(checkpoint)
     result["stochastic"] = cfg.stochastic
     log.info(table)
@@ -59,6 +35,40 @@ def evaluate_checkpoint(checkpoint, cfg: EvaluateCfg | None = None, **settings) 
     out.write_text(json.dumps(result, indent=2))
     log.info(f"wrote {out}")
     return result
+
+
+def _velocity_grid(policy, train_cfg, cfg: EvaluateCfg) -> dict:
+    # nominal physics unless physics=training (the policy's own randomization, pushes included)
+    rz = train_cfg.randomization if cfg.physics == "training" else RandomizationCfg(name="nominal")
+    result = vg.grid_from_cfg(policy, train_cfg, cfg, randomization=rz)
+    result["summary"]["physics"] = "training" if cfg.physics == "training" else "nominal"
+    return result
+
+
+def _terrain(policy, train_cfg, cfg: EvaluateCfg) -> dict:
+    return scenarios.evaluate_scenario(policy, train_cfg, cfg.scenario, cfg=cfg)
+
+
+# scenario -> (module, its evaluate function); each module's format_table prints the result. A terrain
+# scenario (stairs, blocks, push, ...) is any other name of config.SCENARIOS; a user's is a module's dotted path.
+_FUNCTIONS = {
+    "velocity_grid": ("locomotion.eval.velocity_grid", _velocity_grid),
+    "directions": ("locomotion.eval.directions", "evaluate_directions"),
+    "dynamics": ("locomotion.eval.dynamics", "evaluate_dynamics"),
+    "robustness": ("locomotion.eval.robustness", "evaluate_robustness"),
+    "episodes": ("locomotion.eval.episodes", "evaluate_episodes"),
+    "goal": ("locomotion.eval.goal", _terrain),
+}
+
+
+def scenario_functions(scenario: str) -> tuple[Callable[..., dict], Callable[[dict], str]]:
+    """The scenario's (evaluate(policy, train_cfg, cfg) -> dict, format_table(result) -> str)."""
+    if scenario not in SCENARIOS:
+        module = user_scenario(scenario)
+        return module.evaluate, module.format_table
+    module_name, evaluate = _FUNCTIONS.get(scenario, ("locomotion.eval.scenarios", _terrain))
+    module = importlib.import_module(module_name)
+    return (getattr(module, evaluate) if isinstance(evaluate, str) else evaluate), module.format_table
 
 
 def result_path(checkpoint, cfg: EvaluateCfg) -> Path:

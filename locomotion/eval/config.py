@@ -23,7 +23,7 @@ from locomotion.learn.io import checkpoints
 @dataclass
 class EvaluateCfg:
     checkpoint: str = MISSING  # model_<it>.pt inside a train run dir (its config.yaml is used)
-    scenario: str = "velocity_grid"
+    scenario: str = "velocity_grid"  # a name below (SCENARIOS), or a user module's dotted path (docs/architecture.md)
     envs_per_command: int = bounded(32, COUNT)
     episode_length_s: float = bounded(20.0, POSITIVE)
     settle_s: float = bounded(1.0, NON_NEGATIVE)  # transient after reset excluded from tracking errors
@@ -107,6 +107,28 @@ SCENARIOS = (
     "directions",
     "episodes",
 )
+
+
+def user_scenario(name: str):
+    """A scenario of the user's, by the dotted path of a module (`my_pkg.my_scenario`) that has
+    `evaluate(policy, train_cfg, cfg) -> dict` and `format_table(result) -> str`; ConfigError (one line)
+    if it cannot be imported or lacks either."""
+    import importlib
+
+    if "." not in name:
+        raise ConfigError(
+            "scenario", f"unknown scenario {name!r}; known: {', '.join(SCENARIOS)}, or a module's dotted path"
+        )
+    try:
+        module = importlib.import_module(name)
+    except ImportError as e:
+        raise ConfigError("scenario", f"{name}: cannot import it ({e}); known: {', '.join(SCENARIOS)}") from None
+    missing = [f for f in ("evaluate", "format_table") if not callable(getattr(module, f, None))]
+    if missing:
+        raise ConfigError("scenario", f"{name}: a scenario module needs evaluate() and format_table(); lacks {missing}")
+    return module
+
+
 # a terrain scenario's rows: one per value of this setting (the others: per difficulty)
 ROWS_FROM = {"stairs_up": "step_heights_m", "stairs_down": "step_heights_m", "push": "push_velocities_m_s"}
 ROWS_FROM |= {"friction": "frictions", "goal": "goal_terrains"}
@@ -151,7 +173,8 @@ def parse_dynamics_row(text: str, key: str = "dynamics") -> tuple[str, float] | 
 def validate_evaluate(cfg) -> None:
     check_bounds(cfg)
     checkpoints.run_config_node(cfg.checkpoint)  # readable, ours, and carries the config of its run
-    check_choice("scenario", cfg.scenario, SCENARIOS, what="scenario")
+    if cfg.scenario not in SCENARIOS:
+        user_scenario(cfg.scenario)
     check_choice("physics", cfg.physics, ("nominal", "training", "both"))
     if cfg.scenario == "goal":
         for t in cfg.goal_terrains:
