@@ -23,7 +23,7 @@ from locomotion.learn.io import checkpoints
 @dataclass
 class EvaluateCfg:
     checkpoint: str = MISSING  # model_<it>.pt inside a train run dir (its config.yaml is used)
-    scenario: str = "velocity_grid"  # a name below (SCENARIOS), or a user module's dotted path (docs/architecture.md)
+    scenario: str = "velocity_grid"  # or a user module's dotted path (docs/architecture.md: "Adding things")
     envs_per_command: int = bounded(32, COUNT)
     episode_length_s: float = bounded(20.0, POSITIVE)
     settle_s: float = bounded(1.0, NON_NEGATIVE)  # transient after reset excluded from tracking errors
