@@ -22,6 +22,7 @@ from locomotion.deploy.policy import OnnxPolicy
 from locomotion.deploy.runner import Sim2Sim, apply_model_variant
 from locomotion.deploy.scene import PhysicsOptions
 from locomotion.errors import ConfigError
+from locomotion.progress import Progress
 
 HEADING_GAIN = 1.0  # as evaluate's rollout: commanded yaw rate (rad/s) per rad of heading error
 STAIRS_SPAWN_OUTSIDE_M = 0.3
@@ -143,19 +144,19 @@ class _Recording:
             self.stream.close()
 
 
+def _sim(policy: OnnxPolicy, n: int, cfg: Sim2SimCfg, *, terrain=None) -> Sim2Sim:
+    options = physics_options(cfg)
+    return Sim2Sim(
+        policy, n, physics=options, mjcf=cfg.mjcf, joint_map=cfg.joint_map, body_map=cfg.body_map, terrain=terrain
+    )
+
+
 def velocity_grid(policy: OnnxPolicy, cfg: Sim2SimCfg, *, push_m_s: float | None = None, variant: bool = True) -> dict:
     """variant: apply the cfg's model variant keys (robustness's nominal and push rows pass False)."""
     c = policy.meta["command"]
     grid = scaled_grid(c["lin_vel_x_m_s"], c["ang_vel_z_rad_s"], cfg.command_scale)
     m = cfg.envs_per_command
-    sim = Sim2Sim(
-        policy,
-        m * len(grid),
-        physics=physics_options(cfg),
-        mjcf=cfg.mjcf,
-        joint_map=cfg.joint_map,
-        body_map=cfg.body_map,
-    )
+    sim = _sim(policy, m * len(grid), cfg)
     applied = apply_model_variant(sim, cfg) if variant else {}
     cmd = np.repeat(np.array([g[1:] for g in grid], float), m, 0)
     steps, settle = round(cfg.episode_length_s / sim.control_dt), round(cfg.settle_s / sim.control_dt)
@@ -166,7 +167,9 @@ def velocity_grid(policy: OnnxPolicy, cfg: Sim2SimCfg, *, push_m_s: float | None
     angle = 2 * math.pi * rng.random(sim.n)
     fell_at = np.full(sim.n, -1)
     rec = _Recording(sim, cfg.video, cfg.rrd)
+    progress = Progress(f"sim2sim {cfg.scenario}", steps, unit=f"steps of {sim.n} robots")
     for t in range(steps):
+        progress.update(t)
         if push_m_s:
             v = sim.index.base_qvel_adr
             for i in np.flatnonzero((push_at == t) & ~sim.fallen):
@@ -236,17 +239,13 @@ def stairs_terrain(meta: dict, step_height_m: float):
 def stairs(policy: OnnxPolicy, cfg: Sim2SimCfg, *, up: bool) -> dict:
     rows = []
     limit = cfg.stairs_time_limit_s or (10.0 if up else cfg.episode_length_s)
-    for h in cfg.step_heights_m:
+    for row, h in enumerate(cfg.step_heights_m):
         terrain = stairs_terrain(policy.meta, h)
         m = cfg.envs_per_command
-        sim = Sim2Sim(
-            policy,
-            m,
-            physics=physics_options(cfg),
-            mjcf=cfg.mjcf,
-            joint_map=cfg.joint_map,
-            body_map=cfg.body_map,
-            terrain=terrain,
+        sim = _sim(policy, m, cfg, terrain=terrain)
+        steps = round(limit / sim.control_dt)
+        progress = Progress(
+            f"sim2sim {cfg.scenario} row {row + 1}/{len(cfg.step_heights_m)} ({h:g} m)", steps, unit="steps"
         )
         centre = terrain.origins_w[0, 0, :2]
         top = float(terrain.height_range[1])
@@ -268,7 +267,8 @@ def stairs(policy: OnnxPolicy, cfg: Sim2SimCfg, *, up: bool) -> dict:
         t_goal = np.full(m, math.nan)
         fell_before_goal = np.zeros(m, bool)  # as evaluate's stairs rows: the climb is what is judged
         rec = _Recording(sim, None if rows else cfg.video, None if rows else cfg.rrd)
-        for k in range(round(limit / sim.control_dt)):
+        for k in range(steps):
+            progress.update(k)
             yaw = _yaw(sim.state["base_quat_w"])
             err = (yaw_target - yaw + math.pi) % (2 * math.pi) - math.pi
             cmd = np.stack([np.full(m, cfg.speed_m_s), np.zeros(m), np.clip(HEADING_GAIN * err, lo, hi)], 1)
