@@ -367,3 +367,15 @@ class RewardManager(TermManager):
             s[ids] = 0.0
         super().reset(ids)
         return log
+
+
+# Seed 000 / 001 / 004 terms ------------------------------------------------------------------------------
+def lateral_vel_yaw_rate_sq(env) -> torch.Tensor:
+    """Seed 001 section 4.2's r_orientation for the roll-pitch observation, eq. (4): |v_y^2| + |omega_z^2|,
+    base frame (m^2/s^2 + rad^2/s^2); a penalty weight (-alpha, alpha = 0.2 the seed's best). The seed calls
+    omega_z "the body's yaw"; its sources ([10], [15]) penalize the yaw rate, as here."""
+    s = env.state
+    return s.base_lin_vel_b[:, 1] ** 2 + s.base_ang_vel_b[:, 2] ** 2
+
+
+TERMS.update({f.__name__: f for f in (lateral_vel_yaw_rate_sq,)})
