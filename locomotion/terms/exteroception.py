@@ -119,3 +119,9 @@ class payload_estimate:  # noqa: N801  (a term's name is its config key)
 
     def reset(self, ids: torch.Tensor) -> None:
         self.error[ids] = 1 + self.noise_fraction * (2 * torch.rand(len(ids), 4, generator=self.gen) - 1)
+
+
+def ground_friction(env) -> torch.Tensor:
+    """The ground's friction coefficient under the robot (privileged; seed 004 Table 4.3: one value for the whole
+    robot), (N, 1): the one domain randomization drew, the model's when it is off."""
+    return randomized_params(env)[:, :1]

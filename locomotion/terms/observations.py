@@ -17,6 +17,7 @@ from locomotion.errors import Bound, ConfigError, check_positive
 from locomotion.terms import registry
 from locomotion.terms.exteroception import (
     foot_normals,
+    ground_friction,
     height_scan_base,
     height_scan_feet,
     height_scan_feet_noisy,
@@ -236,10 +237,10 @@ def last_action(env) -> torch.Tensor:
 
 
 def cpg_phase(env) -> torch.Tensor:
-    """sin and cos of each leg's pattern-generator phase (task.actions.kind=cpg), (N, 2 L)."""
+    """sin and cos of each leg's pattern-generator phase (task.actions.kind=cpg or cpg_joint), (N, 2 L)."""
     phase = getattr(env.action_term, "phase", None)
     if phase is None:
-        raise ValueError("observation cpg_phase needs task.actions.kind=cpg")
+        raise ValueError("observation cpg_phase needs task.actions.kind=cpg or cpg_joint")
     return torch.cat([torch.sin(phase), torch.cos(phase)], dim=1)
 
 
@@ -290,3 +291,7 @@ TERMS = {
         foot_air_time,
     )
 }
+
+
+# Seed 000 / 001 / 004 terms ------------------------------------------------------------------------------
+TERMS.update({f.__name__: f for f in (ground_friction,)})

@@ -33,8 +33,7 @@ from locomotion.errors import (
 )
 from locomotion.learn.io import checkpoints, trackers
 from locomotion.learn.distill import rma
-from locomotion.learn.ppo import symmetry
-from locomotion.learn.distill.rma import EnvEncoderCfg
+from locomotion.learn.ppo import encoders, symmetry
 from locomotion.learn.ppo.symmetry import SymmetryCfg, rsl_rl_symmetry_cfg
 
 log = logging.getLogger(__name__)
@@ -57,7 +56,8 @@ class AlgoCfg:
     symmetry: SymmetryCfg = field(default_factory=SymmetryCfg)  # left-right mirror augmentation (learn/ppo/symmetry.py)
     sac: dict[str, Any] = field(default_factory=dict)
     action_bound: float = bounded(3.0, POSITIVE)  # sac: tanh's +-1 is +-this many action units from the default pose
-    env_encoder: EnvEncoderCfg | None = None  # RMA phase 1: the actor reads an encoding of the env parameters
+    env_encoder: rma.EnvEncoderCfg | None = None  # RMA phase 1: the actor reads an encoding of the env parameters
+    actor_encoders: dict[str, encoders.ActorEncoderCfg] = field(default_factory=dict)  # group -> actor's encoder
 
 
 @dataclass
@@ -169,9 +169,8 @@ def validate_train(cfg) -> None:
     trackers.check_logger(cfg.logger)
     if cfg.algo.env_encoder is not None:
         rma.check_env_encoder(cfg)
-    symmetry.resolve(
-        to_typed(cfg)
-    )  # true: every term and the action mirror, the robot is symmetric; before any run dir
+    encoders.check_actor_encoders(cfg)
+    symmetry.resolve(to_typed(cfg))  # true: every term, the action and the robot mirror; before any run dir
     if cfg.device != "cpu" and not cfg.device.startswith("cuda"):
         raise ConfigError("device", f"expected 'cpu' or 'cuda[:i]', got {cfg.device!r}")
     if cfg.resume is not None and cfg.init_from is not None:
@@ -210,6 +209,7 @@ def rsl_rl_cfg(cfg: TrainCfg) -> dict:
     if a.env_encoder is not None:
         actor.update(rma.encoder_actor_cfg(a.env_encoder))
         actor_groups.append(a.env_encoder.group)
+    actor_groups += encoders.add_to_actor(actor, a.actor_encoders)  # seed 004's teacher: encoders in the actor
     actor["distribution_cfg"] = {
         "class_name": "GaussianDistribution",
         "init_std": float(a.init_noise_std),

@@ -9,6 +9,8 @@
   task_space_ik   the same foot targets, turned into joint targets by inverse kinematics at the policy rate
   cpg             a periodic foot-trajectory generator per leg whose frequency the policy modulates, plus
                   foot-position residuals, through inverse kinematics (seed 004 Table 4.1)
+  cpg_joint       the same generator with joint-angle residuals: 4 frequency offsets + 12 joint residuals
+                  (seed 004's 16-dim action)
   my_pkg.my_mod.MyAction (or my_pkg.my_mod:MyAction)  a user's ActionTerm subclass (base.py says what it implements)
 
 Each kind has its own config dataclass (`Cls.Cfg`): `task.actions` is a tagged union selected by `kind`, and
@@ -30,7 +32,7 @@ from omegaconf.errors import OmegaConfBaseException
 
 from locomotion.errors import ConfigError, check_bounds
 from locomotion.terms.actions.base import ActionCfg, ActionTerm
-from locomotion.terms.actions.cpg import CPGAction, CPGCfg
+from locomotion.terms.actions.cpg import CPGAction, CPGCfg, CPGJointAction, CPGJointCfg
 from locomotion.terms.actions.joint import JointPositionAction, JointPositionCfg, JointRangeAction, JointRangeCfg
 from locomotion.terms.actions.joint import TorqueAction, TorqueCfg
 from locomotion.terms.actions.task_space import TaskSpaceAction, TaskSpaceCfg, TaskSpaceIKAction, TaskSpaceIKCfg
@@ -42,6 +44,8 @@ __all__ = [
     "ActionTerm",
     "CPGAction",
     "CPGCfg",
+    "CPGJointAction",
+    "CPGJointCfg",
     "FLAT_FIELDS",
     "JointPositionAction",
     "JointPositionCfg",
@@ -67,6 +71,7 @@ ACTIONS: dict[str, type[ActionTerm]] = {
     "task_space": TaskSpaceAction,
     "task_space_ik": TaskSpaceIKAction,
     "cpg": CPGAction,
+    "cpg_joint": CPGJointAction,
 }
 
 # The one ActionCfg every kind shared before each had its own: configs saved with it (pretrained/*/config.yaml,
