@@ -15,6 +15,7 @@ from locomotion.learn.ppo.encoders import ActorEncoderCfg, EncodersActor
 from locomotion.learn.ppo.ppo import rsl_rl_cfg, validate_train
 from locomotion.schemas import make_train_cfg
 from locomotion.terms import observations as obs_terms
+from locomotion.terms.actions import CPGJointAction
 from locomotion.terms.exteroception import ground_friction
 
 SMALL = ["num_envs=2", "sim.num_threads=1", "terrain=flat"]
@@ -102,3 +103,17 @@ def test_commands_rewards_and_terminations_are_the_rough_teachers(cfg):
         assert mine[key] == theirs[key], key
     full = make_train_cfg(["+experiment=teacher_seed004"])  # SMALL swaps the grid for a plane, for speed
     assert full.terrain == ours.terrain and full.randomization == ours.randomization and full.sim == ours.sim
+
+
+def test_with_the_frequencies_locked_the_action_is_the_12_joint_residuals_alone():
+    locked = LocomotionEnv(
+        to_typed(make_train_cfg(["+experiment=teacher_seed004", *SMALL, "task.actions.max_frequency_offset_hz=0"]))
+    )
+    assert locked.num_actions == 12 and locked.get_observations()["policy"].shape == (2, 136 - 2 * 4)
+    term = locked.action_term
+    assert isinstance(term, CPGJointAction)
+    p0 = term.phase.clone()
+    locked.step(torch.ones(2, 12))
+    advance = torch.remainder(term.phase - p0, 2 * math.pi)
+    torch.testing.assert_close(advance, torch.full((2, 4), 2 * math.pi * term.f0 * locked.step_dt), atol=1e-5, rtol=0)
+    torch.testing.assert_close(term.q_target - term.q_ik, torch.full((2, 12), term.residual_rad), atol=1e-6, rtol=0)
