@@ -117,3 +117,14 @@ def test_with_the_frequencies_locked_the_action_is_the_12_joint_residuals_alone(
     advance = torch.remainder(term.phase - p0, 2 * math.pi)
     torch.testing.assert_close(advance, torch.full((2, 4), 2 * math.pi * term.f0 * locked.step_dt), atol=1e-5, rtol=0)
     torch.testing.assert_close(term.q_target - term.q_ik, torch.full((2, 12), term.residual_rad), atol=1e-6, rtol=0)
+
+
+def test_distill_refuses_a_teacher_with_actor_encoders_in_one_line(cfg, tmp_path):
+    from locomotion.envcfg import to_plain_dict
+    from locomotion.learn.distill.distill import validate_distill
+
+    ckpt = tmp_path / "model_0.pt"
+    torch.save({"actor_state_dict": {}, "iter": 0, "infos": {"config": to_plain_dict(cfg)}}, ckpt)
+    with pytest.raises(ConfigError) as e:
+        validate_distill(make_train_cfg([f"teacher={ckpt}"], config_name="distill"))
+    assert str(e.value) == f"teacher: {ckpt} reads algo.actor_encoders' groups: no student is built for it"

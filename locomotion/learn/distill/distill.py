@@ -101,6 +101,8 @@ def validate_distill(cfg) -> None:
     teacher = checkpoints.stored_config(cfg.teacher, "teacher")
     if not teacher or "task" not in teacher:
         raise ConfigError("teacher", f"{cfg.teacher} carries no training config (not a `train` checkpoint?)")
+    if (teacher.get("algo") or {}).get("actor_encoders"):  # seed 004's teacher (learn/ppo/encoders.py)
+        raise ConfigError("teacher", f"{cfg.teacher} reads algo.actor_encoders' groups: no student is built for it")
     observations.validate(cfg.observations, "observations", required=STUDENT_GROUPS)
     if cfg.heights_term is not None and cfg.heights_term not in cfg.observations.reconstruction.terms:
         raise ConfigError("heights_term", f"{cfg.heights_term!r} is not a term of observations.reconstruction")
