@@ -87,7 +87,7 @@ class CPGJointAction(CPGAction):
 
     Cfg = CPGJointCfg
 
-    def __init__(  # noqa: PLR0917
+    def __init__(
         self, cfg: CPGJointCfg, *, info: RobotInfo, num_envs: int, robot_cfg: RobotCfg, model, step_dt: float, **_
     ):
         TaskSpaceIKAction.__init__(self, cfg, info=info, num_envs=num_envs, robot_cfg=robot_cfg, model=model)
