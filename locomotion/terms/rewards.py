@@ -207,7 +207,8 @@ def heading_in_episode_frame(env) -> torch.Tensor:
 
 
 def mechanical_power(env) -> torch.Tensor:
-    """Seed 003's R3 as a rate: sum_i |omega_i tau_i| (W); weight x dt makes it the energy per step."""
+    """sum_i |omega_i tau_i| (W); weight x dt makes it the energy per step. The absolute reading of seed 003's
+    R3 (docs/benchmarks.md section 22 ran it); the seed writes it signed, sum_i omega_i tau_i dt: `joint_power`."""
     return (env.state.joint_vel * env.state.joint_torque).abs().sum(1)
 
 
@@ -245,7 +246,8 @@ def quat_error(env) -> torch.Tensor:
 
 
 def joint_power(env) -> torch.Tensor:
-    """Seed 001's r_energy: sum_i tau_i qdot_i (W), signed as written (a joint braking gives it back)."""
+    """Seed 001's r_energy and seed 003's R3: sum_i tau_i qdot_i (W), signed as written (a joint braking gives
+    it back)."""
     return (env.state.joint_torque * env.state.joint_vel).sum(1)
 
 
@@ -320,6 +322,17 @@ TERMS = {
         termination,
     )
 }
+
+
+# Seed 002 / 003 terms ---------------------------------------------------------------------------------------
+def roll_pitch_step(env) -> torch.Tensor:
+    """Seed 003's R2, roll-and-pitch reading (its section 5.1 "non-zero roll and pitch punishment"):
+    |roll| + |pitch| of the base (rad) on each step, as a rate (/ dt) so that weight x dt is w2 x radians per
+    step; a penalty weight. The yaw-rate reading is `yaw_rotation`."""
+    return lm.roll_pitch_from_quat(env.state.base_quat_w).abs().sum(1) / env.step_dt
+
+
+TERMS.update({f.__name__: f for f in (roll_pitch_step,)})
 
 
 class RewardManager(TermManager):

@@ -57,6 +57,7 @@ class AlgoCfg:
     symmetry: SymmetryCfg = field(default_factory=SymmetryCfg)  # left-right mirror augmentation (learn/ppo/symmetry.py)
     sac: dict[str, Any] = field(default_factory=dict)
     action_bound: float = bounded(3.0, POSITIVE)  # sac: tanh's +-1 is +-this many action units from the default pose
+    lr_restart_period_steps: int | None = bounded(None, COUNT)  # sac: cosine LR restarts (learn/sac/lr_schedule.py)
     env_encoder: EnvEncoderCfg | None = None  # RMA phase 1: the actor reads an encoding of the env parameters
 
 

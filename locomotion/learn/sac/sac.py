@@ -2,7 +2,8 @@
 
 Keys under `algo.sac` go to stable_baselines3.SAC verbatim (checked against its signature). Ours: the
 networks (actor_hidden_dims, critic_hidden_dims, activation), obs_normalization (SB3's VecNormalize),
-action_bound (SAC's tanh range onto +-action_bound action units around the default pose) and
+action_bound (SAC's tanh range onto +-action_bound action units around the default pose),
+lr_restart_period_steps (cosine annealing with warm restarts of the learning rate: learn/sac/lr_schedule.py) and
 num_steps_per_env (batched env steps per iteration: one progress line, metrics.csv row and TensorBoard point).
 Checkpoints: model_<it>.pt (the deterministic policy for evaluate/export, SB3's networks, optimizers, entropy
 coefficient, counters, normalizer statistics, RNG, curriculum) and replay_buffer.pt beside them (the newest
@@ -25,6 +26,7 @@ from omegaconf import DictConfig, OmegaConf
 from locomotion.envcfg import to_plain_dict, to_typed
 from locomotion.errors import COUNT, POSITIVE, PROBABILITY, ConfigError, check_choice, check_layer_sizes
 from locomotion.learn.io import checkpoints
+from locomotion.learn.sac.lr_schedule import CosineWarmRestarts
 from locomotion.learn.sac.sac_policy import SAC_ACTIVATIONS, ActionMap, SacPolicy
 
 log = logging.getLogger(__name__)
@@ -89,8 +91,12 @@ def validate_sac(cfg) -> None:
 
 def sb3_kwargs(cfg) -> dict[str, Any]:
     a = cfg.algo
+    sac = dict(a.sac)
+    if a.lr_restart_period_steps is not None:
+        lr = sac.get("learning_rate", sac_keys()["learning_rate"])
+        sac["learning_rate"] = CosineWarmRestarts(float(lr), int(a.lr_restart_period_steps))
     return {
-        **dict(a.sac),
+        **sac,
         "policy_kwargs": {
             "net_arch": {"pi": list(a.actor_hidden_dims), "qf": list(a.critic_hidden_dims)},
             "activation_fn": SAC_ACTIVATIONS[a.activation],
@@ -159,7 +165,10 @@ def build(cfg: DictConfig, run_dir: Path):
     if typed.algo.obs_normalization:
         gamma = typed.algo.sac.get("gamma", 0.99)
         venv = VecNormalize(venv, norm_obs=True, norm_reward=False, clip_obs=OBS_CLIP, gamma=gamma)
-    model = _sb3().SAC("MlpPolicy", venv, **sb3_kwargs(typed))
+    kwargs = sb3_kwargs(typed)
+    model = _sb3().SAC("MlpPolicy", venv, **kwargs)
+    if isinstance(kwargs["learning_rate"], CosineWarmRestarts):
+        kwargs["learning_rate"].clock = lambda: model.num_timesteps
     model.set_logger(Logger(folder=None, output_formats=[]))  # losses are read from it; we write the logs
     progress = Progress(model, policy, typed, run_dir, resolved_cfg=to_plain_dict(cfg))
     if typed.resume:

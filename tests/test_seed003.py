@@ -1,0 +1,105 @@
+"""Seed 003 as written: R2 as roll and pitch, R3 signed, the SAC preset's section 4.2 settings and its
+cosine-annealed learning rate with warm restarts."""
+
+from __future__ import annotations
+
+import math
+from types import SimpleNamespace
+
+import pytest
+import torch
+
+from locomotion import math as lm
+from locomotion.learn.sac.lr_schedule import CosineWarmRestarts
+from locomotion.schemas import make_train_cfg
+from locomotion.terms import rewards
+
+
+def _tilted(roll_rad: float, pitch_rad: float, dt: float = 0.02):
+    # q = q_pitch * q_roll (ZYX with no yaw)
+    cr, sr, cp, sp = math.cos(roll_rad / 2), math.sin(roll_rad / 2), math.cos(pitch_rad / 2), math.sin(pitch_rad / 2)
+    q = torch.tensor([[cr * cp, sr * cp, cr * sp, -sr * sp]])
+    return SimpleNamespace(state=SimpleNamespace(base_quat_w=q), step_dt=dt)
+
+
+def test_r2_is_the_steps_absolute_roll_plus_pitch_in_radians_whatever_the_sign():
+    for roll, pitch in [(0.1, -0.05), (-0.1, 0.05), (0.0, 0.0)]:
+        env = _tilted(roll, pitch)
+        torch.testing.assert_close(lm.roll_pitch_from_quat(env.state.base_quat_w), torch.tensor([[roll, pitch]]))
+        per_step = rewards.roll_pitch_step(env) * env.step_dt  # what weight x dt multiplies by w2
+        torch.testing.assert_close(per_step, torch.tensor([abs(roll) + abs(pitch)]))
+
+
+def test_r3_is_signed_power_times_the_step_positive_when_driving_negative_when_braking():
+    cfg = make_train_cfg(["+experiment=hexapod_seed003"])
+    assert cfg.task.rewards.r3_energy.func == "joint_power"
+    r3 = rewards.joint_power
+    torque = torch.tensor([[2.0] * 18, [2.0] * 18])
+    vel = torch.tensor([[1.5] * 18, [-1.5] * 18])  # driving, then braking
+    env = SimpleNamespace(state=SimpleNamespace(joint_torque=torque, joint_vel=vel))
+    dt = 0.02
+    torch.testing.assert_close(r3(env) * dt, torch.tensor([18 * 3.0 * dt, -18 * 3.0 * dt]))
+    # weighted -18.75 as the seed's - w3 R3: driving costs, braking pays
+    assert cfg.task.rewards.r3_energy.weight == -18.75
+    assert rewards.mechanical_power(env).tolist() == [54.0, 54.0]  # the absolute reading (section 22) does not
+
+
+def test_the_seed_preset_is_sac_with_its_section_4_2_settings_and_ppo_is_a_named_variant():
+    cfg = make_train_cfg(["+experiment=hexapod_seed003"])
+    a = cfg.algo
+    assert a.name == "sac" and list(a.actor_hidden_dims) == [512, 512] == list(a.critic_hidden_dims)
+    assert a.activation == "relu" and a.lr_restart_period_steps == 1_500_000
+    s = a.sac
+    assert (s.learning_rate, s.batch_size, s.buffer_size, s.learning_starts) == (3e-4, 100, 1_000_000, 5000)
+    assert s.target_entropy == -18.0 and cfg.task.rewards.termination.weight == 0.0
+    r = cfg.task.rewards
+    assert (r.r2_rotation.func, r.r2_rotation.weight) == ("roll_pitch_step", -65.764)
+    yaw = make_train_cfg(["+experiment=hexapod_seed003", "task=hexapod_seed003_yaw_rate"]).task.rewards
+    assert yaw.r2_rotation.func == "yaw_rotation" and yaw.r2_rotation.weight == -65.764
+    assert make_train_cfg(["+experiment=hexapod_seed003_ppo"]).algo.name == "ppo"
+
+
+def test_the_seed_observation_is_61_values_and_5_previous_of_57():
+    from locomotion.env import LocomotionEnv
+
+    env = LocomotionEnv(make_train_cfg(["+experiment=hexapod_seed003", "num_envs=2", "sim.num_threads=1"]))
+    assert env.get_observations()["policy"].shape == (2, 61 + 5 * 57)  # 346; the seed's 348 is not broken down
+
+
+def test_cosine_warm_restarts_falls_from_the_peak_to_zero_and_restarts_each_period():
+    s = CosineWarmRestarts(3e-4, 1000)
+    assert s.at(0) == pytest.approx(3e-4) and s.at(500) == pytest.approx(1.5e-4) and s.at(999) < 1e-9
+    assert s.at(1000) == pytest.approx(3e-4) and s.at(2500) == pytest.approx(1.5e-4)
+    steps = iter([0, 250])
+    s.clock = lambda: next(steps)
+    assert s(1.0) == pytest.approx(3e-4) and s(0.3) == pytest.approx(3e-4 * (1 + math.cos(math.pi / 4)) / 2)
+
+
+def test_a_sac_run_applies_the_schedule_to_actor_critics_and_entropy(tmp_path):
+    from locomotion.learn.sac import sac
+
+    cfg = make_train_cfg(
+        [
+            "algo=sac",
+            "quick_check=false",
+            "num_envs=4",
+            "algo.num_steps_per_env=4",
+            "sim.num_threads=1",
+            "torch_threads=1",
+            "algo.sac.batch_size=16",
+            "algo.sac.learning_starts=8",
+            "algo.sac.buffer_size=200",
+            "algo.actor_hidden_dims=[16]",
+            "algo.critic_hidden_dims=[16]",
+            "algo.lr_restart_period_steps=64",
+            "max_iterations=2",
+            "export=false",
+        ]
+    )
+    progress = sac.build(cfg, tmp_path / "run")
+    progress.learn(2, None)  # 32 transitions: half a period
+    m = progress.model_
+    expect = CosineWarmRestarts(3e-4, 64).at(m.num_timesteps)
+    for opt in (m.actor.optimizer, m.critic.optimizer, m.ent_coef_optimizer):
+        assert opt.param_groups[0]["lr"] == pytest.approx(expect, rel=0.2)
+    assert opt.param_groups[0]["lr"] < 2.5e-4
