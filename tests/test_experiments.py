@@ -10,7 +10,10 @@ from locomotion.learn.ppo.ppo import validate_train
 from locomotion.schemas import make_train_cfg
 
 EXPERIMENTS = sorted(p.stem for p in (CONF_DIR / "experiment").glob("*.yaml"))
-NEEDS_A_CHECKPOINT = {"teacher_rough_payload_anymal_c"}  # no shipped checkpoint to start from
+NEEDS_A_CHECKPOINT = {
+    "teacher_rough_payload_anymal_c",
+    "hexapod_seed003_forward_finetune",
+}  # no shipped checkpoint to start from
 
 
 @pytest.mark.parametrize("name", EXPERIMENTS)

@@ -103,3 +103,66 @@ def test_a_sac_run_applies_the_schedule_to_actor_critics_and_entropy(tmp_path):
     for opt in (m.actor.optimizer, m.critic.optimizer, m.ent_coef_optimizer):
         assert opt.param_groups[0]["lr"] == pytest.approx(expect, rel=0.2)
     assert opt.param_groups[0]["lr"] < 2.5e-4
+
+
+def test_steering_biases_the_observed_yaw_by_minus_the_offset_wrapped():
+    from locomotion.terms.observations import yaw_in_episode_frame
+
+    yaw = torch.tensor([0.0, 0.2, 3.1])
+    q = torch.stack([torch.cos(yaw / 2), torch.zeros(3), torch.zeros(3), torch.sin(yaw / 2)], 1)
+    env = SimpleNamespace(state=SimpleNamespace(base_quat_w=q), command=SimpleNamespace(frame_yaw_rad=torch.zeros(3)))
+    torch.testing.assert_close(yaw_in_episode_frame(env)[:, 0], yaw)
+    # a walker holding its observed yaw at 0 is turned to +0.2 rad: at yaw 0.2 it observes 0
+    steered = yaw_in_episode_frame(env, steer_rad=0.2)[:, 0]
+    torch.testing.assert_close(steered, torch.tensor([-0.2, 0.0, 2.9]))
+    torch.testing.assert_close(yaw_in_episode_frame(env, steer_rad=-0.3)[2:, 0], torch.tensor([3.4 - 2 * math.pi]))
+
+
+def test_drift_is_measured_across_the_start_heading_from_the_first_position():
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).parents[1] / "benchmarks" / "hexapod_forward.py"
+    spec = importlib.util.spec_from_file_location("hexapod_forward", path)
+    assert spec is not None and spec.loader is not None
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    # a robot starting at (1, 1) heading 90 degrees, walking 2 m along its heading and drifting 0.5 m to its right
+    xy = torch.tensor([[[1.0, 1.0]], [[1.5, 3.0]]])
+    p = mod.in_frame(xy, torch.tensor([math.pi / 2]))
+    torch.testing.assert_close(p[-1, 0], torch.tensor([2.0, -0.5]))
+
+
+def test_the_forward_walker_stages_fix_the_bits_and_the_fine_tune_starts_from_a_sac_checkpoint(tmp_path):
+    from locomotion.learn.sac import sac
+
+    s1 = make_train_cfg(["+experiment=hexapod_seed003_forward"])
+    assert list(s1.task.commands.directions) == ["forward"] and s1.task.commands.direction_change_prob == 0.0
+    s2 = make_train_cfg(["+experiment=hexapod_seed003_forward_finetune"])
+    w = [s2.task.rewards[k].weight for k in ("direction_progress", "direction_sideways", "r2_rotation", "r3_energy")]
+    assert w == [6000.0, -100.0, -3000.0, -150.0] and s2.algo == s1.algo
+    tiny = [
+        "quick_check=false",
+        "num_envs=4",
+        "algo.num_steps_per_env=2",
+        "sim.num_threads=1",
+        "torch_threads=1",
+        "algo.sac.batch_size=8",
+        "algo.sac.learning_starts=8",
+        "algo.sac.buffer_size=100",
+        "algo.sac.gradient_steps=1",
+        "algo.actor_hidden_dims=[16,16]",
+        "algo.critic_hidden_dims=[16,16]",
+        "export=false",
+        "max_iterations=2",
+    ]
+    run1 = tmp_path / "s1"
+    sac.train(make_train_cfg(["+experiment=hexapod_seed003_forward", *tiny]), run1)
+    ck = str(run1 / "model_1.pt")
+    p2 = sac.build(
+        make_train_cfg(["+experiment=hexapod_seed003_forward_finetune", *tiny, f"init_from={ck}"]), tmp_path / "s2"
+    )
+    saved = torch.load(ck, weights_only=False)
+    for k, v in saved["sb3"]["parameters"]["policy"].items():
+        torch.testing.assert_close(p2.model_.policy.state_dict()[k], v)
+    assert p2.model_.num_timesteps == 0 and p2.iteration == 0  # a new run: counters from zero

@@ -188,9 +188,14 @@ def direction_bits(env) -> torch.Tensor:
     return torch.nn.functional.one_hot(env.command.direction_index.clamp(min=0), 4).float()
 
 
-def yaw_in_episode_frame(env) -> torch.Tensor:
-    """The base's yaw against the direction commands' episode frame (rad): seed 003's yaw (its world x axis)."""
-    return lm.yaw_in_frame(env.state.base_quat_w, env.command.frame_yaw_rad).unsqueeze(-1)
+def yaw_in_episode_frame(env, steer_rad: float = 0.0) -> torch.Tensor:
+    """The base's yaw against the direction commands' episode frame (rad): seed 003's yaw (its world x axis).
+    steer_rad: seed 003's steering (section 5.2), the yaw the walker observes biased by -steer_rad, so that a
+    walker that holds its observed yaw at 0 turns to steer_rad (benchmarks/hexapod_forward.py)."""
+    yaw = lm.yaw_in_frame(env.state.base_quat_w, env.command.frame_yaw_rad)
+    if steer_rad:
+        yaw = lm.wrap_to_pi(yaw - steer_rad)
+    return yaw.unsqueeze(-1)
 
 
 def _goal(env):

@@ -174,5 +174,7 @@ def build(cfg: DictConfig, run_dir: Path):
     if typed.resume:
         progress.resume(typed.resume)
     else:  # staggered time-outs, as rsl-rl's init_at_random_ep_len
+        if typed.init_from:
+            progress.init_weights(typed.init_from)
         env.episode_length_buf = torch.randint_like(env.episode_length_buf, high=int(env.max_episode_length))
     return progress

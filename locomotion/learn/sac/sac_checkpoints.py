@@ -36,6 +36,13 @@ def save_state(model, policy: SacPolicy, *, iteration: int, infos: dict) -> dict
 
 
 def load_state(model, saved: dict, key: str) -> None:
+    load_weights(model, saved, key)
+    s = saved["sb3"]
+    model.num_timesteps, model._n_updates, model._episode_num = s["num_timesteps"], s["n_updates"], s["episode_num"]
+
+
+def load_weights(model, saved: dict, key: str) -> None:
+    """The networks, optimizers, entropy coefficient and observation statistics (not the counters)."""
     s = saved["sb3"]
     try:
         model.set_parameters(s["parameters"], exact_match=True)
@@ -44,7 +51,6 @@ def load_state(model, saved: dict, key: str) -> None:
     ent = model.log_ent_coef if model.ent_coef_optimizer is not None else model.ent_coef_tensor
     with torch.no_grad():
         ent.copy_(s["ent_coef"])  # in place: the entropy optimizer holds this tensor
-    model.num_timesteps, model._n_updates, model._episode_num = s["num_timesteps"], s["n_updates"], s["episode_num"]
     rms = getattr(model.get_env(), "obs_rms", None)
     if rms is not None and s["obs_rms"] is not None:
         rms.mean, rms.var, rms.count = (np.array(s["obs_rms"][k]) for k in ("mean", "var", "count"))

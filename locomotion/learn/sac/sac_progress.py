@@ -161,6 +161,16 @@ class Progress(BaseCallback):
             raise checkpoints.write_error(path, e, self.last_checkpoint) from e
         self.last_checkpoint = path
 
+    def init_weights(self, path: str) -> None:
+        """A new run from another SAC run's networks, optimizers, entropy coefficient and observation statistics
+        (init_from: seed 003's fine-tune); counters and RNG start fresh, and the empty buffer fills with
+        learning_starts random transitions first."""
+        saved = checkpoints.read_checkpoint(path, "init_from")
+        if "sb3" not in saved:
+            raise ConfigError("init_from", f"{path} is not an algo=sac checkpoint (train algo=ppo init_from=...)")
+        sac.load_weights(self.model_, saved, "init_from")
+        log.info(f"initialized weights from {path}")
+
     def resume(self, path: str) -> None:
         saved = checkpoints.read_checkpoint(path, "resume")
         if "sb3" not in saved:
