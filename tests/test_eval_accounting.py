@@ -104,7 +104,7 @@ def test_goal_rows_on_a_terrain_run_every_layout_seed_and_report_the_spread(monk
         ok = {7: 1.0, 8: 0.5, 9: 0.0}[layout_seed] if name != "flat" else 1.0
         return {"row": name, "success_rate": ok, "success_rate_per_direction": [ok, ok], "fall_rate": 1 - ok,
                 "time_to_goal_s": 2.0 if ok else math.nan, "path_over_straight": 1.1 if ok else math.nan,
-                "mean_abs_pitch_deg": 3.0, "air_time_fraction": [0.4] * 4, "envs": 8}
+                "mean_abs_pitch_deg": 3.0, "speed_m_s": 0.5, "air_time_fraction": [0.4] * 4, "envs": 8}
 
     monkeypatch.setattr(goal, "_rollout", fake_rollout)
     su = SimpleNamespace(cfg=SimpleNamespace(goal_terrains=["flat", "fractal"], layout_seeds=[7, 8, 9]))

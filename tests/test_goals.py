@@ -121,6 +121,9 @@ def test_the_goal_scenario_reports_success_path_pitch_and_air_time_and_refuses_a
     assert row["row"] == "flat" and row["envs"] == 8 and len(row["success_rate_per_direction"]) == 8
     assert row["success_rate"] == 0.0  # 3 m in 1 s cannot be walked
     assert len(row["air_time_fraction"]) == 4 and 0 <= row["mean_abs_pitch_deg"] < 90
+    from locomotion.eval.goal import format_table
+
+    assert 0 <= row["speed_m_s"] < 3.0 and "| speed (m/s) |" in format_table(result)  # beside success
     cfg = OmegaConf.structured(EvaluateCfg(checkpoint=str(tiny_run / "model_0.pt"), scenario="goal"))
     with pytest.raises(ConfigError, match=r"^scenario: goal needs a policy trained with task.goal"):
         validate_evaluate(cfg)

@@ -2,8 +2,9 @@
 directions around its heading, on flat ground or on 3 x 3 tiles of a terrain type.
 
 Per row (a terrain, a physics pass): success = the goal reached within goal_time_limit_s before any end of the
-episode; falls; time to goal; path length over the straight-line distance; and what exposes seal walking (seed
-002's SAC result): the mean |trunk pitch| and each foot's air-time fraction while walking to the goal.
+episode; falls; time to goal; path length over the straight-line distance; the mean horizontal speed while
+walking to the goal (m/s: seed 002 asks for a walk, and a gallop reaches goals too); and what exposes seal
+walking (seed 002's SAC result): the mean |trunk pitch| and each foot's air-time fraction while walking there.
 """
 
 from __future__ import annotations
@@ -46,7 +47,7 @@ def _rollout(su, terrain_name: str, layout_seed: int = 7) -> dict:
     t_goal = torch.full((n,), math.nan)
     ended = torch.zeros(n, dtype=torch.bool)
     fell = torch.zeros(n, dtype=torch.bool)
-    path, pitch_sum, steps = torch.zeros(n), torch.zeros(n), torch.zeros(n)
+    path, pitch_sum, steps, speed_sum = torch.zeros(n), torch.zeros(n), torch.zeros(n), torch.zeros(n)
     air = torch.zeros(n, env.info.num_legs)
     prev_xy = start.clone()
     obs = env.get_observations()
@@ -65,6 +66,7 @@ def _rollout(su, terrain_name: str, layout_seed: int = 7) -> dict:
             prev_xy = xy.clone()
             pitch_sum += lm.roll_pitch_from_quat(env.state.base_quat_w)[:, 1].abs() * walking
             air += (~env.state.foot_contact).float() * walking[:, None]
+            speed_sum += torch.linalg.norm(env.state.base_lin_vel_b[:, :2], dim=1) * walking
             steps += walking.float()
     ok = ~torch.isnan(t_goal)
     per_dir = [ok[torch.arange(n) % k == i].float().mean().item() for i in range(k)]
@@ -77,6 +79,7 @@ def _rollout(su, terrain_name: str, layout_seed: int = 7) -> dict:
         "time_to_goal_s": t_goal[ok].mean().item() if ok.any() else math.nan,
         "path_over_straight": (path[ok] / c.goal_distance_m).mean().item() if ok.any() else math.nan,
         "mean_abs_pitch_deg": math.degrees((pitch_sum.sum() / moving).item()),
+        "speed_m_s": (speed_sum.sum() / moving).item(),
         "air_time_fraction": (air.sum(0) / moving).tolist(),
         "envs": n,
     }
@@ -105,7 +108,7 @@ def _over_layouts(rows: list[dict]) -> dict:
     mu = sum(per_layout) / len(per_layout)
     sd = math.sqrt(sum((x - mu) ** 2 for x in per_layout) / (len(rows) - 1)) if len(rows) > 1 else 0.0
     out = {**rows[0], "envs": total, "layouts": len(rows)}
-    for key in ("success_rate", "fall_rate", "time_to_goal_s", "path_over_straight", "mean_abs_pitch_deg"):
+    for key in ("success_rate", "fall_rate", "time_to_goal_s", "path_over_straight", "mean_abs_pitch_deg", "speed_m_s"):
         out[key] = mean(key)
     out["success_rate_per_direction"] = [
         sum(r["success_rate_per_direction"][i] * e for r, e in zip(rows, envs, strict=True)) / total
@@ -124,16 +127,17 @@ def format_table(result) -> str:
     lines = [
         f"scenario: goal ({c['goal_directions']} directions at {c['goal_distance_m']:g} m, within "
         f"{c['goal_time_limit_s']:g} s)",
-        "| terrain | physics | success | falls | time to goal (s) | path / straight | mean abs pitch (deg) "
-        "| air-time fraction per foot | envs x layouts |",
-        "|---|---|---|---|---|---|---|---|---|",
+        "| terrain | physics | success | speed (m/s) | falls | time to goal (s) | path / straight "
+        "| mean abs pitch (deg) | air-time fraction per foot | envs x layouts |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in result["rows"]:
         t = "-" if math.isnan(r["time_to_goal_s"]) else f"{r['time_to_goal_s']:.1f}"
         p = "-" if math.isnan(r["path_over_straight"]) else f"{r['path_over_straight']:.2f}"
         air = " ".join(f"{a:.2f}" for a in r["air_time_fraction"])
         lines.append(
-            f"| {r['row']} | {r['randomization']} | {100 * r['success_rate']:.1f} % | {100 * r['fall_rate']:.1f} % "
+            f"| {r['row']} | {r['randomization']} | {100 * r['success_rate']:.1f} % | {r['speed_m_s']:.2f} "
+            f"| {100 * r['fall_rate']:.1f} % "
             f"| {t} | {p} | {r['mean_abs_pitch_deg']:.1f} | {air} | {r['envs'] // r['layouts']} x {r['layouts']} |"
         )
     return "\n".join(lines)

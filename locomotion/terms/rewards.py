@@ -332,7 +332,38 @@ def roll_pitch_step(env) -> torch.Tensor:
     return lm.roll_pitch_from_quat(env.state.base_quat_w).abs().sum(1) / env.step_dt
 
 
-TERMS.update({f.__name__: f for f in (roll_pitch_step,)})
+def forward_vel(env) -> torch.Tensor:
+    """Seed 002's PPO forward_vel: the base's forward speed, signed (m/s, base frame)."""
+    return env.state.base_lin_vel_b[:, 0]
+
+
+def height_m(env) -> torch.Tensor:
+    """Seed 002's PPO height: the base's height above the ground under it (m)."""
+    return env.base_height_m()
+
+
+def distance_to_goal(env) -> torch.Tensor:
+    """Seed 002's PPO distance_to_target: the base's horizontal distance to its goal (m), a penalty weight."""
+    return torch.linalg.norm(env.goal.goal_w - env.state.base_pos_w[:, :2], dim=1)
+
+
+def backward_speed(env) -> torch.Tensor:
+    """Seed 002's PPO backward_penalty, read as the backward speed: max(0, -v_x) (m/s), a penalty weight."""
+    return (-env.state.base_lin_vel_b[:, 0]).clamp(min=0.0)
+
+
+def speed_over_limit(env, max_speed_m_s: float = 1.0) -> torch.Tensor:
+    """How far the base's horizontal speed is over a rated top speed: max(0, |v_xy| - max_speed_m_s)^2
+    ((m/s)^2), a penalty weight (the goal task's speed limit: conf/experiment/goal_speed_limit.yaml)."""
+    return (torch.linalg.norm(env.state.base_lin_vel_b[:, :2], dim=1) - max_speed_m_s).clamp(min=0.0) ** 2
+
+
+TERMS.update(
+    {
+        f.__name__: f
+        for f in (roll_pitch_step, forward_vel, height_m, distance_to_goal, backward_speed, speed_over_limit)
+    }
+)
 
 
 class RewardManager(TermManager):

@@ -43,6 +43,11 @@ def base_too_low(env, min_height_m: float = 0.15) -> torch.Tensor:
     return env.base_height_m() < min_height_m
 
 
+def base_too_high(env, max_height_m: float = 0.6) -> torch.Tensor:
+    """Base above max_height_m over the ground under it (seed 002's PPO: a robot that has "elevated")."""
+    return env.base_height_m() > max_height_m
+
+
 def illegal_contact(env) -> torch.Tensor:
     """Any termination body (trunk, hips) touching the ground."""
     return env.state.termination_contact.any(dim=1)
@@ -92,7 +97,16 @@ class death_wall:  # noqa: N801  (a term's name is its config key)
 
 TERMS = {
     f.__name__: f
-    for f in (time_out, bad_orientation, base_too_low, illegal_contact, out_of_terrain, goal_reached, death_wall)
+    for f in (
+        time_out,
+        bad_orientation,
+        base_too_low,
+        base_too_high,
+        illegal_contact,
+        out_of_terrain,
+        goal_reached,
+        death_wall,
+    )
 }
 
 
