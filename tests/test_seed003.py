@@ -59,11 +59,11 @@ def test_the_seed_preset_is_sac_with_its_section_4_2_settings_and_ppo_is_a_named
     assert make_train_cfg(["+experiment=hexapod_seed003_ppo"]).algo.name == "ppo"
 
 
-def test_the_seed_observation_is_61_values_and_5_previous_of_57():
+def test_the_seed_observation_is_61_values_and_5_previous_of_54():
     from locomotion.env import LocomotionEnv
 
     env = LocomotionEnv(make_train_cfg(["+experiment=hexapod_seed003", "num_envs=2", "sim.num_threads=1"]))
-    assert env.get_observations()["policy"].shape == (2, 61 + 5 * 57)  # 346; the seed's 348 is not broken down
+    assert env.get_observations()["policy"].shape == (2, 61 + 5 * 54)  # 331; the seed's 348 is not broken down
 
 
 def test_cosine_warm_restarts_falls_from_the_peak_to_zero_and_restarts_each_period():

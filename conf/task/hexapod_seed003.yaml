@@ -4,13 +4,14 @@
 # extended with a history of N = 5 (the thesis's final N); R_tot = w0 R0 - w1 R1 - w2 R2 - w3 R3 with the
 # weights of its random search; a roll past 90 degrees and the "death wall" end an episode, 150 s at most.
 #   train +experiment=hexapod_seed003          (SAC, the seed's settings; PPO: +experiment=hexapod_seed003_ppo)
-# R2 is roll and pitch (section 5.1's measured "non-zero roll and pitch punishment", and the abstract's own
-# summary); its one sentence "rotation of the body against the Z-axis" read as a yaw rate is the variant
+# R2 is roll and pitch (section 5.1's measured "non-zero roll and pitch punishment", and the Slovak summary's
+# "roll a pitch uhly", appendix C.2); its one sentence "rotation of the body against the Z-axis" read as a yaw rate is the variant
 # task=hexapod_seed003_yaw_rate. R3 is signed, sum_i omega_i tau_i dt as section 4.2 writes it.
 # What differs: our hexapod and MuJoCo (not PyBullet), 50 Hz control; yaw is against the episode's frame (the
-# heading it starts with) as the thesis's world axes; 346 observation values against the seed's 348 (61 now
-# and 5 previous of joint angles, velocities, roll-pitch-yaw and the output; the seed does not break its 348
-# down); the wall's start gap and speed are ours (the thesis gives none).
+# heading it starts with) as the thesis's world axes; 331 observation values against the seed's 348 (61 now
+# and 5 previous of joint angles, velocities and the output: the body angles' history is left out, as the
+# sim2sim runner, deploy/observations.py, keeps no history of them; the seed does not break its 348 down); the
+# wall's start gap and speed are ours (the thesis gives none).
 name: hexapod_seed003
 episode_length_s: 150.0
 commands:
@@ -38,8 +39,6 @@ observations:
       joint_pos_rel_history: {func: joint_pos_rel, history_length: 5}
       joint_vel_history: {func: joint_vel, history_length: 5, scale: 0.05}
       action_history: {func: last_action, history_length: 5}
-      roll_pitch_history: {func: roll_pitch, history_length: 5}
-      yaw_history: {func: yaw_in_episode_frame, history_length: 5}
   critic:
     enable_noise: false
     terms:
@@ -52,8 +51,6 @@ observations:
       joint_pos_rel_history: {func: joint_pos_rel, history_length: 5}
       joint_vel_history: {func: joint_vel, history_length: 5, scale: 0.05}
       action_history: {func: last_action, history_length: 5}
-      roll_pitch_history: {func: roll_pitch, history_length: 5}
-      yaw_history: {func: yaw_in_episode_frame, history_length: 5}
       base_lin_vel: {scale: 2.0}
       base_ang_vel: {scale: 0.25}
 rewards:   # weight x dt x rate = the thesis's w x (per-step quantity): R0, R1 in m, R2 in rad, R3 in J
