@@ -211,6 +211,8 @@ def build_scene(robot_cfg: RobotCfg, sim_cfg, add_ground: Optional[Callable[[muj
     opt.iterations = sim_cfg.solver_iterations
     opt.ls_iterations = sim_cfg.ls_iterations
     opt.cone = mujoco.mjtCone.mjCONE_PYRAMIDAL  # elliptic cones cost 6-10x on heightfields
+    if sim_cfg.gravity_m_s2 is not None:  # a changed world (seed 003's adaptation); None: the model's own
+        opt.gravity = [0.0, 0.0, -float(sim_cfg.gravity_m_s2)]
     light = dict(type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL, dir=[0.3, 0.3, -1.0], pos=[0, 0, 5], diffuse=[0.8] * 3)
     spec.worldbody.add_light(**light)  # for videos; physics ignores it
     # the robot's geoms have conaffinity 0; the ground must accept them

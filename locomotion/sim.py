@@ -30,6 +30,7 @@ class SimCfg:
     # skip the terrain's static boxes in kinematics (one MjData per env + MuJoCo sleeping, physics unchanged,
     # 1.26x env-steps/s on the rough grid); null: on when the world has > 100 geoms (BatchSim below)
     skip_static_geoms: Optional[bool] = None
+    gravity_m_s2: Optional[float] = None  # null: the model's own (9.81 m/s^2 down)
 
 
 def validate(s: SimCfg, key: str = "sim") -> None:
@@ -38,6 +39,8 @@ def validate(s: SimCfg, key: str = "sim") -> None:
     Bound(0, 1024, integer=True).check(f"{key}.num_threads", s.num_threads)
     Bound(1, 10000, integer=True).check(f"{key}.solver_iterations", s.solver_iterations)
     Bound(1, 10000, integer=True).check(f"{key}.ls_iterations", s.ls_iterations)
+    if s.gravity_m_s2 is not None:
+        Bound(0.0, 100.0).check(f"{key}.gravity_m_s2", s.gravity_m_s2)
 
 
 def merge_faults(a: Optional[Dict[str, torch.Tensor]], b: Dict[str, torch.Tensor]) -> Dict[str, torch.Tensor]:

@@ -13,6 +13,8 @@ EXPERIMENTS = sorted(p.stem for p in (CONF_DIR / "experiment").glob("*.yaml"))
 NEEDS_A_CHECKPOINT = {
     "teacher_rough_payload_anymal_c",
     "hexapod_seed003_forward_finetune",
+    "hexapod_seed003_adapt_side",
+    "hexapod_seed003_adapt_main",
 }  # no shipped checkpoint to start from
 
 

@@ -48,7 +48,7 @@ def test_the_seed_preset_is_sac_with_its_section_4_2_settings_and_ppo_is_a_named
     cfg = make_train_cfg(["+experiment=hexapod_seed003"])
     a = cfg.algo
     assert a.name == "sac" and list(a.actor_hidden_dims) == [512, 512] == list(a.critic_hidden_dims)
-    assert a.activation == "relu" and a.lr_restart_period_steps == 1_500_000
+    assert a.activation == "relu" and a.sac_options.lr_restart_period_steps == 1_500_000
     s = a.sac
     assert (s.learning_rate, s.batch_size, s.buffer_size, s.learning_starts) == (3e-4, 100, 1_000_000, 5000)
     assert s.target_entropy == -18.0 and cfg.task.rewards.termination.weight == 0.0
@@ -91,7 +91,7 @@ def test_a_sac_run_applies_the_schedule_to_actor_critics_and_entropy(tmp_path):
             "algo.sac.buffer_size=200",
             "algo.actor_hidden_dims=[16]",
             "algo.critic_hidden_dims=[16]",
-            "algo.lr_restart_period_steps=64",
+            "algo.sac_options.lr_restart_period_steps=64",
             "max_iterations=2",
             "export=false",
         ]
@@ -166,3 +166,74 @@ def test_the_forward_walker_stages_fix_the_bits_and_the_fine_tune_starts_from_a_
     for k, v in saved["sb3"]["parameters"]["policy"].items():
         torch.testing.assert_close(p2.model_.policy.state_dict()[k], v)
     assert p2.model_.num_timesteps == 0 and p2.iteration == 0  # a new run: counters from zero
+
+
+_TINY_BRANCH = [
+    "quick_check=false",
+    "num_envs=4",
+    "algo.num_steps_per_env=2",
+    "sim.num_threads=1",
+    "torch_threads=1",
+    "algo.sac.batch_size=8",
+    "algo.sac.learning_starts=8",
+    "algo.sac.buffer_size=100",
+    "algo.sac.gradient_steps=1",
+    "algo.actor_hidden_dims=[16,16]",
+    "algo.critic_hidden_dims=[16,16]",
+    "algo.sac_options.side_branch_width=4",
+    "export=false",
+    "max_iterations=4",
+]
+
+
+def _actor_weights(model):
+    a = model.actor
+    return [w.detach().clone() for w in (a.latent_pi[0].weight, a.latent_pi[2].weight, a.mu.weight, a.log_std.weight)]
+
+
+def test_the_side_branch_is_frozen_in_simulation_and_the_main_branch_when_it_adapts(tmp_path):
+    from locomotion.learn.sac import sac
+
+    p1 = sac.build(make_train_cfg(["+experiment=hexapod_seed003_forward", *_TINY_BRANCH]), tmp_path / "s1")
+    assert [m.out_features for m in p1.model_.actor.latent_pi if isinstance(m, torch.nn.Linear)] == [20, 20]
+    assert [m.out_features for m in p1.policy.mlp if isinstance(m, torch.nn.Linear)][:2] == [20, 20]  # export
+    l0, l1, mu, _ = before = _actor_weights(p1.model_)
+    assert l1[:16, 16:].abs().sum() == 0 and l1[16:, :16].abs().sum() == 0 and mu[:, 16:].abs().sum() == 0
+    p1.learn(4, None)
+    after = _actor_weights(p1.model_)
+    torch.testing.assert_close(after[0][16:], before[0][16:])  # side: unchanged
+    torch.testing.assert_close(after[1][16:], before[1][16:])
+    torch.testing.assert_close(after[2][:, 16:], before[2][:, 16:])
+    assert not torch.equal(after[0][:16], before[0][:16]) and not torch.equal(after[2][:, :16], before[2][:, :16])
+    assert after[1][:16, 16:].abs().sum() == 0 and after[1][16:, :16].abs().sum() == 0  # no weights across
+    p1.save()
+    ck = sorted((tmp_path / "s1").glob("model_*.pt"))[-1]
+    p2 = sac.build(
+        make_train_cfg(
+            ["+experiment=hexapod_seed003_adapt_side", *_TINY_BRANCH, f"init_from={ck}", "max_iterations=4"]
+        ),
+        tmp_path / "s2",
+    )
+    start = _actor_weights(p2.model_)
+    for s, a in zip(start, after, strict=True):
+        torch.testing.assert_close(s, a)  # the stage's weights
+    bias_mu = p2.model_.actor.mu.bias.detach().clone()
+    p2.learn(4, None)
+    end = _actor_weights(p2.model_)
+    torch.testing.assert_close(end[0][:16], start[0][:16])  # main: frozen, momentum and all
+    torch.testing.assert_close(end[1][:16], start[1][:16])
+    torch.testing.assert_close(end[2][:, :16], start[2][:, :16])
+    torch.testing.assert_close(p2.model_.actor.mu.bias, bias_mu)
+    assert not torch.equal(end[2][:, 16:], start[2][:, 16:])  # the side learns
+    assert end[1][:16, 16:].abs().sum() == 0 and end[1][16:, :16].abs().sum() == 0
+
+
+def test_the_adaptation_world_has_its_gravity_and_stiffer_servos():
+    from locomotion.env import LocomotionEnv
+
+    cfg = make_train_cfg(["+experiment=hexapod_seed003_adapt_side", "num_envs=1", "sim.num_threads=1"])
+    env = LocomotionEnv(cfg)
+    assert env.sim.model.opt.gravity[2] == pytest.approx(-10.79)
+    base = LocomotionEnv(make_train_cfg(["+experiment=hexapod_seed003_forward", "num_envs=1", "sim.num_threads=1"]))
+    assert base.sim.model.opt.gravity[2] == pytest.approx(-9.81)
+    assert make_train_cfg(["+experiment=hexapod_seed003_adapt_main"]).algo.sac_options.train_branch == "main"

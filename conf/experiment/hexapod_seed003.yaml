@@ -23,7 +23,8 @@ algo:
   critic_hidden_dims: [512, 512]
   activation: relu
   obs_normalization: false
-  lr_restart_period_steps: 1500000   # transitions from a restart to the next (SB3 counts all envs' steps)
+  sac_options:
+    lr_restart_period_steps: 1500000   # transitions from a restart to the next (SB3 counts all envs' steps)
   sac:
     learning_rate: 3.0e-4   # the schedule's peak: actor, both Q networks and the entropy coefficient (SB3 shares it)
     buffer_size: 1000000

@@ -8,3 +8,7 @@ defaults:
   - hexapod_seed003
   - override /task: hexapod_seed003_forward
   - _self_
+algo:
+  sac_options:   # seed 003's policy network from section 5.1 on: a 20-neuron side branch, frozen in simulation
+    side_branch_width: 20
+    train_branch: main

@@ -36,15 +36,15 @@ from locomotion.learn.distill import rma
 from locomotion.learn.ppo import symmetry
 from locomotion.learn.distill.rma import EnvEncoderCfg
 from locomotion.learn.ppo.symmetry import SymmetryCfg, rsl_rl_symmetry_cfg
+from locomotion.learn.sac.sac_options import SacOptionsCfg
 
 log = logging.getLogger(__name__)
 
 
 @dataclass
 class AlgoCfg:
-    """The learning algorithm: rsl-rl PPO (conf/algo/ppo.yaml) or stable-baselines3 SAC (conf/algo/sac.yaml,
-    learn/sac/sac.py). Keys under `ppo` go to rsl_rl.algorithms.PPO verbatim: any keyword of its constructor
-    (checked against its signature), numbers inside PPO_BOUNDS; keys under `sac` to stable_baselines3.SAC."""
+    """rsl-rl PPO (conf/algo/ppo.yaml) or stable-baselines3 SAC (conf/algo/sac.yaml, learn/sac/sac.py). Keys under
+    `ppo` go to rsl_rl's PPO verbatim (checked against its signature, numbers in PPO_BOUNDS), `sac` to SB3's SAC."""
 
     name: str = "ppo"  # ppo or sac
     num_steps_per_env: int = bounded(24, COUNT)
@@ -57,7 +57,7 @@ class AlgoCfg:
     symmetry: SymmetryCfg = field(default_factory=SymmetryCfg)  # left-right mirror augmentation (learn/ppo/symmetry.py)
     sac: dict[str, Any] = field(default_factory=dict)
     action_bound: float = bounded(3.0, POSITIVE)  # sac: tanh's +-1 is +-this many action units from the default pose
-    lr_restart_period_steps: int | None = bounded(None, COUNT)  # sac: cosine LR restarts (learn/sac/lr_schedule.py)
+    sac_options: SacOptionsCfg = field(default_factory=SacOptionsCfg)  # sac: ours beside SB3's keywords
     env_encoder: EnvEncoderCfg | None = None  # RMA phase 1: the actor reads an encoding of the env parameters
 
 

@@ -3,7 +3,8 @@
 Keys under `algo.sac` go to stable_baselines3.SAC verbatim (checked against its signature). Ours: the
 networks (actor_hidden_dims, critic_hidden_dims, activation), obs_normalization (SB3's VecNormalize),
 action_bound (SAC's tanh range onto +-action_bound action units around the default pose),
-lr_restart_period_steps (cosine annealing with warm restarts of the learning rate: learn/sac/lr_schedule.py) and
+sac_options (cosine annealing with warm restarts of the learning rate, lr_schedule.py; a side branch of the
+actor, side_branch.py) and
 num_steps_per_env (batched env steps per iteration: one progress line, metrics.csv row and TensorBoard point).
 Checkpoints: model_<it>.pt (the deterministic policy for evaluate/export, SB3's networks, optimizers, entropy
 coefficient, counters, normalizer statistics, RNG, curriculum) and replay_buffer.pt beside them (the newest
@@ -27,6 +28,7 @@ from locomotion.envcfg import to_plain_dict, to_typed
 from locomotion.errors import COUNT, POSITIVE, PROBABILITY, ConfigError, check_choice, check_layer_sizes
 from locomotion.learn.io import checkpoints
 from locomotion.learn.sac.lr_schedule import CosineWarmRestarts
+from locomotion.learn.sac.side_branch import BRANCHES, SideBranch, actor_dims
 from locomotion.learn.sac.sac_policy import SAC_ACTIVATIONS, ActionMap, SacPolicy
 
 log = logging.getLogger(__name__)
@@ -67,6 +69,7 @@ def validate_sac(cfg) -> None:
     for k in ("actor_hidden_dims", "critic_hidden_dims"):
         check_layer_sizes(f"algo.{k}", getattr(a, k))
     check_choice("algo.activation", a.activation, list(SAC_ACTIVATIONS))
+    check_choice("algo.sac_options.train_branch", a.sac_options.train_branch, list(BRANCHES))
     POSITIVE.check("algo.action_bound", a.action_bound)
     known = sac_keys()
     for k, value in a.sac.items():
@@ -92,13 +95,14 @@ def validate_sac(cfg) -> None:
 def sb3_kwargs(cfg) -> dict[str, Any]:
     a = cfg.algo
     sac = dict(a.sac)
-    if a.lr_restart_period_steps is not None:
+    period = a.sac_options.lr_restart_period_steps
+    if period is not None:
         lr = sac.get("learning_rate", sac_keys()["learning_rate"])
-        sac["learning_rate"] = CosineWarmRestarts(float(lr), int(a.lr_restart_period_steps))
+        sac["learning_rate"] = CosineWarmRestarts(float(lr), int(period))
     return {
         **sac,
         "policy_kwargs": {
-            "net_arch": {"pi": list(a.actor_hidden_dims), "qf": list(a.critic_hidden_dims)},
+            "net_arch": {"pi": actor_dims(a), "qf": list(a.critic_hidden_dims)},
             "activation_fn": SAC_ACTIVATIONS[a.activation],
         },
         "seed": int(cfg.seed),
@@ -112,9 +116,7 @@ def make_policy(env, algo) -> SacPolicy:
     low, high = env.action_term.bounds()
     obs_dim = env.get_observations()["policy"].shape[-1]
     amap = ActionMap(low, high, float(algo.action_bound))
-    return SacPolicy(
-        obs_dim, list(algo.actor_hidden_dims), algo.activation, amap, OBS_CLIP if algo.obs_normalization else None
-    )
+    return SacPolicy(obs_dim, actor_dims(algo), algo.activation, amap, OBS_CLIP if algo.obs_normalization else None)
 
 
 def train(cfg: DictConfig, run_dir: Path) -> Path:
@@ -169,6 +171,7 @@ def build(cfg: DictConfig, run_dir: Path):
     model = _sb3().SAC("MlpPolicy", venv, **kwargs)
     if isinstance(kwargs["learning_rate"], CosineWarmRestarts):
         kwargs["learning_rate"].clock = lambda: model.num_timesteps
+    branch = SideBranch(model.actor, typed.algo) if typed.algo.sac_options.side_branch_width else None
     model.set_logger(Logger(folder=None, output_formats=[]))  # losses are read from it; we write the logs
     progress = Progress(model, policy, typed, run_dir, resolved_cfg=to_plain_dict(cfg))
     if typed.resume:
@@ -177,4 +180,6 @@ def build(cfg: DictConfig, run_dir: Path):
         if typed.init_from:
             progress.init_weights(typed.init_from)
         env.episode_length_buf = torch.randint_like(env.episode_length_buf, high=int(env.max_episode_length))
+    if branch is not None:
+        branch.settle(model.actor.optimizer)
     return progress
