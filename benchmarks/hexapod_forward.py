@@ -1,13 +1,14 @@
 """Seed 003's forward walker: its lateral drift over an episode, and its heading against a steering offset.
 
     python benchmarks/hexapod_forward.py <run>/model_<it>.pt [--seconds 60] [--envs 16] [--steer -0.3 0 0.3]
-        [--json out.json]
+        [--gravity 10.79 --kp 9.0] [--json out.json]
 
 Each offset: --envs robots on the checkpoint's own task, the death wall removed, for --seconds with the
 deterministic policy, the yaw it observes biased by the offset (seed 003 section 5.2; yaw_in_episode_frame's
 steer_rad). Per offset, over the robots that did not fall: forward distance and lateral drift (m, in the frame of
 the episode's start heading: the final |y| and the largest |y|), the heading over the run's last quarter and the
-path's heading over its last half (rad), and how many fell. The drift at offset 0 is the seed's "drifting from
+path's heading over its last half (rad), and how many fell. --gravity (m/s^2) and --kp (every joint, N m/rad)
+put a walker in the changed world of seed 003's adaptation (section 5.3: hexapod_seed003_adapt_side.yaml). The drift at offset 0 is the seed's "drifting from
 the X-axis by up to 10 meters" measure; heading against offset is its steering (it held course within +-0.3 rad).
 """
 
@@ -30,7 +31,16 @@ def in_frame(xy_w: torch.Tensor, frame_yaw_rad: torch.Tensor) -> torch.Tensor:
     return torch.stack([c * d[..., 0] + s * d[..., 1], -s * d[..., 0] + c * d[..., 1]], -1)
 
 
-def rollout(checkpoint: str, steer_rad: float, *, envs: int, seconds: float, seed: int = 0) -> dict:
+def rollout(  # noqa: PLR0913
+    checkpoint: str,
+    steer_rad: float,
+    *,
+    envs: int,
+    seconds: float,
+    seed: int = 0,
+    gravity_m_s2: float | None = None,
+    kp: float | None = None,
+) -> dict:
     from locomotion import api
     from locomotion import math as lm
     from locomotion.env import LocomotionEnv
@@ -39,6 +49,10 @@ def rollout(checkpoint: str, steer_rad: float, *, envs: int, seconds: float, see
     cfg.num_envs, cfg.seed = envs, seed
     cfg.task.episode_length_s = seconds + 10.0
     cfg.task.terminations.pop("death_wall", None)
+    if gravity_m_s2 is not None:
+        cfg.sim.gravity_m_s2 = gravity_m_s2
+    if kp is not None:
+        cfg.robot.kp = {".*": kp}
     for group in cfg.task.observations.values():
         term = group.terms.get("yaw_in_episode_frame")
         if term is not None:
@@ -81,10 +95,13 @@ def main(argv: list[str]) -> int:
     p.add_argument("--seconds", type=float, default=60.0)
     p.add_argument("--envs", type=int, default=16)
     p.add_argument("--steer", type=float, nargs="*", default=[0.0])
+    p.add_argument("--gravity", type=float, default=None)
+    p.add_argument("--kp", type=float, default=None)
     p.add_argument("--json", type=Path, default=None)
     args = p.parse_args(argv)
     torch.set_num_threads(1)
-    rows = [rollout(args.checkpoint, s, envs=args.envs, seconds=args.seconds) for s in args.steer]
+    world = {"gravity_m_s2": args.gravity, "kp": args.kp}
+    rows = [rollout(args.checkpoint, s, envs=args.envs, seconds=args.seconds, **world) for s in args.steer]
     print(
         "| steer (rad) | forward (m) | drift, final (m) | drift, max (m) | heading (rad) | path heading (rad) | fell |"
     )
