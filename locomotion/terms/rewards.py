@@ -207,7 +207,8 @@ def heading_in_episode_frame(env) -> torch.Tensor:
 
 
 def mechanical_power(env) -> torch.Tensor:
-    """Seed 003's R3 as a rate: sum_i |omega_i tau_i| (W); weight x dt makes it the energy per step."""
+    """sum_i |omega_i tau_i| (W); weight x dt makes it the energy per step. The absolute reading of seed 003's
+    R3 (docs/benchmarks.md section 22 ran it); the seed writes it signed, sum_i omega_i tau_i dt: `joint_power`."""
     return (env.state.joint_vel * env.state.joint_torque).abs().sum(1)
 
 
@@ -245,7 +246,8 @@ def quat_error(env) -> torch.Tensor:
 
 
 def joint_power(env) -> torch.Tensor:
-    """Seed 001's r_energy: sum_i tau_i qdot_i (W), signed as written (a joint braking gives it back)."""
+    """Seed 001's r_energy and seed 003's R3: sum_i tau_i qdot_i (W), signed as written (a joint braking gives
+    it back)."""
     return (env.state.joint_torque * env.state.joint_vel).sum(1)
 
 
@@ -320,6 +322,48 @@ TERMS = {
         termination,
     )
 }
+
+
+# Seed 002 / 003 terms ---------------------------------------------------------------------------------------
+def roll_pitch_step(env) -> torch.Tensor:
+    """Seed 003's R2, roll-and-pitch reading (its section 5.1 "non-zero roll and pitch punishment"):
+    |roll| + |pitch| of the base (rad) on each step, as a rate (/ dt) so that weight x dt is w2 x radians per
+    step; a penalty weight. The yaw-rate reading is `yaw_rotation`."""
+    return lm.roll_pitch_from_quat(env.state.base_quat_w).abs().sum(1) / env.step_dt
+
+
+def forward_vel(env) -> torch.Tensor:
+    """Seed 002's PPO forward_vel: the base's forward speed, signed (m/s, base frame)."""
+    return env.state.base_lin_vel_b[:, 0]
+
+
+def height_m(env) -> torch.Tensor:
+    """Seed 002's PPO height: the base's height above the ground under it (m)."""
+    return env.base_height_m()
+
+
+def distance_to_goal(env) -> torch.Tensor:
+    """Seed 002's PPO distance_to_target: the base's horizontal distance to its goal (m), a penalty weight."""
+    return torch.linalg.norm(env.goal.goal_w - env.state.base_pos_w[:, :2], dim=1)
+
+
+def backward_speed(env) -> torch.Tensor:
+    """Seed 002's PPO backward_penalty, read as the backward speed: max(0, -v_x) (m/s), a penalty weight."""
+    return (-env.state.base_lin_vel_b[:, 0]).clamp(min=0.0)
+
+
+def speed_over_limit(env, max_speed_m_s: float = 1.0) -> torch.Tensor:
+    """How far the base's horizontal speed is over a rated top speed: max(0, |v_xy| - max_speed_m_s)^2
+    ((m/s)^2), a penalty weight (the goal task's speed limit: conf/experiment/goal_speed_limit.yaml)."""
+    return (torch.linalg.norm(env.state.base_lin_vel_b[:, :2], dim=1) - max_speed_m_s).clamp(min=0.0) ** 2
+
+
+TERMS.update(
+    {
+        f.__name__: f
+        for f in (roll_pitch_step, forward_vel, height_m, distance_to_goal, backward_speed, speed_over_limit)
+    }
+)
 
 
 class RewardManager(TermManager):
