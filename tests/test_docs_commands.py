@@ -7,8 +7,8 @@ Placeholders are filled with two tiny runs made first: `outputs/<run>` (the defa
 launcher, an install, files of the user's own robot) are listed in NOT_HERE with the reason;
 benchmarks/docs_commands_smoke.sh runs those too (minutes).
 
-About 70 s of CPU (3 min on a busy 2-core machine): behind the `docs` marker, which the default run leaves
-out (pyproject's addopts); `pytest -m docs tests/test_docs_commands.py` runs it.
+About 75 s on the 2-core AMD EPYC (2026-12-25), part of the default run that CI makes (`pytest -m 'not docs'`
+leaves it out for a quick loop; `pytest -m docs tests/test_docs_commands.py` runs it alone).
 """
 
 from __future__ import annotations
@@ -41,6 +41,8 @@ TINY = {
     "play": "keys=W key_interval_s=0.1 duration_s=0.2",
     "terrain": "terrain.num_rows=1 terrain.num_cols=1",
 }
+# a preset whose own settings do not fit the tiny budget: what it needs beside it
+PRESET_TINY = {"+experiment=seed002_ppo": "algo.ppo.num_mini_batches=1"}  # 512 mini-batches of 16 x 2048 steps
 EPISODE_S = {"robustness": 5.5, "stairs_up": None, "stairs_down": 1.0}  # robustness: a push and 3 s after it
 PLACEHOLDERS = [
     ("outputs/<run>/model_176.pt", "outputs/base/model_0.pt"),
@@ -76,6 +78,7 @@ def tiny(command: str) -> list[str]:
         command = command.replace(placeholder, value)
     argv = shlex.split(command)
     extra = TINY.get(argv[0], "").split()
+    extra += [a for preset, more in PRESET_TINY.items() if preset in argv for a in more.split()]
     if argv[0] in ("evaluate", "sim2sim"):
         scenario = next((a.split("=", 1)[1] for a in argv if a.startswith("scenario=")), "velocity_grid")
         length = EPISODE_S.get(scenario, 1.0)
