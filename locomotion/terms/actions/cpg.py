@@ -15,20 +15,23 @@ from locomotion.terms.actions.task_space import TaskSpaceIKAction, TaskSpaceIKCf
 
 
 @dataclass
-class CPGCfg(TaskSpaceIKCfg):
-    kind: str = "cpg"
+class _PatternCfg(TaskSpaceIKCfg):
+    """The pattern generator's fields, shared by the two CPG kinds (not a kind itself)."""
+
     base_frequency_hz: float = bounded(2.0, POSITIVE)
     max_frequency_offset_hz: float = bounded(1.0, NON_NEGATIVE)  # |a_f| = 1 shifts a leg's frequency by this much
     swing_height_m: float = bounded(0.06, POSITIVE)  # foot lift at mid-swing
+
+
+@dataclass
+class CPGCfg(_PatternCfg):
+    kind: str = "cpg"
     residual_scale_m: float = bounded(0.05, NON_NEGATIVE)  # foot residual per unit action
 
 
 @dataclass
-class CPGJointCfg(TaskSpaceIKCfg):
+class CPGJointCfg(_PatternCfg):
     kind: str = "cpg_joint"
-    base_frequency_hz: float = bounded(2.0, POSITIVE)
-    max_frequency_offset_hz: float = bounded(1.0, NON_NEGATIVE)  # |a_f| = 1 shifts a leg's frequency by this much
-    swing_height_m: float = bounded(0.06, POSITIVE)  # foot lift at mid-swing
     joint_residual_scale_rad: float = bounded(0.25, NON_NEGATIVE)  # joint residual per unit action
 
 
@@ -46,7 +49,7 @@ class CPGAction(TaskSpaceIKAction):
         self._init_phases(cfg, num_envs, step_dt, residual_dim=3 * self.kin.num_legs)
         self.residual_m = cfg.residual_scale_m
 
-    def _init_phases(self, cfg, num_envs: int, step_dt: float, *, residual_dim: int) -> None:
+    def _init_phases(self, cfg: _PatternCfg, num_envs: int, step_dt: float, *, residual_dim: int) -> None:
         L = self.kin.num_legs
         self.step_dt = step_dt
         self.f0, self.df = cfg.base_frequency_hz, cfg.max_frequency_offset_hz
