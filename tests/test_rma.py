@@ -158,6 +158,53 @@ def test_the_dynamics_scenario_holds_one_parameter_per_row_and_refuses_bad_rows(
     assert [r["row"] for r in result["rows"]] == ["nominal", "friction=0.1"]
 
 
+def test_model_params_read_the_latency_and_joint_friction_each_world_was_given(phase1):
+    """rma_wide's mu beyond randomized_params: the dynamics rows that hold latency and joint friction reach the
+    model (and the actuator), and model_params reads them back; a latency that is not a whole number is refused."""
+    from locomotion.errors import ConfigError
+    from locomotion.eval.config import parse_dynamics_row as parse_row
+    from locomotion.eval.dynamics import row_randomization
+    from locomotion.eval.envs import eval_env
+    from locomotion.learn.io.policy import run_config
+    from locomotion.terms.observations import model_params
+
+    cfg = run_config(phase1)
+    nominal = model_params(eval_env(cfg, num_envs=2, duration_s=1.0, seed=0, threads=1))
+    assert torch.allclose(nominal, torch.tensor([[0.0, 0.1, 0.0]] * 2))  # go1.xml: friction loss 0.1, damping 0
+    env = eval_env(
+        cfg, num_envs=2, duration_s=1.0, seed=0, threads=1, randomization=row_randomization("action_latency_steps=3")
+    )
+    physics_dt_s = env.step_dt / env.decimation
+    assert torch.allclose(model_params(env)[:, 0], torch.full((2,), 3 * physics_dt_s))
+    env = eval_env(
+        cfg,
+        num_envs=2,
+        duration_s=1.0,
+        seed=0,
+        threads=1,
+        randomization=row_randomization("joint_friction_loss_Nm=0.4"),
+    )
+    dofs = list(env.info.qvel_adr)
+    assert np.allclose(env.sim.expand("dof_frictionloss")[:, dofs], 0.4)
+    assert torch.allclose(model_params(env)[:, 1], torch.full((2,), 0.4))
+    with pytest.raises(ConfigError, match=r"^dynamics: .*whole number"):
+        parse_row("action_latency_steps=1.5")
+
+
+def test_the_widened_rma_presets_give_phase1_its_mu_and_the_baseline_none():
+    from locomotion.learn.ppo.ppo import validate_train
+    from locomotion.schemas import make_train_cfg
+
+    phase1 = make_train_cfg(["+experiment=rma_wide"])
+    validate_train(phase1)
+    assert list(phase1.task.observations.env_params.terms) == ["randomized_params", "payload_params", "model_params"]
+    assert phase1.randomization.payload_mass_kg == [0.0, 8.0] and phase1.randomization.action_latency_steps == [0, 4]
+    baseline = make_train_cfg(["+experiment=rma_wide_baseline"])
+    validate_train(baseline)
+    assert "env_params" not in baseline.task.observations and not baseline.algo.get("env_encoder")
+    assert baseline.randomization == phase1.randomization and baseline.max_iterations == phase1.max_iterations
+
+
 def test_a_blind_dagger_student_learns_from_the_phase1_teacher_through_its_encoder(phase1, tmp_path):
     from locomotion.learn.distill.distill import build, distill, validate_distill
     from locomotion.learn.io.policy import load_checkpoint

@@ -149,7 +149,17 @@ _ROW_BOUNDS = {
 
 
 # scenario=dynamics (eval/dynamics.py): settable per row, as [value, value] ranges of RandomizationCfg; payload_mass_kg puts a payload on the base
-DYNAMICS_PARAMETERS = ("friction", "motor_strength", "added_base_mass_kg", "kp_scale", "kd_scale", "payload_mass_kg")
+DYNAMICS_PARAMETERS = (
+    "friction",
+    "motor_strength",
+    "added_base_mass_kg",
+    "kp_scale",
+    "kd_scale",
+    "payload_mass_kg",
+    "action_latency_steps",  # physics substeps, a whole number
+    "joint_friction_loss_Nm",
+    "joint_damping_Nms_rad",
+)
 
 
 def parse_dynamics_row(text: str, key: str = "dynamics") -> tuple[str, float] | None:
@@ -167,6 +177,8 @@ def parse_dynamics_row(text: str, key: str = "dynamics") -> tuple[str, float] | 
         raise ConfigError(key, f"{text!r}: {value!r} is not a number") from None
     if v < 0 and name != "added_base_mass_kg":
         raise ConfigError(key, f"{text!r}: {name} must be >= 0")
+    if name == "action_latency_steps" and not v.is_integer():
+        raise ConfigError(key, f"{text!r}: action_latency_steps counts physics substeps, a whole number")
     return name, v
 
 

@@ -18,7 +18,8 @@ def row_randomization(text: str) -> RandomizationCfg | None:
     if parsed is None:
         return None
     name, v = parsed
-    return dataclasses.replace(RandomizationCfg(name=text), **{name: [v, v]})
+    value = int(v) if name == "action_latency_steps" else v
+    return dataclasses.replace(RandomizationCfg(name=text), **{name: [value, value]})
 
 
 def evaluate_dynamics(policy, train_cfg, cfg) -> dict:

@@ -121,6 +121,25 @@ class payload_estimate:  # noqa: N801  (a term's name is its config key)
         self.error[ids] = 1 + self.noise_fraction * (2 * torch.rand(len(ids), 4, generator=self.gen) - 1)
 
 
+def model_params(env) -> torch.Tensor:
+    """The model terms beyond randomized_params that RMA's widened ranges draw (privileged), (N, 3): the action
+    latency (s), each env's mean joint friction loss (N m) and mean joint damping (N m s/rad), the MJCF's when
+    an entry is off."""
+    dofs = list(env.info.qvel_adr)
+    out = torch.zeros(env.num_envs, 3)
+    out[:, 1] = float(env.model.dof_frictionloss[dofs].mean())
+    out[:, 2] = float(env.model.dof_damping[dofs].mean())
+    rz = env.randomization
+    if rz is None:
+        return out
+    physics_dt_s = env.step_dt / env.decimation
+    out[:, 0] = rz.latency_steps.float() * physics_dt_s
+    for col, entry in ((1, "joint_friction_loss_Nm"), (2, "joint_damping_Nms_rad")):
+        if entry in rz.model_draws:
+            out[:, col] = rz.model_draws[entry].mean(1)
+    return out
+
+
 def ground_friction(env) -> torch.Tensor:
     """The ground's friction coefficient under the robot (privileged; seed 004 Table 4.3: one value for the whole
     robot), (N, 1): the one domain randomization drew, the model's when it is off."""

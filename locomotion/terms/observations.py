@@ -23,6 +23,7 @@ from locomotion.terms.exteroception import (
     height_scan_feet_noisy,
     leg_contact,
     payload_estimate,
+    model_params,
     payload_params,
     randomized_params,
 )
@@ -266,6 +267,7 @@ TERMS = {
     for f in (
         randomized_params,
         payload_params,
+        model_params,
         payload_estimate,
         height_scan_feet,
         height_scan_feet_noisy,

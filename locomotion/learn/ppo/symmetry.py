@@ -265,6 +265,7 @@ MIRROR_RULES = {
     obs.height_scan_base: _grid_scan,
     obs.randomized_params: _randomized_params,
     obs.payload_params: _fixed(1, 1, 1, 1, 1, -1, 1),  # mass, diagonal inertia (unchanged), position (y flips)
+    obs.model_params: _fixed(1, 1, 1),  # latency, mean joint friction loss and damping: scalars
     obs.payload_estimate: _fixed(1, 1, 1, 1),  # mass and diagonal inertia
 }
 
