@@ -178,7 +178,15 @@ class _Frames(Sequence):
 
 
 # ---------------------------------------------------------------------- gymnasium ids
-ROBOTS = {"go1": "Go1", "a1": "A1", "aliengo": "Aliengo", "anymal_c": "AnymalC", "spot": "Spot", "hexapod": "Hexapod"}
+ROBOTS = {
+    "go1": "Go1",
+    "go2": "Go2",
+    "a1": "A1",
+    "aliengo": "Aliengo",
+    "anymal_c": "AnymalC",
+    "spot": "Spot",
+    "hexapod": "Hexapod",
+}
 TASKS = {  # id part -> (task preset, terrain preset or None)
     "Velocity": ("velocity", None),
     "VelocitySeed000": ("velocity_seed000", None),

@@ -20,7 +20,7 @@ from locomotion.robot import build_scene, resolve_mjcf
 from locomotion.actuator import Actuator
 from locomotion.terms.actions import ACTIONS, FLAT_FIELDS, CPGCfg, JointPositionCfg, TaskSpaceAction, TaskSpaceCfg
 
-ROBOTS = ["go1", "a1", "aliengo", "anymal_c", "spot", "hexapod"]
+ROBOTS = ["go1", "go2", "a1", "aliengo", "anymal_c", "spot", "hexapod"]
 
 
 @pytest.mark.parametrize("robot", ROBOTS)

@@ -7,7 +7,8 @@ from locomotion.env import LocomotionEnv
 from locomotion.envcfg import make_env_cfg
 
 # robot -> (total mass range kg, legs, joints)
-ROBOTS = {"go1": ((12.0, 13.5), 4, 12), "a1": ((11.5, 13.5), 4, 12), "aliengo": ((19.0, 22.0), 4, 12),
+ROBOTS = {"go1": ((12.0, 13.5), 4, 12), "go2": ((13.5, 16.5), 4, 12), "a1": ((11.5, 13.5), 4, 12),
+          "aliengo": ((19.0, 22.0), 4, 12),
           "anymal_c": ((47.0, 53.0), 4, 12), "spot": ((30.0, 35.0), 4, 12), "hexapod": ((1.5, 2.5), 6, 18)}
 
 

@@ -7,7 +7,7 @@ import torch
 from locomotion.errors import ConfigError
 from locomotion.learn.ppo import symmetry as sym
 
-ROBOTS = ["go1", "a1", "aliengo", "anymal_c", "spot", "hexapod"]
+ROBOTS = ["go1", "go2", "a1", "aliengo", "anymal_c", "spot", "hexapod"]
 SMALL = ["num_envs=2", "sim.num_threads=1"]
 TASKS = {
     "flat": [],
