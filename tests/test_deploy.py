@@ -440,3 +440,77 @@ def test_play_draws_a_goal_policys_goal_where_g_puts_it_and_streams_it_to_rerun(
     assert "/world/goal" in {c.entity_path for c in RrdReader(tmp_path / "p.rrd").stream()}
     velocity = Player(_ZeroPolicy(policy_metadata(_flat_env(1, []), {})), PlayCfg(policy="-"))  # type: ignore[arg-type]
     assert velocity.goal_box() is None
+
+
+def _rrd_archetypes(path) -> dict:
+    """entity path -> the archetype names logged there (static chunks of an .rrd)."""
+    from rerun.chunk import RrdReader
+
+    out: dict = {}
+    for chunk in RrdReader(path).stream():
+        out.setdefault(chunk.entity_path, set()).update(chunk.to_record_batch().schema.names)
+    return out
+
+
+def test_plays_rerun_stream_shows_the_ground_plane_and_a_terrains_height_field_and_boxes(tmp_path):
+    """The world body's geoms were skipped: a live stream showed the robot over nothing."""
+    import mujoco
+
+    from locomotion.deploy.play import PlayCfg, Player
+    from locomotion.deploy.rerun_geoms import RobotStream, geom_archetype
+    from locomotion.deploy.scenarios import stairs_terrain
+    from locomotion.learn.io.export import policy_metadata
+    from terrains import TerrainConfig, TerrainGrid
+
+    import rerun as rr
+
+    meta = policy_metadata(_flat_env(1, []), {})
+    flat = Player(_ZeroPolicy(meta), PlayCfg(policy="-"))  # type: ignore[arg-type]
+    plane = mujoco.mj_name2id(flat.sim.model, mujoco.mjtObj.mjOBJ_GEOM, "ground")
+    RobotStream(flat.sim.model, app_id="t", path=str(tmp_path / "flat.rrd")).close()
+    assert f"/world/ground/geom{plane}" in _rrd_archetypes(tmp_path / "flat.rrd")
+
+    terrain = stairs_terrain(meta, 0.12)
+    stairs = Player(_ZeroPolicy(meta), PlayCfg(policy="-"), terrain)  # type: ignore[arg-type]
+    m = stairs.sim.model
+    world = range(m.body_geomadr[0], m.body_geomadr[0] + m.body_geomnum[0])
+    RobotStream(m, app_id="t", path=str(tmp_path / "stairs.rrd")).close()
+    logged = {p for p in _rrd_archetypes(tmp_path / "stairs.rrd") if p.startswith("/world/ground/")}
+    assert logged == {f"/world/ground/geom{g}" for g in world}
+    assert sum(m.geom_type[g] == mujoco.mjtGeom.mjGEOM_BOX for g in world) == len(terrain.boxes) > 0  # the steps
+
+    slope = TerrainGrid(TerrainConfig.from_dict(dict(num_rows=1, num_cols=1, tile_size_m=4.0, border_m=1.0, seed=7,
+                                                    proportions={"random_uniform": 1.0}, difficulty_range=[1.0, 1.0])))
+    m = Player(_ZeroPolicy(meta), PlayCfg(policy="-"), slope).sim.model  # type: ignore[arg-type]
+    hf = next(g for g in range(m.body_geomnum[0]) if m.geom_type[g] == mujoco.mjtGeom.mjGEOM_HFIELD)
+    mesh = geom_archetype(rr, m, hf)
+    v = mesh.vertex_positions.as_arrow_array().to_pylist()  # pyright: ignore[reportOptionalMemberAccess]
+    v_w = np.asarray(v, float).reshape(-1, 3) + m.geom_pos[hf]  # the world body's geom frame: translated only
+    assert v_w[:, 2].max() - v_w[:, 2].min() > 0.05  # random heights (no x-y symmetry), not a flat sheet
+    np.testing.assert_allclose(v_w[:, 2], slope.height_at(v_w[:, 0], v_w[:, 1]), atol=1e-4)
+
+
+def test_a_goal_set_with_the_base_rolled_30_deg_lies_along_its_heading(monkeypatch):
+    """G's goal frame came from the quaternion's w and z alone: rolled 30 deg at yaw 60 deg, the goal swung 6 deg."""
+    import mujoco
+
+    from locomotion.deploy.play import PlayCfg, Player
+    from locomotion.learn.io.export import policy_metadata
+
+    meta = policy_metadata(_flat_env(1, ["task=goal"]), {})
+    player = Player(_ZeroPolicy(meta), PlayCfg(policy="-"))  # type: ignore[arg-type]
+    sim, d = player.sim, player.sim.datas[0]
+    yaw, roll = math.radians(60), math.radians(30)
+    q_yaw, q_roll, q = np.zeros(4), np.zeros(4), np.zeros(4)
+    mujoco.mju_axisAngle2Quat(q_yaw, [0, 0, 1], yaw)
+    mujoco.mju_axisAngle2Quat(q_roll, [1, 0, 0], roll)
+    mujoco.mju_mulQuat(q, q_yaw, q_roll)  # yaw, then roll about the base's own x
+    b = sim.index.base_qpos_adr
+    d.qpos[b : b + 3], d.qpos[b + 3 : b + 7] = [1.0, -2.0, 0.3], q
+    mujoco.mj_forward(sim.model, d)
+    sim.state = sim.robots.read()
+    monkeypatch.setattr(sim, "step", lambda command: np.zeros(sim.n, bool))  # the pose stays as set
+    player.press(ord("G"))
+    player.tick()
+    expected = np.array([1.0, -2.0]) + 3.0 * np.array([math.cos(yaw), math.sin(yaw)])
+    np.testing.assert_allclose(sim.goal_w[0], expected, atol=1e-9)

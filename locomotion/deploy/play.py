@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from locomotion.deploy.commands import Teleop
+from locomotion.deploy.observations import yaw_of
 from locomotion.deploy.policy import OnnxPolicy
 from locomotion.deploy.runner import GOAL_AHEAD_M, Sim2Sim
 from locomotion.deploy.scene import PhysicsOptions
@@ -90,6 +91,13 @@ def resolve_policy(cfg: PlayCfg) -> Path:
     return Path(str(cfg.policy))
 
 
+def goal_ahead_w(base_pos_w: np.ndarray, base_quat_w: np.ndarray) -> np.ndarray:
+    """(N, 2) the points GOAL_AHEAD_M along each base's heading: its yaw alone (yaw_of, the base x axis on the
+    ground), so a rolled or pitched base puts the goal where it faces."""
+    yaw = yaw_of(base_quat_w)
+    return base_pos_w[:, :2] + GOAL_AHEAD_M * np.stack([np.cos(yaw), np.sin(yaw)], 1)
+
+
 GOAL_BOX_M = 0.1  # half size of seed 002's red goal box (as in replays)
 
 
@@ -136,8 +144,7 @@ class Player:
             self.view = (self.view + 1) % self.sim.n
         if self.teleop.take_goal():  # every robot's goal 3 m ahead of where it stands and faces
             s = self.sim.state
-            yaw = np.arctan2(2 * (s["base_quat_w"][:, 0] * s["base_quat_w"][:, 3]), 1 - 2 * s["base_quat_w"][:, 3] ** 2)
-            self.sim.goal_w[:] = s["base_pos_w"][:, :2] + GOAL_AHEAD_M * np.stack([np.cos(yaw), np.sin(yaw)], 1)
+            self.sim.goal_w[:] = goal_ahead_w(s["base_pos_w"], s["base_quat_w"])
         self.sim.direction[:] = self.teleop.direction
         cmd = np.tile(np.asarray(self.teleop.command, float), (self.sim.n, 1))
         self.sim.step(cmd)
