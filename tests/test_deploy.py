@@ -491,7 +491,8 @@ def test_plays_rerun_stream_shows_the_ground_plane_and_a_terrains_height_field_a
 
 
 def test_a_goal_set_with_the_base_rolled_30_deg_lies_along_its_heading(monkeypatch):
-    """G's goal frame came from the quaternion's w and z alone: rolled 30 deg at yaw 60 deg, the goal swung 3.4 deg (0.18 m at 3 m)."""
+    """G's goal frame came from the quaternion's w and z alone: rolled 30 deg at yaw 60 deg, the goal swung
+    3.4 deg (0.18 m at 3 m)."""
     import mujoco
 
     from locomotion.deploy.play import PlayCfg, Player
