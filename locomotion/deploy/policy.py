@@ -7,10 +7,11 @@ from pathlib import Path
 
 import numpy as np
 
+from locomotion.deploy.schema import policy_schema, problem
 from locomotion.errors import ConfigError
 
 METADATA_KEY = "locomotion_policy"  # learn/io/export.py writes it (this module must not import that one)
-FORMAT = "locomotion-policy/1"
+FORMAT = "locomotion-policy/2"  # /2 added robot.mjcf_sha256, robot.assets, robot.joint_range_rad, action.params
 REQUIRED = ("observation", "action", "robot", "physics", "policy")
 JOINT_SPACE_ACTIONS = ("joint_position", "joint_range", "torque")  # one action per joint
 
@@ -30,11 +31,16 @@ def _read_metadata(path: Path, session, key: str) -> dict:
         meta = json.loads(text)
     except json.JSONDecodeError as e:
         raise ConfigError(key, f"{path}: its metadata is not JSON ({e.msg} at {e.pos})") from None
-    if meta.get("format") != FORMAT:
-        raise ConfigError(key, f"{path}: metadata format {meta.get('format')!r}, this runner reads {FORMAT!r}")
-    missing = [k for k in REQUIRED if k not in meta]
-    if missing:
-        raise ConfigError(key, f"{path}: metadata lacks {', '.join(missing)}")
+    if not isinstance(meta, dict) or meta.get("format") != FORMAT:
+        fmt = meta.get("format") if isinstance(meta, dict) else None
+        raise ConfigError(
+            key,
+            f"{path}: metadata format {fmt!r}, this runner reads {FORMAT!r} "
+            "(`export-policy checkpoint=<its checkpoint>` re-exports it)",
+        )
+    bad = problem(meta, policy_schema())
+    if bad:
+        raise ConfigError(key, f"{path}: metadata breaks deploy/policy_schema.json at {bad}")
     return meta
 
 

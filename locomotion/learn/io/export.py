@@ -31,7 +31,7 @@ from omegaconf import OmegaConf
 from locomotion.constants import GROUND_FRICTION
 
 METADATA_KEY = "locomotion_policy"
-FORMAT = "locomotion-policy/1"
+FORMAT = "locomotion-policy/2"  # deploy/policy.py reads it; deploy/policy_schema.json describes it
 COMMAND_LAYOUT = ["lin_vel_x_m_s", "lin_vel_y_m_s", "ang_vel_z_rad_s"]  # velocity_command's columns, base frame
 
 
@@ -154,11 +154,21 @@ def config_hash(cfg) -> str:
     return hashlib.sha256(text.encode()).hexdigest()
 
 
+def _action_params(actions) -> dict:
+    """The action kind's own settings: its config less kind, scale and clip (a CPG's pattern, IK iterations)."""
+    node = OmegaConf.to_container(OmegaConf.create(actions), resolve=True)
+    assert isinstance(node, dict)
+    return {str(k): v for k, v in node.items() if k not in ("kind", "scale", "clip")}
+
+
 def policy_metadata(env, run_config: dict, *, model=None) -> dict:
     """What the policy reads and drives, from the env it acts in (its EnvCfg: robot, sim, task, terrain);
     run_config (the resolved config a checkpoint stores) gives the hash; model, the observation groups it reads
     (default: `policy`)."""
     import mujoco
+
+    from locomotion.deploy.robot_files import model_hashes
+    from locomotion.robot import resolve_mjcf
 
     cfg = env.cfg
     om = env.obs_manager
@@ -214,10 +224,12 @@ def policy_metadata(env, run_config: dict, *, model=None) -> dict:
             "scale": float(getattr(a, "scale", 1.0)),
             "clip": float(t.actions.clip),
             "target": "homing + scale * clip(action)" if t.actions.kind == "joint_position" else t.actions.kind,
+            "params": _action_params(t.actions),
         },
         "robot": {
             "name": r.name,
             "mjcf": str(r.mjcf),
+            **model_hashes(resolve_mjcf(str(r.mjcf))),
             "base_body": r.base_body,
             "foot_bodies": list(r.foot_bodies),
             "termination_contact_bodies": list(r.termination_contact_bodies),
@@ -227,6 +239,9 @@ def policy_metadata(env, run_config: dict, *, model=None) -> dict:
             "kd_nm_s_per_rad": info.kd.tolist(),
             "effort_limit_nm": [None if v == float("inf") else float(v) for v in info.effort_limits],
             "target_range_rad": ctrl_range,
+            "joint_range_rad": [
+                [None if abs(v) == float("inf") else float(v) for v in lim] for lim in info.joint_limits
+            ],
             "init_base_height_m": float(r.init_base_height_m),
             "nominal_base_height_m": float(r.nominal_base_height_m),
         },
