@@ -116,7 +116,7 @@ class ObservationBuilder:
         "base_lin_vel base_ang_vel projected_gravity roll_pitch velocity_command joint_pos joint_pos_rel joint_vel "
         "last_action joint_pos_rel_history joint_vel_history action_history base_ang_vel_history projected_gravity_history "
         "height_scan_feet height_scan_feet_noisy "
-        "direction_bits yaw_in_episode_frame goal_position_b goal_distance episode_time_left"
+        "direction_bits yaw_in_episode_frame goal_position_b goal_distance episode_time_left cpg_phase"
     ).split()
 
     def __init__(self, meta: dict, num_robots: int, heights: RayHeights, *, key: str = "policy"):
@@ -179,7 +179,8 @@ class ObservationBuilder:
 
     def compute(self, s: dict, command: np.ndarray, action: np.ndarray, *, task: dict | None = None) -> np.ndarray:
         """task: what a direction or goal policy is asked: direction (N,) index into forward/backward/left/right,
-        frame_yaw (N,) the episode's frame, goal_w (N, 2), time_left_s (N,)."""
+        frame_yaw (N,) the episode's frame, goal_w (N, 2), time_left_s (N,); cpg_phase (N, L) a pattern generator's
+        leg phases (rad)."""
         cols, task = [], task or {}
         goal_b = np.zeros((self.n, 2))
         if "goal_w" in task:
@@ -213,6 +214,7 @@ class ObservationBuilder:
                         "goal_position_b": lambda: goal_b,
                         "goal_distance": lambda: np.linalg.norm(goal_b, axis=1, keepdims=True),
                         "episode_time_left": lambda: task["time_left_s"][:, None],
+                        "cpg_phase": lambda: np.concatenate([np.sin(task["cpg_phase"]), np.cos(task["cpg_phase"])], 1),
                     }[f]()
                 )
         x = np.concatenate(cols, axis=1)

@@ -7,6 +7,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
+from locomotion.deploy.actions import action_targets
 from locomotion.deploy.observations import ObservationBuilder, RayHeights, Robots
 from locomotion.deploy.policy import OnnxPolicy
 from locomotion.deploy.scene import PhysicsOptions, build_world, resolve_physics, terrain_only_model
@@ -33,8 +34,6 @@ class Sim2Sim:
         terrain=None,
     ):
         meta = policy.meta
-        if meta["action"]["kind"] != "joint_position":
-            raise ConfigError("policy", f"action kind {meta['action']['kind']!r}: this runner drives joint_position")
         self.policy, self.meta, self.terrain = policy, meta, terrain
         self.physics = resolve_physics(meta, physics or PhysicsOptions())
         self.model, self.index = build_world(
@@ -47,7 +46,7 @@ class Sim2Sim:
         self.robots = Robots(self.model, self.index, self.datas)
         heights = RayHeights(terrain_only_model(terrain) if terrain is not None and meta.get("height_scan") else None)
         self.obs = ObservationBuilder(meta, num_robots, heights)
-        self.action_scale = float(meta["action"]["scale"])
+        self.actuation = action_targets(meta, self.model, self.index, num_robots=num_robots, control_dt=self.control_dt)
         self.action_clip = float(meta["action"]["clip"])
         self.action = np.zeros((num_robots, policy.action_dim))
         self.fallen = np.zeros(num_robots, bool)
@@ -86,6 +85,7 @@ class Sim2Sim:
         d.ctrl[ix.actuator_ids] = ix.homing_rad
         mujoco.mj_forward(m, d)
         self.action[i] = 0.0
+        self.actuation.reset(i)
         self.fallen[i] = False
         self.frame_yaw[i], self.time_s[i] = yaw, 0.0
         self.goal_w[i] = np.asarray(xy, float) + GOAL_AHEAD_M * np.array([np.cos(yaw), np.sin(yaw)])
@@ -101,6 +101,7 @@ class Sim2Sim:
             "frame_yaw": self.frame_yaw,
             "goal_w": self.goal_w,
             "time_left_s": np.clip(self.episode_length_s - self.time_s, 0.0, None),
+            "cpg_phase": self.actuation.phase,
         }
         x = self.obs.compute(self.state, command, self.action, task=task)
         if x.shape[1] != self.policy.obs_dim:
@@ -114,7 +115,7 @@ class Sim2Sim:
         obs = self.observe(np.asarray(command, float))
         a = np.clip(self.policy(obs).astype(float), -self.action_clip, self.action_clip)
         ix = self.index
-        target = np.clip(ix.homing_rad + self.action_scale * a, ix.target_lo, ix.target_hi)
+        target = np.clip(self.actuation.targets(a), ix.target_lo, ix.target_hi)
         fell = np.zeros(self.n, bool)
         for i, d in enumerate(self.datas):
             if self.fallen[i]:

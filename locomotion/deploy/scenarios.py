@@ -8,6 +8,9 @@ robustness     the velocity grid as evaluate's scenario=robustness runs it outsi
                pushes (push_velocities_m_s, each robot once at a random time and direction while walking, a
                fall within 3 s of it counted); the model variant (runner.apply_model_variant; its keys
                work in any scenario)
+goal, directions   a goal or direction-bits policy's own task (deploy/tasks.py)
+
+Long: the velocity scenarios and the settings of every scenario in one place, as evaluate's config.
 """
 
 from __future__ import annotations
@@ -26,7 +29,7 @@ from locomotion.progress import Progress
 
 HEADING_GAIN = 1.0  # as evaluate's rollout: commanded yaw rate (rad/s) per rad of heading error
 STAIRS_SPAWN_OUTSIDE_M = 0.3
-SCENARIOS = ("velocity_grid", "stairs_up", "stairs_down", "robustness")
+SCENARIOS = ("velocity_grid", "stairs_up", "stairs_down", "robustness", "goal", "directions")
 PUSH_WINDOW_S = 3.0  # as evaluate's: a fall this soon after a push is the push's
 VARIANT_KEYS = (
     "joint_damping_Nms_rad",
@@ -41,7 +44,7 @@ VARIANT_KEYS = (
 class Sim2SimCfg:
     policy: str | None = None  # an exported .onnx (metadata inside, or policy.json beside it)
     pretrained: str | None = None  # or a shipped policy by name (pretrained/<name>/)
-    scenario: str = "velocity_grid"
+    scenario: str | None = None  # None: the policy's own task (velocity_grid, goal or directions)
     envs_per_command: int = 8  # robots per grid command / per step height (evaluate's name)
     robots_per_command: int | None = None  # deprecated: envs_per_command
     episode_length_s: float = 20.0
@@ -50,6 +53,11 @@ class Sim2SimCfg:
     step_heights_m: list[float] = field(default_factory=lambda: [0.12])
     speed_m_s: float = 0.5
     stairs_time_limit_s: float | None = None  # None: 10 s up, episode_length_s down (as evaluate)
+    goal_distance_m: float = 3.0  # goal: goal_directions goals this far, reached within the limit (evaluate's)
+    goal_time_limit_s: float = 10.0
+    goal_directions: int = 8
+    direction_min_progress_m: float = 2.0  # directions: success = this far along the bit, within the drift
+    direction_max_heading_drift_deg: float = 30.0
     # physics; None: the policy's training value (its metadata)
     timestep_s: float | None = None
     decimation: int | None = None
@@ -76,12 +84,23 @@ class Sim2SimCfg:
 
 
 def validate(cfg: Sim2SimCfg) -> None:
-    if cfg.scenario not in SCENARIOS:
+    if cfg.scenario is not None and cfg.scenario not in SCENARIOS:
         raise ConfigError("scenario", f"unknown scenario {cfg.scenario!r}; known: {', '.join(SCENARIOS)}")
-    for k in ("envs_per_command",):
+    for k in ("envs_per_command", "goal_directions"):
         if int(getattr(cfg, k)) < 1:
             raise ConfigError(k, f"must be >= 1, got {getattr(cfg, k)}")
-    for k in ("episode_length_s", "speed_m_s", "timestep_s", "stairs_time_limit_s", "friction", "command_scale"):
+    for k in (
+        "episode_length_s",
+        "speed_m_s",
+        "timestep_s",
+        "stairs_time_limit_s",
+        "friction",
+        "command_scale",
+        "goal_distance_m",
+        "goal_time_limit_s",
+        "direction_min_progress_m",
+        "direction_max_heading_drift_deg",
+    ):
         v = getattr(cfg, k)
         if v is not None and not (math.isfinite(v) and v > 0):
             raise ConfigError(k, f"must be a positive number, got {v}")
@@ -144,7 +163,7 @@ class _Recording:
             self.stream.close()
 
 
-def _sim(policy: OnnxPolicy, n: int, cfg: Sim2SimCfg, *, terrain=None) -> Sim2Sim:
+def scenario_sim(policy: OnnxPolicy, n: int, cfg: Sim2SimCfg, *, terrain=None) -> Sim2Sim:
     options = physics_options(cfg)
     return Sim2Sim(
         policy, n, physics=options, mjcf=cfg.mjcf, joint_map=cfg.joint_map, body_map=cfg.body_map, terrain=terrain
@@ -156,7 +175,7 @@ def velocity_grid(policy: OnnxPolicy, cfg: Sim2SimCfg, *, push_m_s: float | None
     c = policy.meta["command"]
     grid = scaled_grid(c["lin_vel_x_m_s"], c["ang_vel_z_rad_s"], cfg.command_scale)
     m = cfg.envs_per_command
-    sim = _sim(policy, m * len(grid), cfg)
+    sim = scenario_sim(policy, m * len(grid), cfg)
     applied = apply_model_variant(sim, cfg) if variant else {}
     cmd = np.repeat(np.array([g[1:] for g in grid], float), m, 0)
     steps, settle = round(cfg.episode_length_s / sim.control_dt), round(cfg.settle_s / sim.control_dt)
@@ -242,7 +261,7 @@ def stairs(policy: OnnxPolicy, cfg: Sim2SimCfg, *, up: bool) -> dict:
     for row, h in enumerate(cfg.step_heights_m):
         terrain = stairs_terrain(policy.meta, h)
         m = cfg.envs_per_command
-        sim = _sim(policy, m, cfg, terrain=terrain)
+        sim = scenario_sim(policy, m, cfg, terrain=terrain)
         steps = round(limit / sim.control_dt)
         progress = Progress(
             f"sim2sim {cfg.scenario} row {row + 1}/{len(cfg.step_heights_m)} ({h:g} m)", steps, unit="steps"

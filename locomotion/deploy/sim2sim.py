@@ -6,10 +6,13 @@
   sim2sim policy=... mjcf=vendor/go1.xml joint_map='{FR_hip_joint: FR_hip}'   # another model of the robot
   sim2sim pretrained=go1_flat scenario=robustness                   # nominal, pushes, another Go1 model
   sim2sim pretrained=go1_flat joint_damping_Nms_rad=1.0 joint_friction_loss_Nm=0.3   # the grid, other joints
+  sim2sim pretrained=aliengo_goal                                   # a goal policy: its goals (scenario=goal)
+  sim2sim pretrained=hexapod_directions                             # direction bits: scenario=directions
 
 Scenarios: velocity_grid (evaluate's grid: lin/yaw tracking errors of the robots that never fell, falls),
 stairs_up and stairs_down (evaluate's stairs: spawn, heading controller, success = over the top platform /
-back on the ground within the time limit, before any fall).
+back on the ground within the time limit, before any fall); goal and directions (a goal or direction-bits
+policy's own task, deploy/tasks.py; without scenario= a policy runs its own task).
 """
 
 from __future__ import annotations
@@ -22,7 +25,8 @@ from pathlib import Path
 
 from locomotion.deploy.policy import OnnxPolicy
 from locomotion.deploy.robustness import robustness
-from locomotion.deploy.scenarios import VARIANT_KEYS, Sim2SimCfg, stairs, validate, velocity_grid
+from locomotion.deploy import tasks
+from locomotion.deploy.scenarios import VARIANT_KEYS, Sim2SimCfg, scenario_sim, stairs, validate, velocity_grid
 from locomotion.errors import ConfigError
 
 log = logging.getLogger("sim2sim")
@@ -57,8 +61,16 @@ def format_table(result: dict, scenario: str) -> str:
             f"| **summary** | {_num(s['lin_vel_error_m_s'], '.3f')} | {_num(s['yaw_rate_error_rad_s'], '.3f')} | "
             f"{100 * s['fall_rate']:.1f} % |"
         )
+    elif scenario == "directions":
+        lines = ["| direction | success | falls | progress (m) | heading drift (deg) |", "|---|---|---|---|---|"]
+        for r in result["rows"]:
+            lines.append(
+                f"| {r['direction']} | {100 * r['success_rate']:.1f} % | {100 * r['fall_rate']:.1f} % | "
+                f"{r['progress_m']:.2f} | {r['heading_drift_deg']:.1f} |"
+            )
     else:
-        lines = ["| row | success | falls | median time to goal (s) | robots |", "|---|---|---|---|---|"]
+        time = "mean" if scenario == "goal" else "median"
+        lines = [f"| row | success | falls | {time} time to goal (s) | robots |", "|---|---|---|---|---|"]
         for r in result["rows"]:
             lines.append(
                 f"| {r['row']} | {100 * r['success_rate']:.1f} % | {100 * r['fall_rate']:.1f} % | "
@@ -127,7 +139,10 @@ def run(cfg: Sim2SimCfg) -> dict:
     validate(cfg)
     path = policy_path(cfg)
     policy = OnnxPolicy(path, threads=cfg.threads)
-    if cfg.scenario == "velocity_grid":
+    cfg.scenario = tasks.scenario_for(policy.meta, cfg.scenario)
+    if cfg.scenario in ("goal", "directions"):
+        result = getattr(tasks, cfg.scenario)(policy, cfg, lambda n: scenario_sim(policy, n, cfg))
+    elif cfg.scenario == "velocity_grid":
         result = velocity_grid(policy, cfg)
     elif cfg.scenario == "robustness":
         result = robustness(policy, cfg)
