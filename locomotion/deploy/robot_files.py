@@ -18,9 +18,9 @@ def sha256(path: Path) -> str:
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
-def _asset_dirs(root: ET.Element, here: Path) -> dict[str, Path]:
+def _asset_dirs(roots: list[ET.Element], here: Path) -> dict[str, Path]:
     dirs = {"meshdir": here, "texturedir": here}
-    for c in root.iter("compiler"):
+    for c in (c for root in roots for c in root.iter("compiler")):
         if c.get("assetdir"):
             dirs = dict.fromkeys(dirs, here / c.get("assetdir", ""))
         for k in dirs:
@@ -29,31 +29,37 @@ def _asset_dirs(root: ET.Element, here: Path) -> dict[str, Path]:
     return dirs
 
 
+def _parse(path: Path) -> ET.Element:
+    try:
+        return ET.parse(path).getroot()
+    except (ET.ParseError, OSError) as e:
+        raise ConfigError("mjcf", f"{path}: {e}") from None
+
+
 def asset_files(mjcf: Path) -> dict[str, Path]:
-    """Every file the MJCF at mjcf needs besides itself, by its path relative to the MJCF's directory
-    (includes followed; a missing file is a ConfigError naming it)."""
+    """Every file the MJCF at mjcf needs besides itself, by its path relative to the MJCF's directory. As
+    MuJoCo reads them: includes are spliced into the model (their paths relative to the main file's directory),
+    assets resolved through the model's compiler meshdir / texturedir / assetdir. A missing file is a
+    ConfigError naming it."""
     mjcf = Path(mjcf)
-    found: dict[str, Path] = {}
-    todo = [mjcf]
+    here = mjcf.parent
+    roots, found, todo = [], {}, [mjcf]
     while todo:
-        path = todo.pop()
-        try:
-            root = ET.parse(path).getroot()
-        except (ET.ParseError, OSError) as e:
-            raise ConfigError("mjcf", f"{path}: {e}") from None
-        dirs = _asset_dirs(root, path.parent)
-        for el in root.iter():
-            name = el.get("file")
-            if not name:
-                continue
-            f = path.parent / name if el.tag == "include" else dirs[_DIR_OF.get(el.tag, "meshdir")] / name
+        root = _parse(todo.pop())
+        roots.append(root)
+        for el in root.iter("include"):
+            f = here / el.get("file", "")
             if not f.is_file():
-                raise ConfigError("mjcf", f"{path.name} names {name} ({el.tag}), not found at {f}")
-            rel = Path(f).resolve()
-            key = str(rel.relative_to(mjcf.parent.resolve()) if rel.is_relative_to(mjcf.parent.resolve()) else rel)
-            found[key] = f
-            if el.tag == "include":
-                todo.append(f)
+                raise ConfigError("mjcf", f"{mjcf.name} includes {el.get('file')}, not found at {f}")
+            found[el.get("file", "")] = f
+            todo.append(f)
+    dirs = _asset_dirs(roots, here)
+    for el in (el for root in roots for el in root.iter() if el.tag != "include" and el.get("file")):
+        name = el.get("file", "")
+        f = dirs[_DIR_OF.get(el.tag, "meshdir")] / name
+        if not f.is_file():
+            raise ConfigError("mjcf", f"{mjcf.name} names {name} ({el.tag}), not found at {f}")
+        found[str(f.relative_to(here)) if f.is_relative_to(here) else str(f)] = f
     return found
 
 
