@@ -128,8 +128,8 @@ def test_an_installed_wheel_finds_its_presets_shipped_policies_and_schema(instal
 
 def test_sim2sim_and_play_walk_go1_from_the_install_with_only_the_deploy_extra(installed, tmp_path):
     """The deploy modules import, a short sim2sim grid of the shipped go1_flat walks without a fall and tracks
-    its commands, and play's scripted W key walks it forward: torch, Hydra, OmegaConf and the other base
-    dependencies unimportable throughout."""
+    its commands, play's scripted W key walks it forward, and `sim2sim --help` lists its settings: torch, Hydra,
+    OmegaConf and the other base dependencies unimportable throughout."""
     out = tmp_path / "grid.json"
     code = (
         "import importlib, runpy\n"
@@ -143,11 +143,15 @@ def test_sim2sim_and_play_walk_go1_from_the_install_with_only_the_deploy_extra(i
         "from locomotion.deploy.play import PlayCfg, play\n"
         "x = play(PlayCfg(pretrained='go1_flat', keys='WWWWW', key_interval_s=0.2, duration_s=4.0)).sim.state\n"
         "print('PLAY_X', float(x['base_pos_w'][0, 0]), bool(x['base_pos_w'][0, 2] > 0.15))\n"
+        "from locomotion.apps.registry import sim2sim as cli\n"
+        "sys.argv = ['sim2sim', '--help']\n"
+        "cli()\n"
         "print('LEAKED', sorted(m for m in sys.modules if m.split('.')[0] in BLOCKED))\n"
     )
     p = _run_installed(installed, code, tmp_path)
     assert p.returncode == 0, p.stderr[-3000:]
     assert "LEAKED []" in p.stdout, p.stdout
+    assert "usage: sim2sim [key=value ...]" in p.stdout and "pretrained=<name>: a shipped policy" in p.stdout
     grid = json.loads(out.read_text())
     assert grid["summary"]["fall_rate"] == 0.0
     rows = {r["command"]: r for r in grid["rows"]}

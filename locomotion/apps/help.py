@@ -115,10 +115,12 @@ def settings_lines(app: App) -> list[str]:
 
 
 def checkpoint_lines(app: App) -> list[str]:
-    from locomotion.learn.io.runs import CHECKPOINT_KEYS
-
     fields = [f.name for f in dataclasses.fields(load(app.schema))] if app.schema else []
-    keys = list(CHECKPOINT_KEYS.get(app.config or "", {})) if app.config else [k for k in fields if k == "checkpoint"]
+    keys = [k for k in fields if k == "checkpoint"]
+    if app.config:  # a Hydra app (the deploy commands' help must not import the training side: pyyaml, ...)
+        from locomotion.learn.io.runs import CHECKPOINT_KEYS
+
+        keys = list(CHECKPOINT_KEYS.get(app.config, {}))
     shipped = "checkpoint" in keys or "pretrained" in fields
     lines = [f"  {'=, '.join(keys)}=: a checkpoint file, a run dir, `latest` or a run name (`runs` lists them)"]
     lines = lines if keys else []
