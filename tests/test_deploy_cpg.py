@@ -1,5 +1,5 @@
-"""The pattern-generator actions outside the training env (deploy/actions.py): for the same actions the runner's
-joint targets and leg phases are the env's (terms/actions/cpg.py), and with the shipped hexapod_directions the
+"""The IK actions outside the training env (deploy/actions.py): for the same actions the runner's joint targets
+and leg phases are the env's (terms/actions/cpg.py, task_space.py), and with the shipped hexapod_directions the
 runner's observations, actions and trajectory follow the env's over the first steps of a closed loop."""
 
 from __future__ import annotations
@@ -49,7 +49,8 @@ def _compare_targets(env, sim, steps: int = 12):
         env.action_term.process(a)
         want = env.action_term.targets().numpy()
         got = sim.actuation.targets(np.clip(a.numpy().astype(float), -clip, clip))
-        np.testing.assert_allclose(sim.actuation.phase, env.action_term.phase.numpy(), atol=1e-5)
+        if sim.actuation.phase is not None:
+            np.testing.assert_allclose(sim.actuation.phase, env.action_term.phase.numpy(), atol=1e-5)
         np.testing.assert_allclose(got, want, atol=2e-4, err_msg=f"step {t}")
 
 
@@ -59,18 +60,23 @@ def test_the_shipped_cpg_policys_targets_and_phases_are_the_envs_for_the_same_ac
     _compare_targets(env, Sim2Sim(onnx, 3))
 
 
-def test_cpg_joint_with_frequency_offsets_gives_the_envs_targets():
+@pytest.mark.parametrize(
+    ("overrides", "kind", "dim"),
+    [
+        (["+experiment=hexapod_seed003", "task.actions.kind=cpg_joint", "task.actions.max_frequency_offset_hz=0.8",
+          "task.actions.joint_residual_scale_rad=0.2"], "cpg_joint", 6 + 18),
+        (["task.actions.kind=task_space_ik"], "task_space_ik", 12),  # Go1: foot boxes from its kinematics
+    ],
+    ids=["cpg_joint_hexapod", "task_space_ik_go1"],
+)
+def test_the_other_ik_kinds_give_the_envs_targets(overrides, kind, dim):
     from locomotion.env import LocomotionEnv
     from locomotion.learn.io.export import policy_metadata
     from locomotion.schemas import make_train_cfg
 
-    cfg = make_train_cfg(
-        ["+experiment=hexapod_seed003", "num_envs=2", "task.actions.kind=cpg_joint",
-         "task.actions.max_frequency_offset_hz=0.8", "task.actions.joint_residual_scale_rad=0.2"]
-    )
-    env = LocomotionEnv(cfg)
+    env = LocomotionEnv(make_train_cfg(["num_envs=2", "randomization=none", *overrides]))
     meta = policy_metadata(env, {})
-    assert meta["action"]["kind"] == "cpg_joint" and meta["action"]["dim"] == 6 + 18
+    assert meta["action"]["kind"] == kind and meta["action"]["dim"] == dim
     _compare_targets(env, Sim2Sim(_MetaOnly(meta), 2))  # type: ignore[arg-type]
 
 

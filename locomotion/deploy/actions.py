@@ -1,7 +1,9 @@
 """A deployed policy's action -> joint position targets, from the export's `action` block: joint_position
-(homing + scale * a), and the pattern generators cpg / cpg_joint as terms/actions/cpg.py computes them (each
-leg's phase at its frequency, a swing arc above the homing foot, damped least-squares IK), in numpy on the
-MuJoCo model's leg chains, so a robot-side runtime needs neither torch nor the training env."""
+(homing + scale * a), task_space_ik (foot targets in each leg's box through IK, terms/actions/task_space.py)
+and the pattern generators cpg / cpg_joint as terms/actions/cpg.py computes them (each leg's phase at its
+frequency, a swing arc above the homing foot, damped least-squares IK), in numpy on the MuJoCo model's leg
+chains, so a robot-side runtime needs neither torch nor the training env. task_space (Cartesian PD torques at
+the physics rate) is refused: the runner drives position actuators."""
 
 from __future__ import annotations
 
@@ -66,6 +68,11 @@ class LegChains:
                 p = a - R @ jpos
         return p, anchors, axes
 
+    def hip_pos_b(self) -> np.ndarray:
+        """(L, 3) each leg frame's origin: its second joint's anchor at zero angles (task_space.py's)."""
+        q0 = np.zeros((1, 1 + max(c for cols in self.cols for c in cols)))
+        return np.stack([self._walk(q0, leg)[1][1][0] for leg in range(len(self.legs))])
+
     def foot_pos_and_jacobian(self, q: np.ndarray) -> tuple[np.ndarray, list[np.ndarray]]:
         """q (N, J) -> feet (N, L, 3), base frame, and per leg its Jacobian (N, 3, k)."""
         pos, jac = [], []
@@ -105,6 +112,41 @@ class JointPositionTargets:
         pass
 
 
+def _ik_limits(meta: dict) -> np.ndarray:
+    """(J, 2) the joint ranges IK clamps to (rad; unlimited joints at +-IK_LIMIT_RAD)."""
+    ranges = [
+        [-math.inf if v is None and k == 0 else math.inf if v is None else v for k, v in enumerate(r)]
+        for r in meta["robot"]["joint_range_rad"]
+    ]
+    return np.clip(np.asarray(ranges, float), -IK_LIMIT_RAD, IK_LIMIT_RAD)
+
+
+class TaskSpaceIKTargets:
+    """task_space_ik: a in [-1, 1]^(3 L) places each foot in its box (leg frame), IK from the last targets."""
+
+    phase = None
+
+    def __init__(self, meta: dict, model: mujoco.MjModel, index, *, num_robots: int):
+        p = meta["action"]["params"]
+        self.chains = LegChains(model, index)
+        self.iterations, self.limits = int(p["ik_iterations"]), _ik_limits(meta)
+        self.lo, self.hi = (np.asarray(p["foot_box_m"][k], float) for k in ("lo", "hi"))
+        self.hip_b = self.chains.hip_pos_b()
+        self.homing = index.homing_rad
+        self.q = np.tile(self.homing, (num_robots, 1))
+        if int(meta["action"]["dim"]) != 3 * len(self.chains.legs):
+            raise ConfigError("policy", f"task_space_ik action of {meta['action']['dim']} columns, 3 per leg expected")
+
+    def targets(self, a: np.ndarray) -> np.ndarray:
+        a3 = a.reshape(len(a), -1, 3)
+        target = self.hip_b + self.lo + 0.5 * (a3 + 1.0) * (self.hi - self.lo)
+        self.q = self.chains.inverse(target, self.q, iterations=self.iterations, limits=self.limits)
+        return self.q
+
+    def reset(self, i: int) -> None:
+        self.q[i] = self.homing
+
+
 class CpgTargets:
     """cpg: a = [F leg-frequency offsets, 3 L foot residuals]; cpg_joint: [F offsets, J joint residuals]
     (F = L, or 0 when max_frequency_offset_hz is 0: phases locked). Phases start as a trot (4 legs) or a tripod
@@ -121,8 +163,7 @@ class CpgTargets:
         self.num_freq = L if self.df > 0 else 0
         self.dt = control_dt
         self.homing = index.homing_rad
-        ranges = [[-math.inf if v is None else v for v in r] for r in meta["robot"]["joint_range_rad"]]
-        self.limits = np.clip(np.asarray(ranges, float), -IK_LIMIT_RAD, IK_LIMIT_RAD)
+        self.limits = _ik_limits(meta)
         self.home_b = self.chains.foot_pos_and_jacobian(self.homing[None])[0][0]
         self.phase0 = np.array([math.pi * ((leg + (leg // 2 if L == 4 else 0)) % 2) for leg in range(L)])
         self.phase = np.tile(self.phase0, (num_robots, 1))
@@ -156,6 +197,12 @@ def action_targets(meta: dict, model: mujoco.MjModel, index, *, num_robots: int,
     kind = meta["action"]["kind"]
     if kind == "joint_position":
         return JointPositionTargets(meta, index)
+    if kind == "task_space_ik":
+        return TaskSpaceIKTargets(meta, model, index, num_robots=num_robots)
     if kind in ("cpg", "cpg_joint"):
         return CpgTargets(meta, model, index, num_robots=num_robots, control_dt=control_dt)
-    raise ConfigError("policy", f"action kind {kind!r}: this runner drives joint_position, cpg and cpg_joint")
+    raise ConfigError(
+        "policy",
+        f"action kind {kind!r}: this runner drives joint_position, task_space_ik, cpg and "
+        "cpg_joint (task_space's torques at the physics rate are the training env's alone)",
+    )

@@ -154,11 +154,15 @@ def config_hash(cfg) -> str:
     return hashlib.sha256(text.encode()).hexdigest()
 
 
-def _action_params(actions) -> dict:
-    """The action kind's own settings: its config less kind, scale and clip (a CPG's pattern, IK iterations)."""
+def _action_params(actions, term) -> dict:
+    """The action kind's own settings: its config less kind, scale and clip (a CPG's pattern, IK iterations);
+    a task-space kind's foot boxes too (L, 3 corners, m, leg frames: robot.foot_box_m or the kinematics')."""
     node = OmegaConf.to_container(OmegaConf.create(actions), resolve=True)
     assert isinstance(node, dict)
-    return {str(k): v for k, v in node.items() if k not in ("kind", "scale", "clip")}
+    params = {str(k): v for k, v in node.items() if k not in ("kind", "scale", "clip")}
+    if actions.kind in ("task_space", "task_space_ik"):
+        params["foot_box_m"] = {"lo": term.box_lo.tolist(), "hi": term.box_hi.tolist()}
+    return params
 
 
 def policy_metadata(env, run_config: dict, *, model=None) -> dict:
@@ -224,7 +228,7 @@ def policy_metadata(env, run_config: dict, *, model=None) -> dict:
             "scale": float(getattr(a, "scale", 1.0)),
             "clip": float(t.actions.clip),
             "target": "homing + scale * clip(action)" if t.actions.kind == "joint_position" else t.actions.kind,
-            "params": _action_params(t.actions),
+            "params": _action_params(t.actions, a),
         },
         "robot": {
             "name": r.name,
