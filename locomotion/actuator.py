@@ -22,7 +22,7 @@ import mujoco
 import numpy as np
 import torch
 
-from locomotion.sim import BatchSim, merge_faults
+from locomotion.sim import PhysicsSim, merge_faults
 
 # dynamics under which ctrl stays a target (a filter delays it); others are replaced
 FILTERS = (mujoco.mjtDyn.mjDYN_NONE, mujoco.mjtDyn.mjDYN_FILTER, mujoco.mjtDyn.mjDYN_FILTEREXACT)
@@ -50,10 +50,16 @@ def make_position_actuator(a, kp: float, kd: float) -> None:
 
 
 def step_with_latency(
-    sim: BatchSim, nstep: int, latency: torch.Tensor, *, old_ctrl: torch.Tensor, new_ctrl: torch.Tensor
+    sim: PhysicsSim, nstep: int, latency: torch.Tensor, *, old_ctrl: torch.Tensor, new_ctrl: torch.Tensor
 ) -> Dict[str, torch.Tensor]:
     """Envs with latency L (substeps) run L substeps on old_ctrl, then nstep - L on new_ctrl."""
     faults = None
+    if not sim.steps_subsets:  # a sim that steps every env at once: each substep, each env's ctrl of that substep
+        for k in range(nstep):
+            sim.ctrl[:] = torch.where((latency > k)[:, None], old_ctrl, new_ctrl)
+            faults = merge_faults(faults, sim.step(1))
+        assert faults is not None
+        return faults
     sim.ctrl[:] = old_ctrl
     for lat in sorted(set(latency.tolist())):
         ids = torch.nonzero(latency == lat).flatten()
@@ -97,7 +103,7 @@ class Actuator:
     def _write(self, ctrl: torch.Tensor, targets: torch.Tensor) -> None:
         ctrl[:, self.actuator_ids] = targets.to(ctrl.dtype)
 
-    def actuate(self, sim: BatchSim, decimation: int, latency_steps: Optional[torch.Tensor] = None) -> dict:
+    def actuate(self, sim: PhysicsSim, decimation: int, latency_steps: Optional[torch.Tensor] = None) -> dict:
         """The term's targets to the actuators, then `decimation` physics substeps; returns the sim's fault
         masks. With latency_steps (N,), env i keeps its old targets for its first latency_steps[i] substeps
         (refused at validation for physics-rate terms)."""
@@ -113,7 +119,7 @@ class Actuator:
         self._write(sim.ctrl, targets)
         return step_with_latency(sim, decimation, latency_steps, old_ctrl=old, new_ctrl=sim.ctrl.clone())
 
-    def _actuate_per_substep(self, sim: BatchSim, decimation: int) -> dict:
+    def _actuate_per_substep(self, sim: PhysicsSim, decimation: int) -> dict:
         faults = None
         qa, va = self.qpos_adr, self.qvel_adr
         for _ in range(decimation):

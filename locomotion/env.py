@@ -3,7 +3,7 @@
 One step, as data flows (legged_gym's loop):
   actions -> action term (joint targets) -> actuator (steps the physics) -> state view -> commands
   -> terminations -> rewards -> resets -> observations
-Every term reads the same EnvState; nothing steps MuJoCo outside BatchSim.
+Every term reads the same EnvState; nothing steps MuJoCo outside sim.py (BatchSim, or sim_warp.WarpSim).
 """
 
 from __future__ import annotations
@@ -21,7 +21,7 @@ from locomotion.ground import ground_height_m
 from locomotion.robot import build_scene
 from locomotion.sensors.contact import FootAirTime
 from locomotion.memory import check_fits
-from locomotion.sim import BatchSim, resolve_skip_static
+from locomotion.sim import make_sim, resolve_skip_static
 from locomotion.state import EnvState
 from locomotion.terms import actions, events
 from locomotion.terms.events import EventManager
@@ -68,7 +68,8 @@ class LocomotionEnv(VecEnv):
 
         self.model, self.info = build_scene(cfg.robot, cfg.sim, add_ground=ground)
         # before any per-env buffer: a num_envs that cannot fit is one line, not a bad_alloc minutes later
-        check_fits(self.model, self.num_envs, persistent=resolve_skip_static(self.model, cfg.sim.skip_static_geoms))
+        if cfg.sim.backend == "mujoco_batch":  # (warp allocates its worlds on its device, and says so itself)
+            check_fits(self.model, self.num_envs, persistent=resolve_skip_static(self.model, cfg.sim.skip_static_geoms))
         if self.terrain is not None:
             self.curriculum = TerrainCurriculum(self.terrain, cfg.curriculum, num_envs=self.num_envs, gen=self.gen)
         self.decimation = cfg.sim.decimation
@@ -85,9 +86,7 @@ class LocomotionEnv(VecEnv):
         self.num_actions = self.action_term.dim
         self.actuator = Actuator(self.action_term, self.info)  # writes the term's targets, steps the physics
         self.actuator.prepare_model(self.model)
-        self.sim = BatchSim(
-            self.model, self.num_envs, num_threads=cfg.sim.num_threads, skip_static=cfg.sim.skip_static_geoms
-        )
+        self.sim = make_sim(self.model, self.num_envs, cfg.sim)
         self.randomization = DomainRandomization(cfg.randomization, self) if is_active(cfg.randomization) else None
         self._latency_steps = (
             self.randomization.latency_steps

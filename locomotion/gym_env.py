@@ -127,7 +127,7 @@ class GymVectorEnv(gym.vector.VectorEnv):
             from locomotion.deploy.video import FollowCamera
 
             height, width = self._render_size
-            model = self.env.sim.batch.get_model(0)
+            model = self.env.sim.get_model(0)
             self._renderer = FollowCamera(model, height=height, width=width, base_qpos_adr=self.env.info.base_qpos_adr)
         return _Frames(self.env, self._renderer)
 

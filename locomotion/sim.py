@@ -1,4 +1,5 @@
-"""The one place MuJoCo is stepped: a thin wrapper over mujoco.batch.Batch.
+"""The one place MuJoCo is stepped: a thin wrapper over mujoco.batch.Batch (sim.backend=mujoco_batch, the
+default), or MuJoCo Warp's worlds on a device (sim.backend=warp: sim_warp.WarpSim, the same interface).
 
 N simulations of one compiled model on a C thread pool (GIL released). State
 arrays (qpos, qvel, ctrl) are live float64 views, shared with torch without
@@ -9,14 +10,14 @@ from __future__ import annotations
 
 import warnings
 from dataclasses import dataclass
-from typing import Dict, Optional
+from typing import Dict, Optional, Protocol
 
 import mujoco
 import mujoco.batch
 import numpy as np
 import torch
 
-from locomotion.errors import Bound
+from locomotion.errors import Bound, ConfigError, check_choice
 from locomotion.memory import check_fits
 
 
@@ -31,6 +32,12 @@ class SimCfg:
     # 1.26x env-steps/s on the rough grid); null: on when the world has > 100 geoms (BatchSim below)
     skip_static_geoms: Optional[bool] = None
     gravity_m_s2: Optional[float] = None  # null: the model's own (9.81 m/s^2 down)
+    # mujoco_batch: MuJoCo's C batch on this machine's cores; warp: MuJoCo Warp (the `warp` extra) on warp_device
+    backend: str = "mujoco_batch"
+    warp_device: str = "cpu"  # warp's device: cpu, cuda:0, ...
+
+
+BACKENDS = ("mujoco_batch", "warp")
 
 
 def validate(s: SimCfg, key: str = "sim") -> None:
@@ -41,6 +48,9 @@ def validate(s: SimCfg, key: str = "sim") -> None:
     Bound(1, 10000, integer=True).check(f"{key}.ls_iterations", s.ls_iterations)
     if s.gravity_m_s2 is not None:
         Bound(0.0, 100.0).check(f"{key}.gravity_m_s2", s.gravity_m_s2)
+    check_choice(f"{key}.backend", s.backend, BACKENDS, what="backend")
+    if s.backend == "warp" and s.skip_static_geoms:
+        raise ConfigError(f"{key}.skip_static_geoms", "a mujoco_batch option (MuJoCo's sleeping); warp has none")
 
 
 def merge_faults(a: Optional[Dict[str, torch.Tensor]], b: Dict[str, torch.Tensor]) -> Dict[str, torch.Tensor]:
@@ -69,7 +79,42 @@ def resolve_skip_static(model: mujoco.MjModel, skip_static: Optional[bool]) -> b
     return int(model.body_geomnum[0]) > AUTO_SKIP_STATIC_GEOMS if skip_static is None else bool(skip_static)
 
 
+class PhysicsSim(Protocol):
+    """What the env, the actuator and the terms use of a batched simulation (BatchSim, sim_warp.WarpSim)."""
+
+    model: mujoco.MjModel
+    num_envs: int
+    dt: float
+    skip_static: bool
+    steps_subsets: bool  # step(nstep, ids) advances ids alone (else every call steps all envs)
+    qpos: torch.Tensor
+    qvel: torch.Tensor
+    ctrl: torch.Tensor
+    xfrc_applied: torch.Tensor
+    sensordata: torch.Tensor
+    xpos: torch.Tensor
+    actuator_force: torch.Tensor
+    qfrc_bias: torch.Tensor
+
+    def step(self, nstep: int, ids: np.ndarray | None = None) -> Dict[str, torch.Tensor]: ...
+    def reset(self, ids: np.ndarray, qpos: torch.Tensor, qvel: torch.Tensor) -> None: ...
+    def expand(self, name: str) -> np.ndarray: ...
+    def set_const(self, ids: np.ndarray) -> None: ...
+    def get_model(self, i: int) -> mujoco.MjModel: ...
+
+
+def make_sim(model: mujoco.MjModel, num_envs: int, cfg: SimCfg) -> PhysicsSim:
+    """The backend cfg.backend names."""
+    if cfg.backend == "warp":
+        from locomotion.sim_warp import WarpSim
+
+        return WarpSim(model, num_envs, device=cfg.warp_device)
+    return BatchSim(model, num_envs, num_threads=cfg.num_threads, skip_static=cfg.skip_static_geoms)
+
+
 class BatchSim:
+    steps_subsets = True
+
     def __init__(
         self, model: mujoco.MjModel, num_envs: int, *, num_threads: int = 0, skip_static: Optional[bool] = None
     ):
@@ -142,3 +187,11 @@ class BatchSim:
     def expand(self, name: str) -> np.ndarray:
         """Per-env values of a model field (for domain randomization)."""
         return self.batch.expand(name)
+
+    def set_const(self, ids: np.ndarray) -> None:
+        """Derived inertia quantities follow envs ids' new masses, CoMs, inertias and armatures."""
+        self.batch.set_const(ids)
+
+    def get_model(self, i: int) -> mujoco.MjModel:
+        """Env i's model (its randomized fields), for rendering."""
+        return self.batch.get_model(i)

@@ -9,9 +9,14 @@ import torch
 
 from locomotion import math as lm
 from locomotion.robot import RobotInfo
-from locomotion.sim import BatchSim
+from locomotion.sim import PhysicsSim
 
 GRAVITY_W = torch.tensor([0.0, 0.0, -1.0])
+
+
+def _f32(t: torch.Tensor) -> torch.Tensor:
+    """A float32 copy: the state never aliases the sim's live arrays (warp's are float32 already)."""
+    return t.to(torch.float32, copy=True)
 
 
 @dataclass
@@ -33,9 +38,9 @@ class EnvState:
     penalized_contact: torch.Tensor  # (N, P) bool
 
     @staticmethod
-    def read(sim: BatchSim, info: RobotInfo, *, prev_joint_vel: torch.Tensor | None, dt_policy: float) -> "EnvState":
+    def read(sim: PhysicsSim, info: RobotInfo, *, prev_joint_vel: torch.Tensor | None, dt_policy: float) -> "EnvState":
         idx = _indices(info)
-        qpos, qvel, sd = sim.qpos.float(), sim.qvel.float(), sim.sensordata.float()
+        qpos, qvel, sd = _f32(sim.qpos), _f32(sim.qvel), _f32(sim.sensordata)
         b, v = info.base_qpos_adr, info.base_qvel_adr
         quat = qpos[:, b + 3 : b + 7]
         lin_w = qvel[:, v : v + 3]
@@ -54,8 +59,8 @@ class EnvState:
             joint_pos=qpos[:, idx["qpos"]],
             joint_vel=joint_vel,
             joint_acc=acc,
-            joint_torque=sim.actuator_force[:, idx["act"]].float(),
-            foot_pos_w=sim.xpos[:, idx["feet"]].float(),
+            joint_torque=_f32(sim.actuator_force[:, idx["act"]]),
+            foot_pos_w=_f32(sim.xpos[:, idx["feet"]]),
             foot_force_w=-foot[..., 1:4],
             foot_contact=foot[..., 0] > 0,
             termination_contact=sd[:, idx["term"]] > 0,

@@ -246,7 +246,7 @@ class DomainRandomization:
                 cols = slice(0, 3) if entry == "gyro" else slice(3, 6)
                 self.imu_bias[ids, cols] = torch.stack([_uniform(rng, n, g) for _ in range(3)], 1)
         if "body_mass" in f or "body_ipos" in f or "body_inertia" in f:
-            self.env.sim.batch.set_const(idx)  # derived inertia quantities follow the new mass/CoM
+            self.env.sim.set_const(idx)  # derived inertia quantities follow the new mass/CoM
         if c.action_latency_steps is not None:
             lo, hi = int(c.action_latency_steps[0]), int(c.action_latency_steps[1])
             self.latency_steps[ids] = torch.randint(lo, hi + 1, (n,), generator=g)

@@ -217,7 +217,7 @@ class VideoRecorder(Video):
     def __init__(self, env, path: str | Path, *, width: int = 480, height: int = 320, fps: int | None = None):
         self.env = env
         fps = fps or int(round(1.0 / env.step_dt))
-        super().__init__(env.sim.batch.get_model(0), None, path, fps=fps, width=width, height=height)
+        super().__init__(env.sim.get_model(0), None, path, fps=fps, width=width, height=height)
 
     def log_step(self):
         decorate = lambda scene: markers.add_to_scene(scene, markers.task_boxes(self.env, 0))  # noqa: E731
