@@ -39,7 +39,8 @@ def ensure_venv():
     steps = [
         ("create the virtual environment .venv/", [sys.executable, "-m", "venv", VENV]) if not PY.exists() else None,
         (f"install {TORCH} (the CPU build, ~200 MB)", pip + [TORCH]),
-        ("install the project and its pinned dependencies (constraints.txt)", pip + ["-c", CONSTRAINTS, "-e", f"{ROOT}[dev]"]),
+        # [warp]: MuJoCo Warp, so that tests/test_warp_backend.py runs in CI instead of skipping (~150 MB download)
+        ("install the project and its pinned dependencies (constraints.txt)", pip + ["-c", CONSTRAINTS, "-e", f"{ROOT}[dev,warp]"]),
     ]
     steps = [s for s in steps if s is not None]
     why = "first run" if not STAMP.exists() else "pyproject.toml or constraints.txt changed"
