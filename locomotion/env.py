@@ -140,7 +140,7 @@ class LocomotionEnv(VecEnv):
         qpos[:, b : b + 2] = pos_xy_w.double()
         qpos[:, b + 2] = (ground + self.info.init_base_height_m).double()
         qpos[:, b + 3 : b + 7] = lm.quat_from_yaw(yaw_rad).double()
-        qpos[:, self.info.qpos_adr] = torch.as_tensor(self.info.default_joint_pos).double()
+        qpos[:, self.info.qpos_adr] = torch.as_tensor(self.info.default_joint_pos).to(qpos.dtype)
         self.sim.reset(ids.numpy(), qpos, qvel)
         self.state = EnvState.read(self.sim, self.info, prev_joint_vel=None, dt_policy=self.step_dt)
         self.obs_manager.update(self)

@@ -5,3 +5,4 @@
 # experiments name sim=200hz.
 timestep_s: 0.01
 decimation: 2
+backend: mujoco_batch   # or warp: MuJoCo Warp on sim.warp_device (pip install -e .[warp]; docs/architecture.md)

@@ -2,3 +2,4 @@
 # measured before docs/benchmarks.md section 26 ran at (`train sim=200hz` reproduces those).
 timestep_s: 0.005
 decimation: 4
+backend: mujoco_batch   # or warp: MuJoCo Warp on sim.warp_device (pip install -e .[warp]; docs/architecture.md)
