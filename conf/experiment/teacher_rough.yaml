@@ -1,6 +1,7 @@
 # @package _global_
 # The perceptive teacher: PPO on the rough curriculum grid (fractal, stairs up and down, blocks,
-# slopes) with star heights, privileged critic inputs, domain randomization and mirror augmentation, 90 minutes.
+# slopes) with star heights, privileged critic inputs, domain randomization and mirror augmentation, 2,029 iterations
+# (90 minutes on the 2-core AMD EPYC).
 #   train +experiment=teacher_rough
 #   train +experiment=teacher_rough algo.symmetry.enabled=false algo.ppo.num_learning_epochs=5 max_time_min=60
 #     # the 60-minute recipe of docs/benchmarks.md sections 24-30
@@ -33,12 +34,13 @@ task:
     feet_stumble: {weight: -1.0, params: {ratio: 5.0}}
   terminations:
     out_of_terrain: {time_out: true}   # walking off the grid's edge is not a fall: not penalized, bootstrapped
-max_iterations: 100000
 # seed 0 of the 60-minute recipe stalled on the stairs and, run to 2,250 iterations (108 min), still fell on
 # 6.6 % of blocks; with mirror augmentation it met the teacher table in 90 minutes (2,029 iterations on 2 cores;
-# over seeds 0-2 each run meets it at its last checkpoint, blocks 3.1 +- 1.9 % falls: docs/benchmarks.md
-# sections 31-33)
-max_time_min: 90.0
+# over seeds 0-2, time-budgeted to 2,029, 1,927 and 1,645 iterations, each run meets it at its last checkpoint,
+# blocks 3.1 +- 1.9 % falls: docs/benchmarks.md sections 31-33). Budgeted by iterations since 2026-12-25: 2,029,
+# the shipped teacher_rough_mirror's count, so a slower CPU trains as long, not less
+max_iterations: 2029
+max_time_min: null
 save_interval: 100
 algo:
   # rsl-rl's mirror augmentation doubles each mini-batch; 3 epochs instead of ppo.yaml's 5 keep the update's cost

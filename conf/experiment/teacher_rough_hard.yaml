@@ -29,6 +29,7 @@ terrain:
     # the first rows were 1 m deep slots that take a foot and that the star scan rarely sees, and the gaps columns'
     # level never passed 0.6 (section 34's run, which had the default)
     gaps: {gap_min_m: 0.0}
+max_iterations: 100000   # by the clock: 110 minutes, issue #30's limit (its runs in sections 34-41)
 max_time_min: 110.0
 hydra:
   run:
