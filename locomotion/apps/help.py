@@ -22,6 +22,15 @@ def wants_help(argv: list[str]) -> bool:
 
 
 def field_comments(cls: type) -> dict[str, str]:
+    """field -> its comment in the source of the class, or of the dataclass it inherits the field from."""
+    comments: dict[str, str] = {}
+    for base in reversed(cls.__mro__):
+        if dataclasses.is_dataclass(base):
+            comments.update(_own_field_comments(base))
+    return comments
+
+
+def _own_field_comments(cls: type) -> dict[str, str]:
     """field -> its comment in the class source: the one on its own lines, else the block just above it."""
     comments: dict[str, str] = {}
     above: list[str] = []

@@ -125,6 +125,13 @@ APPS: dict[str, App] = {
             "(re-)export a checkpoint as ONNX + TorchScript with its metadata (into <run dir>/exported/)",
             schema="locomotion.apps.export_policy:ExportCfg",
         ),
+        App(
+            "runtime",
+            "locomotion.runtime.app:main",
+            "an exported policy on a robot (MuJoCo here, or a robot process over UDP) behind the safety layer",
+            schema="locomotion.runtime.app:RuntimeCfg",
+            choices={"robot": "locomotion.runtime.app:ROBOTS"},
+        ),
     )
 }
 
@@ -207,3 +214,7 @@ def play():
 
 def export_policy():
     return _main("export-policy")
+
+
+def runtime():
+    return _main("runtime")
