@@ -68,7 +68,11 @@ def open_robot(cfg: RuntimeCfg, meta: dict, policy_file: Path):
     if cfg.robot_timestep_s is not None:
         settings.append(f"timestep_s={cfg.robot_timestep_s:g}")
     proc, address = spawn_robot_process(settings)
-    return UdpRobot(address, process=proc)
+    try:
+        return UdpRobot(address, process=proc)
+    except BaseException:
+        proc.kill()
+        raise
 
 
 def ms(x) -> str:
@@ -128,13 +132,17 @@ def main(argv: list[str] | None = None) -> None:
     from locomotion.runtime.settings import parse
 
     try:
-        run(parse(RuntimeCfg, list(sys.argv[1:] if argv is None else argv)))
+        out = run(parse(RuntimeCfg, list(sys.argv[1:] if argv is None else argv)))
     except ConfigError as e:
         print(f"error: {e}", file=sys.stderr)
         sys.exit(2)
     except KeyboardInterrupt:
         print("stopped (Ctrl-C): the last command sent was damping", file=sys.stderr)
         sys.exit(130)
+    from locomotion.runtime.loop import END
+
+    if not out["loop"]["reason"].startswith(END):
+        sys.exit(1)  # an e-stop ended it: its reason was printed
 
 
 if __name__ == "__main__":

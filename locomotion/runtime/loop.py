@@ -25,6 +25,7 @@ RUNTIME_TERMS = (
     "last_action joint_pos_rel_history joint_vel_history action_history base_ang_vel_history projected_gravity_history"
 ).split()
 GRAVITY_W = np.array([[0.0, 0.0, -1.0]])
+END = "the run's end"  # the reason of a run that ended by its duration, not an e-stop
 
 
 def control_period_s(meta: dict) -> float:
@@ -65,6 +66,7 @@ class LoopReport:
     late_ticks: int = 0  # ticks that started a period or more after their deadline (the missed ones skipped)
     reused_states: int = 0  # ticks that found no new state since the last (a dropped or late packet)
     max_state_age_s: float = 0.0
+    damping_at_s: float | None = None  # since the loop's start, when it went to damping (None: at its end)
     clamped: dict = field(default_factory=dict)
     period_error_s: list = field(default_factory=list)  # each tick's start minus its deadline
     compute_s: list = field(default_factory=list)  # read to write, per tick
@@ -181,8 +183,10 @@ class ControlLoop:
                     r.late_ticks += 1
                     k += behind
                 self.tick()
+                if self.safety.mode == DAMPING and r.damping_at_s is None:
+                    r.damping_at_s = now - t0
                 k += 1
-            self.safety.estop(f"the run's end (duration_s={duration_s:g})")
+            self.safety.estop(f"{END} (duration_s={duration_s:g})")
         finally:
             self.safety.estop("stopped by an error")  # an exception or Ctrl-C: its own traceback follows
             try:
