@@ -128,16 +128,44 @@ def test_each_e_stop_rule_latches_damping(change, reason):
     assert s.mode == DAMPING and s.reason.startswith(reason)
 
 
+def test_the_state_message_gives_the_observation_sim2sim_builds(go1):
+    """The runtime's observation, from a LowState, equals deploy/observations.py's from the same MjData."""
+    from locomotion.deploy.observations import Robots, quat_rotate_inverse
+
+    robot = MujocoRobot(go1.meta)
+    body = robot.body
+    with pytest.raises(MessageError, match="command for 11 joints, the robot has 12"):
+        robot.write_command(LowCommand(np.ones(11), np.ones(11), np.ones(11), np.ones(11)))  # a joint short
+    assert robot.read_state().flags & ROBOT_DAMPING  # damped, not crashed
+    assert np.allclose(robot.read_state().accel_m_s2, 0.0, atol=1e-9)  # placed above the ground: falling freely
+    hold = robot.body.index.homing_rad
+    robot.write_command(LowCommand(hold, np.full(12, 35.0), np.full(12, 0.5), np.zeros(12)))
+    body.step(150)  # landed and settled in the homing pose
+    s = robot.read_state()
+    up_b = quat_rotate_inverse(s.imu_quat_wxyz[None], np.array([[0.0, 0.0, 9.81]]))[0]
+    np.testing.assert_allclose(s.accel_m_s2, up_b, atol=0.02)  # standing still: the specific force, g up
+    assert s.foot_contact.tolist() == [1.0, 1.0, 1.0, 1.0]
+    rng = np.random.default_rng(1)
+    body.data.qvel[:] = rng.normal(size=body.model.nv)  # tumbling: every frame matters
+    body.data.qpos[3:7] = [np.cos(0.3), np.sin(0.3) * 0.6, np.sin(0.3) * 0.8, 0.0]
+    body.step(3)
+    loop = ControlLoop(go1, robot, SafetyCfg())
+    s = robot.read_state()
+    mine = loop._policy_state(s, s.joint_pos_rad[loop.order], s.joint_vel_rad_s[loop.order])
+    truth = Robots(body.model, body.index, [body.data]).read()
+    for k in ("base_quat_w", "base_lin_vel_b", "base_ang_vel_b", "projected_gravity_b", "joint_pos", "joint_vel"):
+        np.testing.assert_allclose(mine[k], truth[k], atol=1e-9, err_msg=k)
+
+
 def test_in_process_the_policy_walks_after_the_soft_start_and_ends_damping(go1):
     robot = MujocoRobot(go1.meta)
-    safety = SafetyCfg(soft_start_s=0.4, max_state_age_s=5.0)  # in lockstep no state is stale; a busy machine is slow
-    r = ControlLoop(go1, robot, safety, command=(0.5, 0.0, 0.0)).run(2.4)
+    r = ControlLoop(go1, robot, SafetyCfg(soft_start_s=0.4), command=(0.5, 0.0, 0.0)).run(2.4, paced=False)
     assert r.mode == DAMPING and r.reason.startswith("the run's end")
     cmds = list(robot.commands)
     assert cmds[-1].is_damping() and not any(c.is_damping() for c in cmds[:-1])
     np.testing.assert_allclose(cmds[0].q_target_rad, np.asarray(go1.meta["robot"]["homing_pose_rad"]), atol=0.05)
     base = robot.body.data.qpos[robot.body.index.base_qpos_adr : robot.body.index.base_qpos_adr + 3]
-    assert r.policy_ticks >= 80 and base[0] > 0.5 and base[2] > 0.2  # ~2 s at 0.5 m/s, standing
+    assert r.ticks == 120 and r.policy_ticks == 100 and base[0] > 0.7 and base[2] > 0.2  # 2 s at 0.5 m/s, standing
 
 
 # generous timeouts where a rule is not under test: a busy machine can hold a process back for 100 ms

@@ -58,7 +58,7 @@ def open_robot(cfg: RuntimeCfg, meta: dict, policy_file: Path):
     if cfg.robot == "mujoco":
         from locomotion.runtime.robot import MujocoRobot
 
-        return MujocoRobot(meta)
+        return MujocoRobot(meta, damping_kd_nm_s_rad=cfg.damping_kd_nm_s_rad)
     from locomotion.runtime.udp import UdpRobot, spawn_robot_process
 
     if cfg.address is not None:

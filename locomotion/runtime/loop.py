@@ -132,7 +132,8 @@ class ControlLoop:
         c.seq = self._seq
         return c
 
-    def tick(self) -> None:
+    def tick(self, loop_t_s: float) -> None:
+        """One control period; loop_t_s: its deadline since the loop's start (what the soft start ramps on)."""
         t0 = time.perf_counter()
         s = None
         try:
@@ -146,7 +147,7 @@ class ControlLoop:
             self._account(s, now)
             self.safety.check(s, q, now)
             if self.safety.mode == SOFT_START:
-                target = self.safety.soft_start_target(now)
+                target = self.safety.soft_start_target(loop_t_s)
             if self.safety.mode == POLICY:
                 target = self._policy_target(s, q, qd)
                 self.report.policy_ticks += 1
@@ -164,27 +165,29 @@ class ControlLoop:
         if np.isfinite(age):
             r.max_state_age_s = max(r.max_state_age_s, age)
 
-    def run(self, duration_s: float) -> LoopReport:
-        """Ticks for duration_s (damping from an e-stop on), then one last damping command; the robot closed."""
+    def run(self, duration_s: float, *, paced: bool = True) -> LoopReport:
+        """Ticks for duration_s (damping from an e-stop on), then one last damping command; the robot closed.
+        paced=False: duration_s / period ticks back to back (a lockstep simulated robot: simulated time)."""
         r, period = self.report, self.period_s
         try:
             t0, k = time.perf_counter(), 0
             while True:
                 deadline = t0 + k * period
                 now = time.perf_counter()
-                if now < deadline:
+                if paced and now < deadline:
                     time.sleep(deadline - now)
                     now = time.perf_counter()
-                if now - t0 >= duration_s:
+                if (now - t0 >= duration_s) if paced else k * period >= duration_s - 1e-9:
                     break
-                r.period_error_s.append(now - deadline)
-                behind = int((now - deadline) // period)
-                if behind > 0:
-                    r.late_ticks += 1
-                    k += behind
-                self.tick()
+                if paced:
+                    r.period_error_s.append(now - deadline)
+                    behind = int((now - deadline) // period)
+                    if behind > 0:
+                        r.late_ticks += 1
+                        k += behind
+                self.tick(k * period)
                 if self.safety.mode == DAMPING and r.damping_at_s is None:
-                    r.damping_at_s = now - t0
+                    r.damping_at_s = now - t0 if paced else k * period
                 k += 1
             self.safety.estop(f"{END} (duration_s={duration_s:g})")
         finally:

@@ -16,7 +16,8 @@ import numpy as np
 
 from locomotion.deploy.runner import quat_from_yaw
 from locomotion.deploy.scene import PhysicsOptions, build_world, resolve_physics
-from locomotion.runtime.messages import ROBOT_DAMPING, LowCommand, LowState, RobotInfo
+from locomotion.runtime.messages import ROBOT_DAMPING, LowCommand, LowState, MessageError, RobotInfo
+from locomotion.runtime.messages import pack_command, unpack_command
 
 
 class Robot(abc.ABC):
@@ -114,8 +115,9 @@ class MujocoRobot(Robot):
     """In this process, in lockstep: each command is applied for one control period of physics (the export's
     timestep x decimation), then the next read_state sees its result, stamped when read."""
 
-    def __init__(self, meta: dict, **body_options):
+    def __init__(self, meta: dict, *, damping_kd_nm_s_rad: float = 2.0, **body_options):
         self.body = MujocoBody(meta, **body_options)
+        self.damping_kd_nm_s_rad = damping_kd_nm_s_rad  # what a bad command gets instead
         self.info = self.body.info
         self.seq = 0
         self.commands: deque[LowCommand] = deque(maxlen=5000)  # the newest commands received, for tests
@@ -125,6 +127,13 @@ class MujocoRobot(Robot):
         return self.body.state(self.seq, time.monotonic())
 
     def write_command(self, command: LowCommand) -> None:
+        """command checked as the wire format checks it: a bad one damps the joints, then raises MessageError."""
+        n = len(self.info.joint_names)
+        try:
+            command = unpack_command(pack_command(command), n)
+        except MessageError:
+            self.body.apply(LowCommand.damping(n, self.damping_kd_nm_s_rad))
+            raise
         self.commands.append(command)
         self.body.apply(command)
         self.body.step(self.body.decimation)

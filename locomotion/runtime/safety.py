@@ -75,7 +75,7 @@ class Safety:
         self.mode, self.reason = SOFT_START, ""
         self.clamped = {"joint_limit": 0, "torque": 0}  # policy ticks a clamp changed a target
         self._ramp_from: np.ndarray | None = None
-        self._ramp_t0 = 0.0
+        self._ramp_t0: float | None = None
         self._robot_followed = False  # the robot has applied a command of ours (its damping flag cleared)
 
     def estop(self, reason: str) -> None:
@@ -100,12 +100,15 @@ class Safety:
             return self.estop("the robot went to damping on its own (it had no valid command in its timeout)")
         self._robot_followed |= not s.flags & ROBOT_DAMPING and self.mode != DAMPING
         if self.mode == SOFT_START and self._ramp_from is None:
-            self._ramp_from, self._ramp_t0 = q.copy(), now_s
+            self._ramp_from = q.copy()
 
-    def soft_start_target(self, now_s: float) -> np.ndarray:
-        """The ramp's target now (smoothstep from the pose first measured to homing); mode -> policy at its end."""
+    def soft_start_target(self, t_s: float) -> np.ndarray:
+        """The ramp's target at the loop's time t_s (smoothstep from the pose first measured to homing, from the
+        first call on); mode -> policy at its end."""
         assert self._ramp_from is not None
-        t = (now_s - self._ramp_t0) / self.cfg.soft_start_s if self.cfg.soft_start_s > 0 else 1.0
+        if self._ramp_t0 is None:
+            self._ramp_t0 = t_s
+        t = (t_s - self._ramp_t0) / self.cfg.soft_start_s if self.cfg.soft_start_s > 0 else 1.0
         if t >= 1.0:
             self.mode = POLICY
         u = float(np.clip(t, 0.0, 1.0))
