@@ -158,3 +158,28 @@ def test_sim2sim_and_play_walk_go1_from_the_install_with_only_the_deploy_extra(i
     assert rows["forward_1.0"]["lin_vel_error_m_s"] < 0.3 and rows["turn_left_1.0"]["yaw_rate_error_rad_s"] < 0.3
     x, standing = p.stdout.split("PLAY_X ")[1].split()[:2]
     assert float(x) > 0.5 and standing == "True", p.stdout  # W steps vx to 0.5 m/s: about 1 m in 4 s
+
+
+def test_the_runtime_runs_from_the_install_with_only_the_deploy_extra(installed, tmp_path):
+    """`runtime` (locomotion/runtime/) from the wheel: go1_flat on MuJoCo in-process for a second, ending in
+    damping at the run's end, and `runtime --help`; the other base dependencies unimportable throughout."""
+    out = tmp_path / "runtime.json"
+    code = (
+        "import json\n"
+        "from locomotion.runtime.app import RuntimeCfg, run\n"
+        f"r = run(RuntimeCfg(pretrained='go1_flat', duration_s=1.0, soft_start_s=0.3, max_state_age_s=5.0,"
+        f" output_json={str(out)!r}))\n"
+        "print('REASON', r['loop']['reason'])\n"
+        "from locomotion.apps.registry import runtime as cli\n"
+        "sys.argv = ['runtime', '--help']\n"
+        "try:\n"
+        "    cli()\n"
+        "except SystemExit as e:\n"
+        "    assert not e.code, e.code\n"
+        "print('LEAKED', sorted(m for m in sys.modules if m.split('.')[0] in BLOCKED))\n"
+    )
+    p = _run_installed(installed, code, tmp_path)
+    assert p.returncode == 0, p.stderr[-3000:]
+    assert "LEAKED []" in p.stdout and "REASON the run's end" in p.stdout, p.stdout
+    assert "usage: runtime [key=value ...]" in p.stdout and "soft_start_s" in p.stdout, p.stdout
+    assert json.loads(out.read_text())["loop"]["policy_ticks"] > 0

@@ -39,6 +39,7 @@ TINY = {
     "replay": "duration_s=0.2 num_envs=1 num_threads=1 video_width=64 video_height=48",
     "sim2sim": "envs_per_command=1 settle_s=0.2",
     "play": "keys=W key_interval_s=0.1 duration_s=0.2",
+    "runtime": "duration_s=1 soft_start_s=0.3 max_state_age_s=5",  # a loaded machine's stalls are no e-stop here
     "terrain": "terrain.num_rows=1 terrain.num_cols=1",
 }
 # a preset whose own settings do not fit the tiny budget: what it needs beside it

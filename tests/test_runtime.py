@@ -159,7 +159,8 @@ def test_the_state_message_gives_the_observation_sim2sim_builds(go1):
 
 def test_in_process_the_policy_walks_after_the_soft_start_and_ends_damping(go1):
     robot = MujocoRobot(go1.meta)
-    r = ControlLoop(go1, robot, SafetyCfg(soft_start_s=0.4), command=(0.5, 0.0, 0.0)).run(2.4, paced=False)
+    safety = SafetyCfg(soft_start_s=0.4, max_state_age_s=5.0)  # stamps are wall-clock: a loaded machine stalls
+    r = ControlLoop(go1, robot, safety, command=(0.5, 0.0, 0.0)).run(2.4, paced=False)
     assert r.mode == DAMPING and r.reason.startswith("the run's end")
     cmds = list(robot.commands)
     assert cmds[-1].is_damping() and not any(c.is_damping() for c in cmds[:-1])
@@ -296,6 +297,25 @@ def test_a_policy_joint_the_robot_lacks_is_refused_before_any_command(tmp_path):
     p, robot = _robot_then_runtime(renamed, ["pretrained=go1_flat"])
     _one_error_line(p, "robot: the robot has no joint FR_calf_joint that the policy drives", "FR_knee_joint")
     assert robot["commands"] == 0
+
+
+def test_an_export_on_another_model_file_is_refused_before_a_robot_is_opened(tmp_path):
+    """deploy's check of the robot's hashes (robot.mjcf_sha256): the file and both hashes in one line."""
+    import json
+
+    import onnx
+
+    from locomotion.deploy.robot_files import sha256
+
+    meta = json.loads((ROOT / "pretrained/go1_flat/exported/policy.json").read_text())
+    changed = tmp_path / "go1.xml"
+    changed.write_text((ROOT / "robots/go1/go1.xml").read_text().replace('name="trunk"', 'name="trunk" ', 1))
+    model = onnx.load(str(ROOT / "pretrained/go1_flat/exported/policy.onnx"))
+    del model.metadata_props[:]  # the metadata from the policy.json beside it
+    onnx.save(model, str(tmp_path / "policy.onnx"))
+    (tmp_path / "policy.json").write_text(json.dumps({**meta, "robot": {**meta["robot"], "mjcf": str(changed)}}))
+    p = _runtime(f"policy={tmp_path / 'policy.onnx'}", "robot=udp", "duration_s=1")  # no robot process started
+    _one_error_line(p, str(changed), sha256(changed), meta["robot"]["mjcf_sha256"])
 
 
 BLOCKER = """import sys

@@ -103,12 +103,14 @@ def run(cfg: RuntimeCfg) -> dict:
     validate(cfg)
     from locomotion.deploy.observations import ObservationBuilder, RayHeights
     from locomotion.deploy.policy import OnnxPolicy
+    from locomotion.deploy.scene import robot_mjcf
     from locomotion.deploy.sim2sim import policy_path
     from locomotion.runtime.loop import ControlLoop, check_policy
 
     path = policy_path(cfg)  # pyright: ignore[reportArgumentType]  (it reads .policy and .pretrained)
     policy = OnnxPolicy(path)
     check_policy(policy.meta, ObservationBuilder(policy.meta, 1, RayHeights(None)))
+    robot_mjcf(policy.meta, None)  # the model file its limits come from is the one it was trained on (its hashes)
     robot = open_robot(cfg, policy.meta, path)
     try:
         loop = ControlLoop(policy, robot, safety_of(cfg), command=cfg.command)
