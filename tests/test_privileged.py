@@ -8,6 +8,7 @@ from locomotion.eval import scenarios
 from locomotion.terms.observations import ObsTermCfg
 from locomotion.env import LocomotionEnv
 from locomotion.envcfg import load_env_cfg, make_env_cfg
+from locomotion.terms import exteroception
 from locomotion.terms import observations as obs_terms
 
 PRIVILEGED = ("foot_contact", "foot_contact_forces", "foot_normals", "leg_contact", "foot_air_time")
@@ -34,8 +35,8 @@ def test_standing_robot_feet_carry_its_weight_on_flat_ground():
     assert obs_terms.foot_contact(env).eq(1).all()
     f = obs_terms.foot_contact_forces(env).reshape(2, 4, 3)
     assert f[..., 2].sum(1) == pytest.approx([env.info.total_mass_kg * 9.81] * 2, rel=0.05)
-    assert torch.allclose(obs_terms.foot_normals(env), torch.tensor([0.0, 0.0, 1.0]).repeat(2, 4))
-    assert obs_terms.leg_contact(env).eq(0).all()
+    assert torch.allclose(exteroception.foot_normals(env), torch.tensor([0.0, 0.0, 1.0]).repeat(2, 4))
+    assert exteroception.leg_contact(env).eq(0).all()
     assert obs_terms.foot_air_time(env).eq(0).all()
 
 
@@ -52,7 +53,7 @@ def test_robot_in_the_air_has_no_contacts_and_its_air_time_counts_up():
 def test_robot_sunk_into_the_ground_reports_thigh_and_shank_contacts():
     env = env_with()
     lift(env, 0.03)  # the trunk at 3 cm: every thigh and shank capsule reaches into the floor
-    c = obs_terms.leg_contact(env)
+    c = exteroception.leg_contact(env)
     assert c.shape == (2, 8) and c.eq(1).all()
 
 
@@ -62,7 +63,7 @@ def test_foot_normals_follow_the_slope_under_each_foot():
     env = scenarios._make_env(cfg, 1, t, duration_s=1.0, seed=0, threads=1)
     centre = torch.as_tensor(env.terrain.origins_w[0, 0, :2], dtype=torch.float32)
     env.place(torch.arange(1), centre[None] + torch.tensor([[2.5, 0.0]]), torch.zeros(1))  # the +x flank
-    n = obs_terms.foot_normals(env).reshape(4, 3)
+    n = exteroception.foot_normals(env).reshape(4, 3)
     expected = torch.tensor([0.4, 0.0, 1.0]) / math.sqrt(1.16)  # the ground falls away towards +x
     assert torch.allclose(n, expected.expand(4, 3), atol=1e-3)
 

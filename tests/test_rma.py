@@ -137,7 +137,7 @@ def test_the_dynamics_scenario_holds_one_parameter_per_row_and_refuses_bad_rows(
     from locomotion.eval.dynamics import row_randomization
     from locomotion.eval.envs import eval_env
     from locomotion.learn.io.policy import run_config
-    from locomotion.terms.observations import randomized_params
+    from locomotion.terms.exteroception import randomized_params
 
     env = eval_env(
         run_config(phase1), num_envs=3, duration_s=1.0, seed=0, threads=1,
@@ -166,7 +166,7 @@ def test_model_params_read_the_latency_and_joint_friction_each_world_was_given(p
     from locomotion.eval.dynamics import row_randomization
     from locomotion.eval.envs import eval_env
     from locomotion.learn.io.policy import run_config
-    from locomotion.terms.observations import model_params
+    from locomotion.terms.exteroception import model_params
 
     cfg = run_config(phase1)
     nominal = model_params(eval_env(cfg, num_envs=2, duration_s=1.0, seed=0, threads=1))

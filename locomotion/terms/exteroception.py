@@ -144,3 +144,18 @@ def ground_friction(env) -> torch.Tensor:
     """The ground's friction coefficient under the robot (privileged; seed 004 Table 4.3: one value for the whole
     robot), (N, 1): the one domain randomization drew, the model's when it is off."""
     return randomized_params(env)[:, :1]
+
+
+# the observation terms of this module, by name in observations.TERMS
+TERMS = (
+    randomized_params,
+    payload_params,
+    model_params,
+    payload_estimate,
+    height_scan_feet,
+    height_scan_feet_noisy,
+    height_scan_base,
+    foot_normals,
+    leg_contact,
+    ground_friction,
+)

@@ -15,18 +15,7 @@ import torch
 from locomotion import math as lm
 from locomotion.errors import Bound, ConfigError, check_positive
 from locomotion.terms import registry
-from locomotion.terms.exteroception import (
-    foot_normals,
-    ground_friction,
-    height_scan_base,
-    height_scan_feet,
-    height_scan_feet_noisy,
-    leg_contact,
-    payload_estimate,
-    model_params,
-    payload_params,
-    randomized_params,
-)
+from locomotion.terms import exteroception
 
 HISTORY = Bound(0, 50, integer=True)  # RMA's adaptation module reads 0.5-1 s of history (learn/rma.py)
 
@@ -265,17 +254,8 @@ def foot_air_time(env) -> torch.Tensor:
 TERMS = {
     f.__name__: f
     for f in (
-        randomized_params,
-        payload_params,
-        model_params,
-        payload_estimate,
-        height_scan_feet,
-        height_scan_feet_noisy,
-        height_scan_base,
+        *exteroception.TERMS,
         foot_pos_leg,
-        foot_normals,
-        leg_contact,
-        ground_friction,
         base_lin_vel,
         base_ang_vel,
         projected_gravity,

@@ -31,6 +31,7 @@ from tensordict import TensorDict
 
 from locomotion.errors import NON_NEGATIVE, ConfigError, bounded
 from locomotion.robot import build_scene
+from locomotion.terms import exteroception as ext
 from locomotion.terms import observations as obs
 from locomotion.terms.observation_manager import History
 from locomotion.terms import registry
@@ -258,15 +259,15 @@ MIRROR_RULES = {
     obs.foot_contact: _bodies("foot_perm"),
     obs.foot_air_time: _bodies("foot_perm"),
     obs.foot_contact_forces: _feet_world_vec,
-    obs.foot_normals: _feet_world_vec,
-    obs.leg_contact: _bodies("penalized_perm"),
-    obs.height_scan_feet: _star_scan,
-    obs.height_scan_feet_noisy: _star_scan,
-    obs.height_scan_base: _grid_scan,
-    obs.randomized_params: _randomized_params,
-    obs.payload_params: _fixed(1, 1, 1, 1, 1, -1, 1),  # mass, diagonal inertia (unchanged), position (y flips)
-    obs.model_params: _fixed(1, 1, 1),  # latency, mean joint friction loss and damping: scalars
-    obs.payload_estimate: _fixed(1, 1, 1, 1),  # mass and diagonal inertia
+    ext.foot_normals: _feet_world_vec,
+    ext.leg_contact: _bodies("penalized_perm"),
+    ext.height_scan_feet: _star_scan,
+    ext.height_scan_feet_noisy: _star_scan,
+    ext.height_scan_base: _grid_scan,
+    ext.randomized_params: _randomized_params,
+    ext.payload_params: _fixed(1, 1, 1, 1, 1, -1, 1),  # mass, diagonal inertia (unchanged), position (y flips)
+    ext.model_params: _fixed(1, 1, 1),  # latency, mean joint friction loss and damping: scalars
+    ext.payload_estimate: _fixed(1, 1, 1, 1),  # mass and diagonal inertia
 }
 
 
