@@ -3,7 +3,8 @@ belief student of learn/distill/student.py).
 
 The env is the teacher's (robot, terrain, task, randomization from its checkpoint) with the observation
 groups of conf/distill.yaml; the `teacher` group is checked against the teacher's own inputs before
-anything is built. The run dir holds config.yaml, metrics.csv (behaviour and reconstruction losses),
+anything is built. A teacher that reads more groups than `policy` (an RMA phase-1 env encoder's, or seed
+004's algo.actor_encoders: privileged state and heights) gets them from its own run, noise-free. The run dir holds config.yaml, metrics.csv (behaviour and reconstruction losses),
 checkpoints and exported/student.{pt,onnx}.
 """
 
@@ -101,8 +102,6 @@ def validate_distill(cfg) -> None:
     teacher = checkpoints.stored_config(cfg.teacher, "teacher")
     if not teacher or "task" not in teacher:
         raise ConfigError("teacher", f"{cfg.teacher} carries no training config (not a `train` checkpoint?)")
-    if (teacher.get("algo") or {}).get("actor_encoders"):  # seed 004's teacher (learn/ppo/encoders.py)
-        raise ConfigError("teacher", f"{cfg.teacher} reads algo.actor_encoders' groups: no student is built for it")
     observations.validate(cfg.observations, "observations", required=STUDENT_GROUPS)
     if cfg.heights_term is not None and cfg.heights_term not in cfg.observations.reconstruction.terms:
         raise ConfigError("heights_term", f"{cfg.heights_term!r} is not a term of observations.reconstruction")
@@ -112,12 +111,12 @@ def validate_distill(cfg) -> None:
         teacher["task"]["observations"]["policy"],
         whose="the teacher's policy",
     )
-    encoder = (teacher.get("algo") or {}).get("env_encoder")
-    if encoder and encoder["group"] in cfg.observations:
-        raise ConfigError(
-            f"observations.{encoder['group']}",
-            "comes from the teacher's run (its env encoder reads it): remove it from the distill config",
-        )
+    for group in teacher_own_groups(teacher.get("algo") or {}):
+        if group in cfg.observations:
+            raise ConfigError(
+                f"observations.{group}",
+                "comes from the teacher's run (its encoder reads it): remove it from the distill config",
+            )
     a = cfg.algo
     if (a.num_steps_per_env * a.num_learning_epochs) % a.gradient_length:
         raise ConfigError(
@@ -134,6 +133,14 @@ def validate_distill(cfg) -> None:
         checkpoints.read_checkpoint(cfg.resume, "resume")
 
 
+def teacher_own_groups(algo) -> list[str]:
+    """The groups a teacher reads through its encoders (algo: a train config's, typed or a stored dict)."""
+    get = (lambda c, k: c.get(k)) if isinstance(algo, dict) else getattr
+    encoder = get(algo, "env_encoder")
+    rma = [encoder["group"] if isinstance(encoder, dict) else encoder.group] if encoder else []
+    return rma + list(get(algo, "actor_encoders") or {})
+
+
 def student_env_cfg(dcfg: DistillCfg, teacher_cfg: TrainCfg) -> TrainCfg:
     """The teacher's env config with the student's observation groups, envs and seed."""
     import copy
@@ -141,17 +148,16 @@ def student_env_cfg(dcfg: DistillCfg, teacher_cfg: TrainCfg) -> TrainCfg:
     cfg = copy.deepcopy(teacher_cfg)
     cfg.num_envs, cfg.seed, cfg.sim.num_threads = dcfg.num_envs, dcfg.seed, dcfg.num_threads
     cfg.task.observations = copy.deepcopy(dcfg.observations)  # replaces the teacher's groups (same schema)
-    encoder = teacher_cfg.algo.env_encoder
-    if encoder is not None:  # an RMA phase-1 teacher also reads mu through its encoder
-        cfg.task.observations[encoder.group] = copy.deepcopy(teacher_cfg.task.observations[encoder.group])
+    for group in teacher_own_groups(teacher_cfg.algo):  # RMA's mu, seed 004's privileged state and heights
+        cfg.task.observations[group] = copy.deepcopy(teacher_cfg.task.observations[group])
+        cfg.task.observations[group].enable_noise = False  # labels on clean inputs, as the `teacher` group's
     return cfg
 
 
 def rsl_rl_distill_cfg(dcfg: DistillCfg, teacher_cfg: TrainCfg, env) -> dict:
     st, a = dcfg.student, dcfg.algo
     sl = env.obs_manager.term_slices("reconstruction")[dcfg.heights_term] if dcfg.heights_term else slice(0, 0)
-    encoder = teacher_cfg.algo.env_encoder
-    teacher_groups = ["teacher"] + ([encoder.group] if encoder is not None else [])
+    teacher_groups = ["teacher", *teacher_own_groups(teacher_cfg.algo)]
     student = {
         "class_name": "locomotion.learn.distill.student:" + ("BeliefStudent" if st.recurrent else "BeliefStudentMLP"),
         "hidden_dims": list(st.hidden_dims),

@@ -29,6 +29,7 @@ import torch
 from omegaconf import OmegaConf
 
 from locomotion.constants import GROUND_FRICTION
+from locomotion.learn.io import export_encoders
 
 METADATA_KEY = "locomotion_policy"
 FORMAT = "locomotion-policy/1"
@@ -115,6 +116,8 @@ class _Rma(_LatentMlp):
 
 
 def _kind(model) -> str:
+    if export_encoders.has_encoders(model):
+        return export_encoders.KIND
     if hasattr(model, "every_k_steps"):
         return "rma"
     if hasattr(model, "latent_net"):
@@ -126,11 +129,11 @@ def policy_groups(model) -> list[str]:
     """The observation groups a model reads, in the order its exported input concatenates them."""
     groups = list(getattr(model, "obs_groups", None) or ["policy"])
     latent = getattr(model, "latent_group", None)
-    return groups + [latent] if latent else groups
+    return (groups + [latent] if latent else groups) + export_encoders.encoded_groups(model)
 
 
 def _io(kind: str) -> tuple[list[str], list[str]]:
-    state = {"mlp": [], "latent_mlp": [], "gru": ["h"], "lstm": ["h", "c"], "rma": ["z", "age"]}[kind]
+    state = {"mlp": [], "latent_mlp": [], export_encoders.KIND: [], "gru": ["h"], "lstm": ["h", "c"], "rma": ["z", "age"]}[kind]
     return ["obs"] + [f"{s}_in" for s in state], ["actions"] + [f"{s}_out" for s in state]
 
 
@@ -264,6 +267,7 @@ def export_policy(model, out_dir: str | Path, metadata: dict, *, name: str = "po
 
     kind = _kind(model)
     classes = {"mlp": _Mlp, "latent_mlp": _LatentMlp, "gru": _Gru, "lstm": _Lstm, "rma": _Rma}
+    classes[export_encoders.KIND] = export_encoders.EncodersMlp
     module = classes[kind](model).eval()
     inputs, outputs = _io(kind)
     obs_dim = int(metadata["observation"]["dim"])

@@ -4,8 +4,9 @@ and the actor's MLP reads [normalized `policy`, every latent]. The encoders lear
 reward. With `algo.actor_encoders: {privileged: ..., heights: ...}` the actor reads Table 4.3's privileged
 state and Table 4.2's heights through encoders, as the seed's teacher does (conf/experiment/teacher_seed004.yaml).
 
-Such a policy is not exported (`export: false` in its preset): export.py and deploy/ know a plain MLP and RMA's
-latent actor only, and a robot has no privileged state to give it; the seed's student is what runs there.
+It exports as the `encoders_mlp` kind (learn/io/export_encoders.py): one input, the groups concatenated. A
+robot has no privileged state to give it, so outside the training env it runs where those terms can be
+computed (docs/teacher_student.md); the seed's student (`distill student_obs=seed004`) is what a robot runs.
 """
 
 from __future__ import annotations
@@ -102,6 +103,6 @@ class EncodersActor(MLPModel):
                 self.encoder_normalizers[g].update(obs[g])  # type: ignore[operator]
 
     def as_jit(self) -> nn.Module:
-        raise NotImplementedError("an actor with algo.actor_encoders is not exported (learn/ppo/encoders.py)")
+        raise NotImplementedError("export an encoder actor with locomotion.learn.io.export.export_policy")
 
     as_onnx = as_jit  # type: ignore[assignment]
