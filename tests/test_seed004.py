@@ -119,12 +119,23 @@ def test_with_the_frequencies_locked_the_action_is_the_12_joint_residuals_alone(
     torch.testing.assert_close(term.q_target - term.q_ik, torch.full((2, 12), term.residual_rad), atol=1e-6, rtol=0)
 
 
-def test_distill_refuses_a_teacher_with_actor_encoders_in_one_line(cfg, tmp_path):
+def test_distill_takes_the_seed004_student_and_refuses_others_in_one_line(cfg, tmp_path):
     from locomotion.envcfg import to_plain_dict
     from locomotion.learn.distill.distill import validate_distill
 
     ckpt = tmp_path / "model_0.pt"
     torch.save({"actor_state_dict": {}, "iter": 0, "infos": {"config": to_plain_dict(cfg)}}, ckpt)
-    with pytest.raises(ConfigError) as e:
+    good = make_train_cfg([f"teacher={ckpt}", "student_obs=seed004"], config_name="distill")
+    validate_distill(good)  # its teacher group is the teacher's policy group; privileged, heights: from its run
+    with pytest.raises(ConfigError) as e:  # the rough student's teacher group is teacher_rough's
         validate_distill(make_train_cfg([f"teacher={ckpt}"], config_name="distill"))
-    assert str(e.value) == f"teacher: {ckpt} reads algo.actor_encoders' groups: no student is built for it"
+    assert str(e.value).startswith("observations.teacher.terms.base_lin_vel: term 0 differs")
+    bad = good.copy()
+    with open_dict(bad):
+        bad.observations["privileged"] = bad.observations.reconstruction
+    with pytest.raises(ConfigError) as e:
+        validate_distill(bad)
+    assert (
+        str(e.value)
+        == "observations.privileged: comes from the teacher's run (its encoder reads it): remove it from the distill config"
+    )

@@ -133,7 +133,14 @@ def policy_groups(model) -> list[str]:
 
 
 def _io(kind: str) -> tuple[list[str], list[str]]:
-    state = {"mlp": [], "latent_mlp": [], export_encoders.KIND: [], "gru": ["h"], "lstm": ["h", "c"], "rma": ["z", "age"]}[kind]
+    state = {
+        "mlp": [],
+        "latent_mlp": [],
+        export_encoders.KIND: [],
+        "gru": ["h"],
+        "lstm": ["h", "c"],
+        "rma": ["z", "age"],
+    }[kind]
     return ["obs"] + [f"{s}_in" for s in state], ["actions"] + [f"{s}_out" for s in state]
 
 
