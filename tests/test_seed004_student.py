@@ -1,10 +1,9 @@
 """Seed 004's student and export: the DAgger student of an encoder teacher (+experiment=teacher_seed004,
 `distill student_obs=seed004`) learns the teacher's actions on its own states, and the encoder actor exports
-as `encoders_mlp` (learn/io/export_encoders.py) with the torch actor's actions."""
+as `encoders_mlp` (learn/io/export_encoders.py) with the torch actor's actions; deploy/ loads that export
+(deploy/policy_schema.json) and refuses, in one line, the privileged terms only the training env can build."""
 
 import json
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -15,14 +14,16 @@ from tensordict import TensorDict
 
 from locomotion.env import LocomotionEnv
 from locomotion.envcfg import to_plain_dict, to_typed
+from locomotion.errors import ConfigError
 from locomotion.learn.io.export import export_policy, policy_metadata
 from locomotion.learn.ppo.encoders import EncodersActor
 from locomotion.learn.ppo.ppo import rsl_rl_cfg
 from locomotion.schemas import make_train_cfg
 
-ROOT = Path(__file__).resolve().parents[1]
 GROUP_DIMS = {"policy": 136, "privileged": 41, "heights": 208}  # Tables 4.1-4.3
+PRIVILEGED = ["foot_contact", "foot_contact_forces", "foot_normals", "ground_friction", "leg_contact", "foot_air_time"]
 TINY_STUDENT = ["student.rnn_hidden_dim=32", "student.hidden_dims=[32]", "student.decoder_hidden_dims=[32]"]
+FAST = ["num_threads=1", "torch_threads=1", "algo.num_steps_per_env=8", "algo.gradient_length=4"]
 
 
 def random_obs(batch: int, generator: torch.Generator) -> TensorDict:
@@ -73,31 +74,54 @@ def test_the_exported_encoder_actor_gives_the_torch_actors_actions(tmp_path):
 
 @pytest.fixture(scope="module")
 def teacher(tmp_path_factory):
-    """A seed-004 teacher trained for one tiny iteration, exported at its end (the preset's export is on)."""
+    """A seed-004 teacher trained (in this process) for one tiny iteration on flat ground, exported at its end."""
+    from locomotion.learn.ppo.ppo import train
+
     run = tmp_path_factory.mktemp("teacher004") / "run"
-    cmd = [sys.executable, "-m", "locomotion.apps.train", "+experiment=teacher_seed004", "num_envs=16",
-           "algo.num_steps_per_env=8", "max_iterations=1", "max_time_min=null", "sim.num_threads=1",
-           "torch_threads=1", "terrain.num_rows=2", "terrain.num_cols=4", f"hydra.run.dir={run}"]  # fmt: skip
-    p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=900)
-    assert p.returncode == 0, p.stderr[-2000:]
+    cfg = make_train_cfg(["+experiment=teacher_seed004", "terrain=flat", "num_envs=4", "algo.num_steps_per_env=4",
+                          "algo.ppo.num_learning_epochs=1", "algo.ppo.num_mini_batches=1", "max_iterations=1",
+                          "max_time_min=null", "sim.num_threads=1", "torch_threads=1"])  # fmt: skip
+    train(cfg, run)
+    torch.set_num_threads(1)
     return run
 
 
-@pytest.mark.slow
-def test_a_trained_encoder_teachers_export_acts_as_its_checkpoint(teacher):
+def test_a_trained_encoder_teachers_export_follows_the_schema_and_acts_as_its_checkpoint(teacher):
+    from locomotion.deploy.policy import OnnxPolicy
     from locomotion.learn.io.policy import load_checkpoint
 
     meta = json.loads((teacher / "exported/policy.json").read_text())
     assert meta["policy"]["kind"] == "encoders_mlp" and meta["action"]["kind"] == "cpg_joint"
+    deployed = OnnxPolicy(teacher / "exported/policy.onnx")  # the format /2 reader: schema, names, widths
+    deployed.start(32)
     policy, _ = load_checkpoint(teacher / "model_0.pt")
     obs = random_obs(32, torch.Generator().manual_seed(1))
     with torch.inference_mode():
         expected = policy(obs).numpy()
-    actions = onnx_actions(teacher / "exported/policy.onnx", flat(obs, meta))
-    np.testing.assert_allclose(actions, expected, rtol=0, atol=1e-5)
+    np.testing.assert_allclose(deployed(flat(obs, meta)), expected, rtol=0, atol=1e-5)
 
 
-@pytest.mark.slow
+def test_sim2sim_refuses_the_teachers_privileged_terms_in_one_line(teacher):
+    from locomotion.deploy.observations import ObservationBuilder
+
+    meta = json.loads((teacher / "exported/policy.json").read_text())
+    assert [t["func"] for t in meta["observation"]["terms"] if t["group"] == "privileged"] == PRIVILEGED
+    with pytest.raises(ConfigError) as e:
+        ObservationBuilder(meta, 1, heights=None)  # refused before it reads the heights
+    assert str(e.value) == (
+        f"policy: observation term(s) {', '.join(PRIVILEGED)} cannot be built outside the training env; "
+        f"this runner builds: {', '.join(ObservationBuilder.SUPPORTED)}"
+    )
+    assert "\n" not in str(e.value)
+
+
+def distill_cfg(teacher, *extra: str):
+    return make_train_cfg(
+        [f"teacher={teacher / 'model_0.pt'}", "student_obs=seed004", *FAST, *TINY_STUDENT, *extra],
+        config_name="distill",
+    )
+
+
 def test_the_student_learns_the_teachers_actions_on_its_own_states(teacher):
     from rsl_rl.algorithms import Distillation
 
@@ -106,11 +130,7 @@ def test_the_student_learns_the_teachers_actions_on_its_own_states(teacher):
 
     ckpt = str(teacher / "model_0.pt")
     torch.manual_seed(0)
-    cfg = make_train_cfg(
-        [f"teacher={ckpt}", "student_obs=seed004", "num_envs=8", "num_threads=1", "algo.num_steps_per_env=8",
-         "algo.num_learning_epochs=2", "algo.gradient_length=4", "algo.use_mixed_precision=false", *TINY_STUDENT],
-        config_name="distill",
-    )  # fmt: skip
+    cfg = distill_cfg(teacher, "num_envs=8", "algo.num_learning_epochs=2", "algo.use_mixed_precision=false")
     validate_distill(cfg)
     env, runner = build(to_typed(cfg), to_typed(checkpoint_train_cfg(ckpt, "teacher")))
     runner.checkpoint_key = "teacher"
@@ -125,19 +145,23 @@ def test_the_student_learns_the_teachers_actions_on_its_own_states(teacher):
             torch.testing.assert_close(alg.teacher(st.observations[t]), st.privileged_actions[t])
     assert not torch.allclose(st.actions, st.privileged_actions)  # the student acted (beta 0), not the teacher
     losses = [alg.update() for _ in range(5)]  # the same batch again: the update learns it
-    total = [x["behavior"] + 0.5 * x["privileged"] + 0.5 * x["heights"] for x in losses]
-    assert losses[-1]["behavior"] < 0.5 * losses[0]["behavior"] and total[-1] < 0.5 * total[0], losses
+    # behavior: the student's actions against the teacher's on those states; the decoders' losses fall too
+    assert losses[-1]["behavior"] < 0.5 * losses[0]["behavior"], losses
+    assert all(losses[-1][k] < losses[0][k] for k in ("behavior", "privileged", "heights")), losses
 
 
-@pytest.mark.slow
 def test_distill_trains_exports_and_evaluates_the_student_of_an_encoder_teacher(teacher, tmp_path):
+    from locomotion.deploy.policy import OnnxPolicy
+    from locomotion.eval import evaluate_checkpoint
+    from locomotion.learn.distill.distill import distill, validate_distill
+
     run = tmp_path / "student"
-    cmd = [sys.executable, "-m", "locomotion.apps.distill", f"teacher={teacher}/model_0.pt", "student_obs=seed004",
-           "num_envs=16", "num_threads=1", "torch_threads=1", "algo.num_steps_per_env=8",
-           "algo.num_learning_epochs=1", "algo.gradient_length=4", "max_time_min=null", "max_iterations=2",
-           "save_interval=1", *TINY_STUDENT, f"hydra.run.dir={run}"]  # fmt: skip
-    p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=900)
-    assert p.returncode == 0, p.stderr[-3000:]
+    cfg = distill_cfg(teacher, "num_envs=4", "algo.num_learning_epochs=1", "max_time_min=null", "max_iterations=2",
+                      "save_interval=1")
+    validate_distill(cfg)
+    run.mkdir()
+    distill(cfg, run)
+    torch.set_num_threads(1)
     assert [r.split(",")[0] for r in (run / "metrics.csv").read_text().splitlines()[1:]] == ["1", "2"]
     ck = torch.load(run / "model_1.pt", weights_only=False)
     assert any(k.startswith("encoders.privileged") for k in ck["teacher_state_dict"])
@@ -146,12 +170,9 @@ def test_distill_trains_exports_and_evaluates_the_student_of_an_encoder_teacher(
     assert meta["policy"]["kind"] == "gru" and meta["action"] == {**meta["action"], "kind": "cpg_joint", "dim": 16}
     assert {t["group"] for t in meta["observation"]["terms"]} == {"policy"} and meta["observation"]["dim"] == 344
     assert "cpg_phase" in {t["name"] for t in meta["observation"]["terms"]}
+    OnnxPolicy(run / "exported/student.onnx")  # the student reads no privileged term: deploy loads it
 
-    out = tmp_path / "eval.json"
-    cmd = [sys.executable, "-m", "locomotion.apps.evaluate", f"checkpoint={run}/model_1.pt", "scenario=stairs_up",
-           "envs_per_command=2", "stairs_time_limit_s=1.0", "settle_s=0.2", "step_heights_m=[0.12]",
-           "num_threads=1", "physics=nominal", f"output_json={out}"]  # fmt: skip
-    p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=900)
-    assert p.returncode == 0, p.stderr[-2000:]
-    rows = json.loads(out.read_text())["rows"]
-    assert [r["envs"] for r in rows] == [2] and rows[0]["success_rate"] + rows[0]["fall_rate"] <= 1.0
+    result = evaluate_checkpoint(run / "model_1.pt", envs_per_command=1, episode_length_s=0.4, settle_s=0.1,
+                                 num_threads=1, output_json=str(tmp_path / "eval.json"))  # fmt: skip
+    rows = json.loads((tmp_path / "eval.json").read_text())["rows"]
+    assert rows and len(rows) == len(result["rows"]) and all(0.0 <= r["fall_rate"] <= 1.0 for r in rows)

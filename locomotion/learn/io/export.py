@@ -4,6 +4,7 @@ metadata a runner outside this env needs (docs/deploy.md). One path for every po
   mlp      obs [batch, D] -> actions [batch, A]
   gru      obs, h_in [layers, batch, H] -> actions, h_out        (the recurrent DAgger student)
   lstm     obs, h_in, c_in -> actions, h_out, c_out
+  encoders_mlp  obs -> actions   (seed 004's teacher: encoded groups after the proprioception; export_encoders.py)
   rma      obs, z_in [batch, Z], age_in [batch, 1] -> actions, z_out, age_out   (RMA phase 2: phi every k steps;
            a robot starts with z 0 and age k, so phi runs at its first step; learn/distill/rma.py)
 
