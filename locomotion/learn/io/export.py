@@ -4,6 +4,7 @@ metadata a runner outside this env needs (docs/deploy.md). One path for every po
   mlp      obs [batch, D] -> actions [batch, A]
   gru      obs, h_in [layers, batch, H] -> actions, h_out        (the recurrent DAgger student)
   lstm     obs, h_in, c_in -> actions, h_out, c_out
+  encoders_mlp  obs -> actions   (seed 004's teacher: encoded groups after the proprioception; export_encoders.py)
   rma      obs, z_in [batch, Z], age_in [batch, 1] -> actions, z_out, age_out   (RMA phase 2: phi every k steps;
            a robot starts with z 0 and age k, so phi runs at its first step; learn/distill/rma.py)
 
@@ -29,6 +30,7 @@ import torch
 from omegaconf import OmegaConf
 
 from locomotion.constants import GROUND_FRICTION
+from locomotion.learn.io import export_encoders
 
 METADATA_KEY = "locomotion_policy"
 FORMAT = "locomotion-policy/2"  # deploy/policy.py reads it; deploy/policy_schema.json describes it
@@ -115,6 +117,8 @@ class _Rma(_LatentMlp):
 
 
 def _kind(model) -> str:
+    if export_encoders.has_encoders(model):
+        return export_encoders.KIND
     if hasattr(model, "every_k_steps"):
         return "rma"
     if hasattr(model, "latent_net"):
@@ -126,11 +130,18 @@ def policy_groups(model) -> list[str]:
     """The observation groups a model reads, in the order its exported input concatenates them."""
     groups = list(getattr(model, "obs_groups", None) or ["policy"])
     latent = getattr(model, "latent_group", None)
-    return groups + [latent] if latent else groups
+    return (groups + [latent] if latent else groups) + export_encoders.encoded_groups(model)
 
 
 def _io(kind: str) -> tuple[list[str], list[str]]:
-    state = {"mlp": [], "latent_mlp": [], "gru": ["h"], "lstm": ["h", "c"], "rma": ["z", "age"]}[kind]
+    state = {
+        "mlp": [],
+        "latent_mlp": [],
+        export_encoders.KIND: [],
+        "gru": ["h"],
+        "lstm": ["h", "c"],
+        "rma": ["z", "age"],
+    }[kind]
     return ["obs"] + [f"{s}_in" for s in state], ["actions"] + [f"{s}_out" for s in state]
 
 
@@ -283,6 +294,7 @@ def export_policy(model, out_dir: str | Path, metadata: dict, *, name: str = "po
 
     kind = _kind(model)
     classes = {"mlp": _Mlp, "latent_mlp": _LatentMlp, "gru": _Gru, "lstm": _Lstm, "rma": _Rma}
+    classes[export_encoders.KIND] = export_encoders.EncodersMlp
     module = classes[kind](model).eval()
     inputs, outputs = _io(kind)
     obs_dim = int(metadata["observation"]["dim"])
