@@ -315,7 +315,8 @@ def test_an_export_on_another_model_file_is_refused_before_a_robot_is_opened(tmp
     onnx.save(model, str(tmp_path / "policy.onnx"))
     (tmp_path / "policy.json").write_text(json.dumps({**meta, "robot": {**meta["robot"], "mjcf": str(changed)}}))
     p = _runtime(f"policy={tmp_path / 'policy.onnx'}", "robot=udp", "duration_s=1")  # no robot process started
-    _one_error_line(p, str(changed), sha256(changed), meta["robot"]["mjcf_sha256"])
+    _one_error_line(p, str(changed), sha256(changed), meta["robot"]["mjcf_sha256"], "re-export it against this one")
+    assert "mjcf=" not in p.stderr  # the runtime takes no other model: the hint says what it can do
 
 
 BLOCKER = """import sys

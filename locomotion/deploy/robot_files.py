@@ -71,16 +71,18 @@ def model_hashes(mjcf: Path) -> dict:
     }
 
 
-def check_model(robot: dict, mjcf: Path) -> None:
+OTHER_MODEL_HINT = "give mjcf=<file> to run it on another model of the robot on purpose"
+
+
+def check_model(robot: dict, mjcf: Path, hint: str = OTHER_MODEL_HINT) -> None:
     """The MJCF (and its assets) must be the files the policy was trained on: a ConfigError naming the file
-    and both hashes otherwise."""
+    and both hashes otherwise (hint: what the user can do about it, in this command)."""
     got = sha256(mjcf)
     want = robot["mjcf_sha256"]
     if got != want:
         raise ConfigError(
             "mjcf",
-            f"{mjcf}: sha256 {got}, the policy was trained on {want} (robot.mjcf_sha256); "
-            "give mjcf=<file> to run it on another model of the robot on purpose",
+            f"{mjcf}: sha256 {got}, the policy was trained on {want} (robot.mjcf_sha256); {hint}",
         )
     files = asset_files(mjcf)
     for rel, want in (robot.get("assets") or {}).items():

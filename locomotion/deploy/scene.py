@@ -15,7 +15,7 @@ import mujoco
 import numpy as np
 
 from locomotion.constants import GROUND_FRICTION
-from locomotion.deploy.robot_files import check_model
+from locomotion.deploy.robot_files import OTHER_MODEL_HINT, check_model
 from locomotion.errors import ConfigError
 
 ROBOTS_DIR = Path(__file__).resolve().parents[2] / "robots"
@@ -83,13 +83,13 @@ def resolve_physics(meta: dict, opts: PhysicsOptions) -> dict:
     return p
 
 
-def robot_mjcf(meta: dict, mjcf: str | None) -> Path:
+def robot_mjcf(meta: dict, mjcf: str | None, hint: str = OTHER_MODEL_HINT) -> Path:
     """mjcf, else the policy's own model, checked against the hashes its export recorded (robot_files.py)."""
     path = Path(mjcf) if mjcf else ROBOTS_DIR / meta["robot"]["mjcf"]
     if not path.is_file():
         raise ConfigError("mjcf", f"file not found: {path}")
     if not mjcf:
-        check_model(meta["robot"], path)
+        check_model(meta["robot"], path, hint)
     return path
 
 

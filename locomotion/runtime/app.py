@@ -110,7 +110,12 @@ def run(cfg: RuntimeCfg) -> dict:
     path = policy_path(cfg)  # pyright: ignore[reportArgumentType]  (it reads .policy and .pretrained)
     policy = OnnxPolicy(path)
     check_policy(policy.meta, ObservationBuilder(policy.meta, 1, RayHeights(None)))
-    robot_mjcf(policy.meta, None)  # the model file its limits come from is the one it was trained on (its hashes)
+    # the model file its limits come from is the one it was trained on (its hashes)
+    robot_mjcf(
+        policy.meta,
+        None,
+        hint="the runtime runs a policy on the model it was trained on: re-export it against this one",
+    )
     robot = open_robot(cfg, policy.meta, path)
     try:
         loop = ControlLoop(policy, robot, safety_of(cfg), command=cfg.command)
