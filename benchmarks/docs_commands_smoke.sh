@@ -35,7 +35,7 @@ run "train +experiment=seed002_ppo $Q algo.num_steps_per_env=24 algo.ppo.num_min
 run "train +experiment=seed002_sac $Q hydra.run.dir=$S/seed002_sac"
 run "train +experiment=hexapod_directions $Q hydra.run.dir=$S/hexdir && evaluate checkpoint=$S/hexdir/model_1.pt scenario=directions envs_per_command=2 episode_length_s=2 num_threads=1"
 run "train task=goal robot=aliengo $Q hydra.run.dir=$S/goal && evaluate checkpoint=$S/goal/model_1.pt scenario=goal envs_per_command=8 goal_time_limit_s=1 num_threads=1"
-run "train +experiment=rma_flat $Q hydra.run.dir=$S/rma && adapt teacher=$S/rma/model_1.pt num_envs=16 max_iterations=2 max_time_min=null num_threads=1 hydra.run.dir=$S/rma_adapt && evaluate checkpoint=$S/rma_adapt/model_1.pt scenario=dynamics dynamics=[nominal,motor_strength=0.6] envs_per_command=1 episode_length_s=2 num_threads=1"
+run "train +experiment=rma_flat $Q hydra.run.dir=$S/rma && adapt teacher=$S/rma/model_1.pt num_envs=16 max_iterations=2 max_time_min=null num_threads=1 hydra.run.dir=$S/rma_adapt && evaluate checkpoint=$S/rma_adapt/model_1.pt scenario=dynamics \"dynamics=[nominal,'motor_strength=0.6']\" envs_per_command=1 episode_length_s=2 num_threads=1"
 run "train +experiment=teacher_rough_goal terrain.num_rows=2 terrain.num_cols=5 init_from=pretrained/teacher_rough/model_732.pt $Q hydra.run.dir=$S/teacher_goal && evaluate checkpoint=$S/teacher_goal/model_1.pt scenario=goal goal_terrains=[pyramid_stairs] envs_per_command=8 goal_time_limit_s=1 num_threads=1"
 run "train +experiment=teacher_rough terrain.num_rows=2 terrain.num_cols=5 $Q hydra.run.dir=$S/teacher"
 TK=$S/teacher/model_1.pt

@@ -10,7 +10,7 @@ set -euo pipefail
 out=${1:-outputs/rma_wide}; seed=${2:-0}
 d="$out/s$seed"; mkdir -p "$d"
 export PATH="$PWD/.venv/bin:$PATH" MUJOCO_GL=egl
-ROWS="dynamics=[nominal,friction=0.2,friction=1.5,motor_strength=0.6,motor_strength=1.2,payload_mass_kg=4,payload_mass_kg=8,action_latency_steps=4,joint_friction_loss_Nm=0.5,friction=0.1,motor_strength=0.5,payload_mass_kg=10]"
+ROWS="dynamics=[nominal,'friction=0.2','friction=1.5','motor_strength=0.6','motor_strength=1.2','payload_mass_kg=4','payload_mass_kg=8','action_latency_steps=4','joint_friction_loss_Nm=0.5','friction=0.1','motor_strength=0.5','payload_mass_kg=10']"
 E="scenario=dynamics envs_per_command=8"
 [ -f "$d/phase1/timing.txt" ] || train +experiment=rma_wide seed=$seed hydra.run.dir="$d/phase1" > "$d/phase1.log" 2>&1
 [ -f "$d/baseline/timing.txt" ] || train +experiment=rma_wide_baseline seed=$seed hydra.run.dir="$d/baseline" > "$d/baseline.log" 2>&1
