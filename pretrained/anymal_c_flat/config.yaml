@@ -1,14 +1,28 @@
 num_envs: 1024
 randomization:
-  name: none
-  friction: null
-  motor_strength: null
-  added_base_mass_kg: null
-  com_offset_m: null
-  kp_scale: null
-  kd_scale: null
-  action_latency_steps: null
-  push_interval_s: null
+  name: robust
+  friction:
+  - 0.5
+  - 1.25
+  motor_strength:
+  - 0.9
+  - 1.1
+  added_base_mass_kg:
+  - -1.0
+  - 2.0
+  com_offset_m:
+  - -0.02
+  - 0.02
+  kp_scale:
+  - 0.9
+  - 1.1
+  kd_scale:
+  - 0.9
+  - 1.1
+  action_latency_steps:
+  - 0
+  - 1
+  push_interval_s: 10.0
   push_velocity_m_s: 1.0
   payload_mass_kg: null
   payload_inertia_kg_m2:
@@ -23,6 +37,30 @@ randomization:
   payload_z_m:
   - 0.06
   - 0.06
+  link_mass_scale:
+  - 0.85
+  - 1.15
+  link_inertia_scale:
+  - 0.85
+  - 1.15
+  joint_friction_loss_Nm:
+  - 0.0
+  - 0.3
+  joint_damping_Nms_rad:
+  - 0.0
+  - 1.0
+  joint_armature_scale:
+  - 0.5
+  - 2.0
+  joint_armature_kg_m2: null
+  motor_strength_per_joint: true
+  imu_gyro_bias_rad_s:
+  - -0.05
+  - 0.05
+  imu_gravity_bias:
+  - -0.02
+  - 0.02
+  only_where_applicable: true
 curriculum:
   max_init_level: 4
   move_up_fraction: 0.5
@@ -30,6 +68,8 @@ curriculum:
   random_tile_at_reset: false
   spawn_jitter_m: 0.3
   out_of_terrain_margin_m: 1.0
+  demote_on_fall_only: []
+  terms: {}
 robot:
   name: anymal_c
   mjcf: anymal_c/anymal_c.xml
@@ -116,6 +156,8 @@ task:
     standing_fraction: 0.02
     turn_in_place_fraction: 0.1
     turn_in_place_min_rad_s: 0.5
+    sidestep_fraction: 0.1
+    sidestep_min_m_s: 0.3
     small_command_threshold: 0.2
     base_height: null
     directions: null
@@ -124,16 +166,6 @@ task:
   goal: null
   actions:
     kind: joint_position
-    scale: null
-    clip: 100.0
-    cartesian_kp: 500.0
-    cartesian_kd: 10.0
-    cartesian_gravity_compensation: false
-    ik_iterations: 6
-    base_frequency_hz: 2.0
-    max_frequency_offset_hz: 1.0
-    swing_height_m: 0.06
-    residual_scale_m: 0.05
   observations:
     policy:
       enable_noise: true
@@ -144,42 +176,49 @@ task:
           noise: 0.1
           clip: null
           params: {}
+          history_length: 0
         base_ang_vel:
           func: ''
           scale: 0.25
           noise: 0.2
           clip: null
           params: {}
+          history_length: 0
         projected_gravity:
           func: ''
           scale: 1.0
           noise: 0.05
           clip: null
           params: {}
+          history_length: 0
         velocity_command:
           func: ''
           scale: 1.0
           noise: 0.0
           clip: null
           params: {}
+          history_length: 0
         joint_pos_rel:
           func: ''
           scale: 1.0
           noise: 0.01
           clip: null
           params: {}
+          history_length: 0
         joint_vel:
           func: ''
           scale: 0.05
           noise: 1.5
           clip: null
           params: {}
+          history_length: 0
         last_action:
           func: ''
           scale: 1.0
           noise: 0.0
           clip: null
           params: {}
+          history_length: 0
     critic:
       enable_noise: false
       terms:
@@ -189,54 +228,63 @@ task:
           noise: 0.0
           clip: null
           params: {}
+          history_length: 0
         base_ang_vel:
           func: ''
           scale: 0.25
           noise: 0.0
           clip: null
           params: {}
+          history_length: 0
         projected_gravity:
           func: ''
           scale: 1.0
           noise: 0.0
           clip: null
           params: {}
+          history_length: 0
         velocity_command:
           func: ''
           scale: 1.0
           noise: 0.0
           clip: null
           params: {}
+          history_length: 0
         joint_pos_rel:
           func: ''
           scale: 1.0
           noise: 0.0
           clip: null
           params: {}
+          history_length: 0
         joint_vel:
           func: ''
           scale: 0.05
           noise: 0.0
           clip: null
           params: {}
+          history_length: 0
         last_action:
           func: ''
           scale: 1.0
           noise: 0.0
           clip: null
           params: {}
+          history_length: 0
         base_height:
           func: ''
           scale: 1.0
           noise: 0.0
           clip: null
           params: {}
+          history_length: 0
         foot_contact:
           func: ''
           scale: 1.0
           noise: 0.0
           clip: null
           params: {}
+          history_length: 0
   rewards:
     tracking_lin_vel:
       func: ''
@@ -308,6 +356,7 @@ task:
       func: ''
       time_out: false
       params: {}
+  events: {}
   reset:
     joint_pos_noise_rad:
     - -0.1
@@ -347,29 +396,30 @@ terrain:
   hfield_base_m: 1.0
   max_memory_gb: 2.0
 sim:
-  timestep_s: 0.005
-  decimation: 4
+  timestep_s: 0.01
+  decimation: 2
   num_threads: 0
   solver_iterations: 10
   ls_iterations: 20
   skip_static_geoms: null
+  gravity_m_s2: null
+  backend: mujoco_batch
+  warp_device: cpu
 seed: 0
 algo:
   name: ppo
-  num_steps_per_env: 24
+  num_steps_per_env: 12
   actor_hidden_dims:
-  - 256
   - 128
   - 64
   critic_hidden_dims:
-  - 256
   - 128
   - 64
   activation: elu
   obs_normalization: true
   init_noise_std: 1.0
   ppo:
-    num_learning_epochs: 5
+    num_learning_epochs: 3
     num_mini_batches: 4
     clip_param: 0.2
     gamma: 0.99
@@ -382,11 +432,19 @@ algo:
     desired_kl: 0.01
     use_mixed_precision: auto
   symmetry:
-    enabled: false
+    enabled: auto
     use_data_augmentation: true
     use_mirror_loss: false
     mirror_loss_coeff: 0.0
-max_iterations: 200
+  sac: {}
+  action_bound: 3.0
+  sac_options:
+    lr_restart_period_steps: null
+    side_branch_width: null
+    train_branch: main
+  env_encoder: null
+  actor_encoders: {}
+max_iterations: 400
 max_time_min: null
 save_interval: 50
 resume: null
@@ -396,6 +454,7 @@ device: cpu
 run_name: ''
 export: true
 evaluate_at_end: false
+quick_check: true
 sweep_metric: lin_vel_error_m_s
 video_every: 0
 video_length_s: 4.0
