@@ -4,6 +4,8 @@ benchmarks/rma_table.sh or benchmarks/rma_wide.sh wrote per seed.
     .venv/bin/python benchmarks/rma_seeds.py outputs/rma      # reads <dir>/s<seed>/<arm>/eval_dynamics.json
     .venv/bin/python benchmarks/rma_seeds.py outputs/rma eval_far.json   # another scenario=dynamics JSON per arm
     .venv/bin/python benchmarks/rma_seeds.py outputs/rma_wide --metric lin_vel_error_all_m_s   # section 51
+    .venv/bin/python benchmarks/rma_seeds.py outputs/rma_wide --metric lin_vel_error_all_m_s \
+        --rows payload_mass_kg=4 payload_mass_kg=8 payload_mass_kg=10   # the comparison over some rows
 
 One row per physics row of scenario=dynamics, over the arms every seed has (phase1 and baseline at least); each
 cell is every seed's lin err (m/s) and falls (%), and their mean. Below it, per seed: issue #62's comparison (the
@@ -49,10 +51,13 @@ def spread(values: list[float], fmt: str) -> str:
     return f"{statistics.fmean(values):{fmt}} +- {sd:{fmt}}"
 
 
-def main(root: Path, name: str, metric: str) -> None:
+def main(root: Path, name: str, metric: str, *, subset: list[str]) -> None:
     seeds = load(root, name)
     arms = list(next(iter(seeds.values())))
     rows = list(next(iter(seeds.values()))["phase1"])
+    unknown = [r for r in subset if r not in rows]
+    if unknown:
+        sys.exit(f"rma_seeds.py: --rows {unknown} not among the evaluated rows {rows}")
     print(f"seeds: {', '.join(seeds)}; metric {metric}; each cell: per seed (mean)\n")
     print("| physics | " + " | ".join(f"{ARMS[a]}: lin err m/s; falls %" for a in arms) + " |")
     print("|---" * (len(arms) + 1) + "|")
@@ -64,6 +69,9 @@ def main(root: Path, name: str, metric: str) -> None:
             cells.append(f"{cell(lin, '.3f')}; {cell(falls, '.1f')}")
         print(f"| {row} | " + " | ".join(cells) + " |")
     print()
+    if subset:
+        rows = subset
+        print(f"below, over the rows {rows} only")
     means: dict[str, list[float]] = {a: [] for a in arms}
     for seed, s in seeds.items():
         mean = {a: statistics.fmean(s[a][r][metric] for r in rows) for a in arms}
@@ -95,5 +103,6 @@ if __name__ == "__main__":
     p.add_argument("root", nargs="?", default="outputs/rma", type=Path)
     p.add_argument("name", nargs="?", default="eval_dynamics.json")
     p.add_argument("--metric", default="lin_vel_error_m_s", choices=["lin_vel_error_m_s", "lin_vel_error_all_m_s"])
+    p.add_argument("--rows", nargs="+", default=[], help="the per-seed comparison over these physics rows only")
     a = p.parse_args()
-    main(a.root, a.name, a.metric)
+    main(a.root, a.name, a.metric, subset=a.rows)
