@@ -67,7 +67,10 @@ def main(argv):
         [BIN / "ruff", "check"],
         [BIN / "pyright"],
     ]
-    pytest = [PY, "-m", "pytest", "-q", "--durations=15", *(rest or ["tests"])]
+    # the full run spreads test files over one pytest-xdist worker per CPU (a test file's tests stay together, so
+    # its module fixtures are built once); given arguments, pytest runs them in this process
+    workers = ["-n", "auto", "--dist", "loadfile"] if not rest else []
+    pytest = [PY, "-m", "pytest", "-q", "--durations=15", *workers, *(rest or ["tests"])]
     failed = []
     for cmd in [*checks, pytest]:
         print("+", " ".join(str(c) for c in cmd), flush=True)

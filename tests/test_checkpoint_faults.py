@@ -3,7 +3,6 @@ stops a run cleanly with the last checkpoint intact and resumable."""
 import errno
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
@@ -98,7 +97,7 @@ def test_a_full_disk_stops_the_run_with_the_last_checkpoint_intact_and_resumable
 
 def _hold_lock(run: Path) -> subprocess.Popen:
     code = ("import sys, time; from pathlib import Path; from locomotion.learn.io.checkpoints import run_dir_lock\n"
-            "with run_dir_lock(Path(sys.argv[1])):\n    print('held', flush=True); time.sleep(120)")
+            "with run_dir_lock(Path(sys.argv[1])):\n    print('held', flush=True); time.sleep(900)")
     p = subprocess.Popen([sys.executable, "-c", code, str(run)], cwd=ROOT, stdout=subprocess.PIPE, text=True)
     assert p.stdout is not None and p.stdout.readline().strip() == "held"
     return p
@@ -125,7 +124,6 @@ def test_the_command_line_exits_1_with_one_line_when_the_run_dir_is_in_use(tmp_p
     run.mkdir()
     holder = _hold_lock(run)
     try:
-        t = time.time()
         p = subprocess.run([sys.executable, "-m", "locomotion.apps.train", *TINY, "max_iterations=1",
                             f"hydra.run.dir={run}"], cwd=ROOT, capture_output=True, text=True, timeout=300)
     finally:
@@ -133,4 +131,4 @@ def test_the_command_line_exits_1_with_one_line_when_the_run_dir_is_in_use(tmp_p
         holder.wait()
     err = [line for line in p.stderr.splitlines() if line.strip()]
     assert p.returncode == 1 and len(err) == 1 and err[0].startswith(f"error: {run} is in use"), p.stderr[-2000:]
-    assert time.time() - t < 60
+    assert "it 1/1" not in p.stdout and not list(run.glob("model_*.pt")) and not (run / "metrics.csv").exists()

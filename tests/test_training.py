@@ -73,7 +73,7 @@ def test_killed_training_resumes_from_its_last_checkpoint(tmp_path):
     rng = np.random.default_rng(0)
     for attempt in range(3):  # SIGKILL at random moments, several times; every checkpoint left must load
         proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        deadline = time.time() + 60
+        deadline = time.time() + 300  # a wait that ends at the checkpoints; the bound only stops a hang
         while time.time() < deadline and len(list(run.glob("model_*.pt"))) < 2 * (attempt + 1):
             time.sleep(0.1)
         time.sleep(float(rng.uniform(0.0, 0.5)))
