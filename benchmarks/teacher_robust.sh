@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The teacher preset with the default recipe's model terms (issue #62 item 2, `+experiment=teacher_rough_robust`),
 # one training seed: 2,029 iterations, then benchmarks/teacher_table.sh's nominal table on the last checkpoint and
-# the same rows under the training randomization (teacher_robust's ranges, pushes off: section 43's protocol).
-# One job at a time; finished steps are skipped when rerun.
-#   bash benchmarks/teacher_robust.sh outputs/teacher_robust 0    # about 2 h on the 2-core AMD EPYC
+# the same rows under the training randomization (teacher_robust's ranges, its 1 m/s pushes every 15 s included:
+# section 43's protocol). One job at a time; finished steps are skipped when rerun.
+#   bash benchmarks/teacher_robust.sh outputs/teacher_robust 0    # ~2 h on the 2-core AMD EPYC (docs/benchmarks.md 52)
 #   .venv/bin/python benchmarks/runs_table.py s0=outputs/teacher_robust/s0/table/last s1=... s2=...
 set -euo pipefail
 out=${1:-outputs/teacher_robust}; seed=${2:-0}
